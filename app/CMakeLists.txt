@@ -1,0 +1,16 @@
+# rubble_app: the `rubble` command. Depends on sim (and render when built).
+add_library(rubble_app STATIC
+  cli_args.cpp
+  keys_command.cpp
+  progress.cpp
+  run_command.cpp
+  run_session.cpp
+  scene_args.cpp
+)
+rubble_expose_headers(rubble_app app)
+target_link_libraries(rubble_app PUBLIC rubble_sim)
+target_compile_definitions(rubble_app PUBLIC RUBBLE_VERSION="${PROJECT_VERSION}")
+
+add_executable(rubble main.cpp)
+target_link_libraries(rubble PRIVATE rubble_app)
+set_target_properties(rubble PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -1,0 +1,21 @@
+#pragma once
+// The subcommands of `rubble`, one function each, listed in one table in main.cpp.
+
+#include <string>
+#include <vector>
+
+namespace rubble::app {
+
+/// Signature of a subcommand: its arguments after the subcommand name; returns the exit code.
+using CommandFn = int (*)(const std::vector<std::string>& args);
+
+int runCommand(const std::vector<std::string>& args);
+int keysCommand(const std::vector<std::string>& args);
+
+/// Exit codes shared by all commands.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;  ///< the work failed (health check, I/O)
+inline constexpr int kExitUsage = 2;    ///< bad input: arguments, scene file, checkpoint
+inline constexpr int kExitInterrupted = 130;
+
+}  // namespace rubble::app

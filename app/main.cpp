@@ -1,0 +1,45 @@
+// rubble: simulate a 2D rubble-pile asteroid shaken by quakes, measure size segregation, render it.
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  rubble::app::CommandFn fn;
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"run", &rubble::app::runCommand, "simulate a scene into a run directory"},
+    {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},
+};
+
+void usage(std::FILE* out) {
+  std::fprintf(out, "usage: rubble COMMAND [args]   (rubble COMMAND --help for its options)\n\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? rubble::app::kExitUsage : rubble::app::kExitOk;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("rubble %s\n", RUBBLE_VERSION);
+    return 0;
+  }
+  const std::vector<std::string> rest(argv + 2, argv + argc);
+  for (const Command& c : kCommands)
+    if (!std::strcmp(argv[1], c.name)) return c.fn(rest);
+  std::fprintf(stderr, "rubble: unknown command '%s'\n\n", argv[1]);
+  usage(stderr);
+  return rubble::app::kExitUsage;
+}

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package rubble needs. Idempotent: packages already present are skipped,
+# so a second run does nothing and needs no network.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
+  libeigen3-dev libtomlplusplus-dev            # sim: fits, scene files
+  libbox2d-dev                                 # sim/backends/box2d
+  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core   # render
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # movies (H.264 via libx264)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

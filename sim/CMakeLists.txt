@@ -1,0 +1,30 @@
+# rubble_sim: the DEM core. Knows no GL, no render, no app (DESIGN.md §1).
+find_package(tomlplusplus REQUIRED)
+
+add_library(rubble_sim STATIC
+  atomic_file.cpp
+  backend_registry.cpp
+  checkpoint.cpp
+  grains.cpp
+  json_writer.cpp
+  observables.cpp
+  placement.cpp
+  quake_schedule.cpp
+  scene_io.cpp
+  scene_params.cpp
+  series.cpp
+  world.cpp
+  backends/soft/neighbor_list.cpp
+  backends/soft/soft_backend.cpp
+)
+rubble_expose_headers(rubble_sim sim)
+target_link_libraries(rubble_sim PRIVATE tomlplusplus::tomlplusplus)
+
+if(RUBBLE_WITH_BOX2D)
+  find_package(box2d QUIET)
+  if(box2d_FOUND AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/backends/box2d/CMakeLists.txt")
+    add_subdirectory(backends/box2d)
+  else()
+    message(WARNING "Box2D not found: the box2d backend will report itself as not built")
+  endif()
+endif()

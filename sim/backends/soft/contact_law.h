@@ -1,0 +1,53 @@
+#pragma once
+// Contact laws of the soft backend as small stateless kernels (cf. LAMMPS src/GRANULAR), chosen
+// once per scene from one explicit table (kNormalLaws) rather than branched on per contact.
+
+#include <cmath>
+
+namespace rubble::sim::soft {
+
+/// Parameters shared by every contact of a scene.
+struct ContactParams {
+  double kn = 1e4;     ///< normal stiffness [N/m]
+  double gamma = 30;   ///< normal dashpot [kg/s]
+  double kt = 2857.1;  ///< tangential stiffness [N/m], paper 2 k_n / 7
+  double mu = 0.8;     ///< Coulomb friction
+};
+
+/// Linear spring-dashpot normal force f_n = k_n δ + γ v_n (paper §II, refs. 24-25); v_n > 0 when
+/// closing. The default law never pulls: f_n = max(0, ·), so a contact's force ends where
+/// k_n δ + γ v_n = 0, before the overlap does (docs/PHYSICS.md derives the restitution).
+struct NeverAttractive {
+  static double force(const ContactParams& p, double delta, double vn) {
+    const double f = p.kn * delta + p.gamma * vn;
+    return f > 0.0 ? f : 0.0;
+  }
+};
+/// The same law with the dashpot allowed to pull while δ > 0: e = exp(-πβ/√(1-β²)).
+struct Attractive {
+  static double force(const ContactParams& p, double delta, double vn) {
+    return p.kn * delta + p.gamma * vn;
+  }
+};
+
+/// Result of the Cundall tangential spring for one step.
+struct Tangential {
+  double force;  ///< F_t along t̂ = (-n_y, n_x) on grain i [N]
+  double xi;     ///< updated tangential displacement ξ [m]
+  bool sliding;  ///< at the Coulomb limit
+};
+
+/// Cundall spring with Coulomb cap (paper eq. 2 with min for max): trial F_t = -k_t ξ; if
+/// |k_t ξ| >= μ f_n the contact slides, |F_t| = μ f_n and ξ is shortened to match. ξ lies along
+/// the current tangent, so storing it as a scalar turns it with the contact normal.
+inline Tangential cundall(const ContactParams& p, double xi, double fn) {
+  const double trial = -p.kt * xi;
+  const double limit = p.mu * fn;
+  if (std::abs(trial) >= limit) {
+    const double f = std::copysign(limit, trial);
+    return {f, -f / p.kt, true};
+  }
+  return {trial, xi, false};
+}
+
+}  // namespace rubble::sim::soft

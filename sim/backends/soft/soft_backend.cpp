@@ -1,0 +1,239 @@
+#include "sim/backends/soft/soft_backend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "sim/central_field.h"
+
+namespace rubble::sim::soft {
+
+// Contact forces over the neighbour list, added to state.fx/fy/torque.
+//
+// Geometry: n = (r_j - r_i)/|r_j - r_i|, t̂ = (-n_y, n_x), overlap δ = R_i + R_j - |r_j - r_i|.
+// Normal: approach speed v_n = (v_i - v_j)·n from the predicted velocities v(t+dt) ≈
+// v(t+dt/2) + a(t) dt/2 (second-order accurate, where the half-step velocity would lag the
+// dashpot by dt/2). Tangential: relative contact-point velocity
+// v_t = (v_i - v_j)·t̂ + ω_i R_i + ω_j R_j at the half step, the velocity that moved the grains,
+// so ξ += v_t dt is the slip over the step. Forces on i: -f_n n + F_t t̂; on j the opposite;
+// torques R_i F_t on i and R_j F_t on j (both signs follow from r × F with levers ±R n).
+template <class Normal, bool kRotation, bool kSliding>
+void contactForces(SoftBackend& b, const GrainModel& model, GrainState& s, double dtTangential) {
+  const ContactParams p = b.params_;
+  const std::size_t pairs = b.list_.size();
+  const std::uint32_t* first = b.list_.first();
+  const std::uint32_t* second = b.list_.second();
+  double* hist = b.list_.history();
+  const double* x = s.x.data();
+  const double* y = s.y.data();
+  const double* vx = s.vx.data();
+  const double* vy = s.vy.data();
+  const double* w = s.omega.data();
+  const double* vpx = b.vpx_.data();
+  const double* vpy = b.vpy_.data();
+  const double* rad = model.radius.data();
+  const double* invR = b.invRadius_.data();
+  double* fx = s.fx.data();
+  double* fy = s.fy.data();
+  double* tq = s.torque.data();
+  std::int64_t touching = 0, sliding = 0;
+  double maxRatio = b.totals_.maxOverlapRatio;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const std::uint32_t i = first[k], j = second[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
+    const double rsum = rad[i] + rad[j];
+    const double d2 = dx * dx + dy * dy;
+    if (d2 >= rsum * rsum) {
+      hist[k] = 0.0;  // contact over: the history dies with it
+      continue;
+    }
+    const double d = std::sqrt(d2);
+    const double inv = 1.0 / d;
+    const double nx = dx * inv, ny = dy * inv;
+    const double delta = rsum - d;
+    const double vn = (vpx[i] - vpx[j]) * nx + (vpy[i] - vpy[j]) * ny;
+    const double fn = Normal::force(p, delta, vn);
+    double vt = (vy[i] - vy[j]) * nx - (vx[i] - vx[j]) * ny;
+    if constexpr (kRotation) vt += w[i] * rad[i] + w[j] * rad[j];
+    const Tangential t = cundall(p, hist[k] + vt * dtTangential, fn);
+    hist[k] = t.xi;
+    const double fxk = -fn * nx - t.force * ny;
+    const double fyk = -fn * ny + t.force * nx;
+    fx[i] += fxk;
+    fy[i] += fyk;
+    fx[j] -= fxk;
+    fy[j] -= fyk;
+    if constexpr (kRotation) {
+      tq[i] += rad[i] * t.force;
+      tq[j] += rad[j] * t.force;
+    }
+    ++touching;
+    if constexpr (kSliding) sliding += t.sliding;
+    maxRatio = std::max(maxRatio, delta * std::max(invR[i], invR[j]));
+  }
+  b.totals_.contacts = touching;
+  b.totals_.contactSteps += touching;
+  if constexpr (kSliding) {
+    b.totals_.sliding = sliding;
+    b.totals_.slidingSteps += sliding;
+  }
+  b.totals_.maxOverlapRatio = maxRatio;
+}
+
+namespace {
+
+// The kernel table: normal law × rotation on/off × sliding bookkeeping on/off.
+template <class Normal>
+SoftBackend::ForceKernel pick(bool rotation, bool sliding) {
+  if (rotation)
+    return sliding ? &contactForces<Normal, true, true> : &contactForces<Normal, true, false>;
+  return sliding ? &contactForces<Normal, false, true> : &contactForces<Normal, false, false>;
+}
+
+}  // namespace
+
+SoftBackend::SoftBackend(const SceneDef& scene) {
+  params_.kn = scene.contact.kn;
+  params_.gamma = scene.contact.gamma;
+  params_.kt = scene.kt();
+  params_.mu = scene.contact.mu;
+  attractive_ = scene.contact.attractiveDashpot;
+  trackSliding_ = scene.soft.trackSliding;
+  skin_ = scene.soft.skin;
+}
+
+void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
+  const std::size_t n = model.size();
+  invRadius_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) invRadius_[i] = 1.0 / model.radius[i];
+  const bool rotation =
+      std::any_of(model.invInertia.begin(), model.invInertia.end(), [](double v) { return v > 0; });
+  kernel_ = attractive_ ? pick<Attractive>(rotation, trackSliding_)
+                        : pick<NeverAttractive>(rotation, trackSliding_);
+  vpx_ = state.vx;
+  vpy_ = state.vy;
+  vpw_ = state.omega;
+  const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
+  list_.configure(skin_, rMax, n);
+  list_.build(model, state);
+  computeForces(model, state, c, 0.0);  // no slip accumulates at attach
+}
+
+void SoftBackend::computeForces(const GrainModel& model, GrainState& state, double c,
+                                double dtTangential) {
+  std::fill(state.fx.begin(), state.fx.end(), 0.0);
+  std::fill(state.fy.begin(), state.fy.end(), 0.0);
+  std::fill(state.torque.begin(), state.torque.end(), 0.0);
+  addCentralField(model, state, c);
+  kernel_(*this, model, state, dtTangential);
+}
+
+// Velocity Verlet (paper §II): v(t+dt/2) = v + a dt/2; r(t+dt) = r + v(t+dt/2) dt; forces at
+// r(t+dt); v(t+dt) = v(t+dt/2) + a(t+dt) dt/2. Rotation likewise with α = τ/J.
+void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState& s) {
+  const std::size_t n = model.size();
+  const double dt = in.dt, h = 0.5 * in.dt;
+  const double* im = model.invMass.data();
+  const double* ij = model.invInertia.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ax = s.fx[i] * im[i], ay = s.fy[i] * im[i], al = s.torque[i] * ij[i];
+    vpx_[i] = s.vx[i] + dt * ax;
+    vpy_[i] = s.vy[i] + dt * ay;
+    vpw_[i] = s.omega[i] + dt * al;
+    s.vx[i] += h * ax;
+    s.vy[i] += h * ay;
+    s.omega[i] += h * al;
+    s.x[i] += dt * s.vx[i];
+    s.y[i] += dt * s.vy[i];
+    s.angle[i] += dt * s.omega[i];
+  }
+  if (list_.stale(s)) list_.build(model, s);
+  computeForces(model, s, in.fieldEnd, dt);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.vx[i] += h * s.fx[i] * im[i];
+    s.vy[i] += h * s.fy[i] * im[i];
+    s.omega[i] += h * s.torque[i] * ij[i];
+  }
+}
+
+void SoftBackend::resetCounters() {
+  totals_.contactSteps = 0;
+  totals_.slidingSteps = 0;
+  totals_.maxOverlapRatio = 0.0;
+}
+
+// Snapshot of the touching pairs from the current geometry and history: f_n with the current
+// velocities, F_t = -k_t ξ (already capped at the last step), sliding when at the cap.
+void SoftBackend::contacts(const GrainModel& model, const GrainState& s,
+                           std::vector<ContactSample>& out) const {
+  out.clear();
+  const double* hist = list_.history();
+  for (std::size_t k = 0; k < list_.size(); ++k) {
+    const std::uint32_t i = list_.first()[k], j = list_.second()[k];
+    const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
+    const double d = std::hypot(dx, dy);
+    const double delta = model.radius[i] + model.radius[j] - d;
+    if (delta <= 0.0) continue;
+    const double nx = dx / d, ny = dy / d;
+    const double vn = (s.vx[i] - s.vx[j]) * nx + (s.vy[i] - s.vy[j]) * ny;
+    const double fn = attractive_ ? Attractive::force(params_, delta, vn)
+                                  : NeverAttractive::force(params_, delta, vn);
+    const double ft = std::abs(params_.kt * hist[k]);
+    out.push_back({i, j, fn, ft, ft >= params_.mu * fn * (1.0 - 1e-12)});
+  }
+}
+
+double SoftBackend::contactEnergy(const GrainModel& model, const GrainState& s) const {
+  // Springs store ½ k_n δ² + ½ k_t ξ² per touching pair.
+  double e = 0.0;
+  const double* hist = list_.history();
+  for (std::size_t k = 0; k < list_.size(); ++k) {
+    const std::uint32_t i = list_.first()[k], j = list_.second()[k];
+    const double d = std::hypot(s.x[j] - s.x[i], s.y[j] - s.y[i]);
+    const double delta = model.radius[i] + model.radius[j] - d;
+    if (delta > 0.0) e += 0.5 * params_.kn * delta * delta + 0.5 * params_.kt * hist[k] * hist[k];
+  }
+  return e;
+}
+
+std::vector<std::uint8_t> SoftBackend::saveHistory() const {
+  // Records (i, j, ξ) for every pair with ξ ≠ 0, as raw little-endian bytes.
+  std::vector<std::uint8_t> bytes;
+  const double* hist = list_.history();
+  for (std::size_t k = 0; k < list_.size(); ++k) {
+    if (hist[k] == 0.0) continue;
+    const std::uint32_t ij[2] = {list_.first()[k], list_.second()[k]};
+    const std::size_t at = bytes.size();
+    bytes.resize(at + sizeof ij + sizeof(double));
+    std::memcpy(bytes.data() + at, ij, sizeof ij);
+    std::memcpy(bytes.data() + at + sizeof ij, &hist[k], sizeof(double));
+  }
+  return bytes;
+}
+
+Status SoftBackend::restoreHistory(const std::vector<std::uint8_t>& bytes) {
+  constexpr std::size_t kRecord = 2 * sizeof(std::uint32_t) + sizeof(double);
+  if (bytes.size() % kRecord != 0) return Error{"soft contact history has a truncated record"};
+  double* hist = list_.history();
+  std::size_t k = 0;
+  for (std::size_t at = 0; at < bytes.size(); at += kRecord) {
+    std::uint32_t ij[2];
+    double xi;
+    std::memcpy(ij, bytes.data() + at, sizeof ij);
+    std::memcpy(&xi, bytes.data() + at + sizeof ij, sizeof xi);
+    while (k < list_.size() && (list_.first()[k] < ij[0] ||
+                                (list_.first()[k] == ij[0] && list_.second()[k] < ij[1])))
+      ++k;
+    if (k == list_.size() || list_.first()[k] != ij[0] || list_.second()[k] != ij[1])
+      return Error{"soft contact history names pair (" + std::to_string(ij[0]) + ", " +
+                   std::to_string(ij[1]) + ") that is not in contact in the saved state"};
+    hist[k] = xi;
+  }
+  return okStatus();
+}
+
+std::unique_ptr<Backend> createSoftBackend(const SceneDef& scene) {
+  return std::make_unique<SoftBackend>(scene);
+}
+
+}  // namespace rubble::sim::soft

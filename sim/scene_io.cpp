@@ -1,0 +1,244 @@
+#include "sim/scene_io.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "sim/scene_params.h"
+
+namespace rubble::sim {
+namespace {
+
+std::string formatNumber(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that reads back exactly
+  std::string s(buf, res.ptr);
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string quoted(const std::string& v) {
+  std::string out = "\"";
+  for (char c : v) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string rangeText(const Param& p) {
+  return "[" + formatNumber(p.lo) + ", " + formatNumber(p.hi) + "]";
+}
+
+std::string where(std::string_view source, const toml::node& node) {
+  std::ostringstream os;
+  os << source;
+  if (node.source().begin.line > 0) os << ":" << node.source().begin.line;
+  return os.str();
+}
+
+std::string valueText(const toml::node& node) {
+  std::ostringstream os;
+  node.visit([&](auto&& v) { os << v; });
+  return os.str();
+}
+
+// Assigns one TOML value to the parameter, checking type and range.
+Status assign(const Param& p, const toml::node& node, SceneDef& scene, const std::string& at) {
+  void* ref = p.ref(scene);
+  auto bad = [&](const std::string& why) {
+    return Error{at + ": " + p.key + " = " + valueText(node) + " " + why + " (" + p.doc + ")"};
+  };
+  switch (p.kind) {
+    case ParamKind::Bool:
+      if (!node.is_boolean()) return bad("must be true or false");
+      *static_cast<bool*>(ref) = node.as_boolean()->get();
+      return okStatus();
+    case ParamKind::String: {
+      if (!node.is_string()) return bad("must be a string");
+      std::string v = node.as_string()->get();
+      if (p.choices) {
+        std::string all = p.choices, item;
+        std::istringstream is(all);
+        bool found = false;
+        while (std::getline(is, item, '|')) found = found || item == v;
+        if (!found) return bad("is not one of " + all);
+      }
+      *static_cast<std::string*>(ref) = v;
+      return okStatus();
+    }
+    case ParamKind::Int:
+    case ParamKind::Seed: {
+      if (!node.is_integer()) return bad("must be an integer");
+      const std::int64_t v = node.as_integer()->get();
+      if (v < p.lo || v > p.hi) return bad("is out of range " + rangeText(p));
+      if (p.kind == ParamKind::Int)
+        *static_cast<int*>(ref) = static_cast<int>(v);
+      else
+        *static_cast<std::uint64_t*>(ref) = static_cast<std::uint64_t>(v);
+      return okStatus();
+    }
+    case ParamKind::Double: {
+      double v;
+      if (p.zeroMeansAuto && node.is_string() && node.as_string()->get() == "auto") {
+        v = 0.0;
+      } else if (node.is_integer()) {
+        v = static_cast<double>(node.as_integer()->get());
+      } else if (node.is_floating_point()) {
+        v = node.as_floating_point()->get();
+      } else {
+        return bad(p.zeroMeansAuto ? "must be a number or \"auto\"" : "must be a number");
+      }
+      if (std::isnan(v)) return bad("is not a number");
+      if (!(p.zeroMeansAuto && v == 0.0) && (v < p.lo || v > p.hi))
+        return bad("is out of range " + rangeText(p) + (p.unit[0] ? std::string(" ") + p.unit : ""));
+      *static_cast<double*>(ref) = v;
+      return okStatus();
+    }
+  }
+  return bad("has an unsupported type");
+}
+
+Status readTable(const toml::table& table, const std::string& prefix, SceneDef& scene,
+                 std::string_view source) {
+  for (auto&& [k, node] : table) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = node.as_table()) {
+      Status s = readTable(*sub, key, scene, source);
+      if (!s) return s;
+      continue;
+    }
+    const Param* p = findParam(key.c_str());
+    const std::string at = where(source, node);
+    if (!p) {
+      std::string known;
+      for (const Param& q : sceneParams()) {
+        const std::string qk = q.key;
+        if (qk.rfind(prefix, 0) == 0) known += (known.empty() ? "" : ", ") + qk;
+      }
+      return Error{at + ": unknown key '" + key + "'" +
+                   (known.empty() ? "" : " (keys here: " + known + ")")};
+    }
+    Status s = assign(*p, node, scene, at);
+    if (!s) return s;
+  }
+  return okStatus();
+}
+
+}  // namespace
+
+Result<SceneDef> parseScene(std::string_view text, std::string_view source) {
+  toml::table table;
+  try {
+    table = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << source << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
+    return Error{os.str()};
+  }
+  SceneDef scene;
+  Status s = readTable(table, "", scene, source);
+  if (!s) return s.error();
+  s = validateScene(scene);
+  if (!s) return Error{std::string(source) + ": " + s.error().message};
+  return scene;
+}
+
+Result<SceneDef> loadScene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{"cannot read scene file '" + path + "': " + std::strerror(errno)};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScene(text.str(), path);
+}
+
+Status applyOverride(SceneDef& scene, std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    return Error{"--set '" + std::string(assignment) + "' must have the form section.key=value"};
+  const std::string key(assignment.substr(0, eq));
+  const std::string value(assignment.substr(eq + 1));
+  const Param* p = findParam(key.c_str());
+  if (!p) return Error{"--set: unknown key '" + key + "' (rubble keys lists them)"};
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};  // a bare word is a string: --set backend=box2d
+  }
+  SceneDef trial = scene;
+  Status s = assign(*p, *parsed.get("v"), trial, "--set");
+  if (!s) return s;
+  s = validateScene(trial);
+  if (!s) return Error{"--set " + key + ": " + s.error().message};
+  scene = trial;
+  return okStatus();
+}
+
+Status validateScene(const SceneDef& s) {
+  auto range = [](const char* what, double lo, double hi) -> Status {
+    if (lo > hi)
+      return Error{std::string(what) + ": min " + formatNumber(lo) + " exceeds max " +
+                   formatNumber(hi)};
+    return okStatus();
+  };
+  if (Status r = range("grains.large_min/large_max", s.grains.largeMin, s.grains.largeMax); !r)
+    return r;
+  if (Status r = range("grains.small_min/small_max", s.grains.smallMin, s.grains.smallMax); !r)
+    return r;
+  if (s.grainCount() < 1) return Error{"grains.n_large + grains.n_small must be at least 1"};
+  if (s.quake.duration >= s.quake.period)
+    return Error{"quake.duration = " + formatNumber(s.quake.duration) +
+                 " must be shorter than quake.period = " + formatNumber(s.quake.period)};
+  return okStatus();
+}
+
+std::string formatScene(const SceneDef& scene) {
+  SceneDef copy = scene;  // Param::ref wants a mutable scene; nothing is written through it
+  std::ostringstream os;
+  os << "# rubble scene (format 1). Every key is written out; see docs/SCENE.md.\n";
+  std::string section;
+  for (const Param& p : sceneParams()) {
+    const std::string key = p.key;
+    const auto dot = key.find('.');
+    const std::string sec = dot == std::string::npos ? "" : key.substr(0, dot);
+    if (sec != section) {
+      os << "\n[" << sec << "]\n";
+      section = sec;
+    }
+    os << "# " << p.doc;
+    if (p.unit[0]) os << " [" << p.unit << "]";
+    if (p.kind == ParamKind::Double || p.kind == ParamKind::Int) os << "; range " << rangeText(p);
+    if (p.choices) os << "; one of " << p.choices;
+    os << "\n" << (dot == std::string::npos ? key : key.substr(dot + 1)) << " = ";
+    void* ref = p.ref(copy);
+    switch (p.kind) {
+      case ParamKind::Bool: os << (*static_cast<bool*>(ref) ? "true" : "false"); break;
+      case ParamKind::String: os << quoted(*static_cast<std::string*>(ref)); break;
+      case ParamKind::Int: os << *static_cast<int*>(ref); break;
+      case ParamKind::Seed: os << *static_cast<std::uint64_t*>(ref); break;
+      case ParamKind::Double: {
+        const double v = *static_cast<double*>(ref);
+        if (p.zeroMeansAuto && v == 0.0)
+          os << "\"auto\"";
+        else
+          os << formatNumber(v);
+        break;
+      }
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::vector<std::string> sceneKeys() {
+  std::vector<std::string> keys;
+  for (const Param& p : sceneParams()) keys.emplace_back(p.key);
+  return keys;
+}
+
+}  // namespace rubble::sim

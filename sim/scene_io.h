@@ -1,0 +1,27 @@
+#pragma once
+// Scene files (TOML): reading with validation, overrides from the command line, and writing the
+// resolved scene with every default spelled out. Keys and ranges: sim/scene_params.cpp.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/result.h"
+#include "sim/scene.h"
+
+namespace rubble::sim {
+
+/// Reads and validates a scene file; unknown keys and out-of-range values are errors.
+Result<SceneDef> loadScene(const std::string& path);
+/// Parses scene text; `source` names it in messages (a path or "<string>").
+Result<SceneDef> parseScene(std::string_view text, std::string_view source);
+/// Applies one "section.key=value" override (the CLI's --set) and revalidates.
+Status applyOverride(SceneDef& scene, std::string_view assignment);
+/// Cross-field checks (ranges of single keys are checked when they are read).
+Status validateScene(const SceneDef& scene);
+/// The scene as TOML with every key, its value, unit and allowed range as comments.
+std::string formatScene(const SceneDef& scene);
+/// Every key a scene file may hold, in file order ("section.key").
+std::vector<std::string> sceneKeys();
+
+}  // namespace rubble::sim

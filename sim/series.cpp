@@ -1,0 +1,183 @@
+#include "sim/series.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "sim/observables.h"
+#include "sim/world.h"
+
+namespace rubble::sim {
+namespace {
+
+struct ColumnDef {
+  SeriesColumn info;
+  double (*get)(const SeriesRow&);
+  void (*set)(SeriesRow&, double);
+  bool integer;
+};
+
+#define RUBBLE_COL(name, unit, doc, field, integer)                                       \
+  {{name, unit, doc}, [](const SeriesRow& r) { return static_cast<double>(r.field); },   \
+   [](SeriesRow& r, double v) { r.field = static_cast<decltype(r.field)>(v); }, integer}
+
+const std::vector<ColumnDef>& columnDefs() {
+  static const std::vector<ColumnDef> defs = {
+      RUBBLE_COL("quake", "", "quakes so far (0 = after the initial collapse)", quake, true),
+      RUBBLE_COL("time", "s", "time of the period end", time, false),
+      RUBBLE_COL("psi", "", "segregation degree psi, paper eq. 3 (1 = mixed)", psi, false),
+      RUBBLE_COL("Psi", "", "normalised segregation Psi, paper eq. 4 (0 mixed, 1 segregated)",
+                 bigPsi, false),
+      RUBBLE_COL("kinetic", "J", "kinetic energy (translation + rotation) at the period end",
+                 kinetic, false),
+      RUBBLE_COL("max_speed", "m/s", "largest grain speed at the period end", maxSpeed, false),
+      RUBBLE_COL("contacts", "", "touching grain pairs at the period end", contacts, true),
+      RUBBLE_COL("coordination", "", "mean contacts per grain, 2 contacts / n", coordination,
+                 false),
+      RUBBLE_COL("max_overlap", "", "largest overlap / smaller radius over the period's steps",
+                 maxOverlap, false),
+      RUBBLE_COL("alpha_s", "", "sliding fraction over all contact-steps of the period",
+                 slidingFraction, false),
+      RUBBLE_COL("alpha_s_rest", "", "sliding fraction of the contacts at the period end",
+                 restSliding, false),
+      RUBBLE_COL("com_offset", "m", "distance of the centre of mass from O", comOffset, false),
+      RUBBLE_COL("com_kinetic", "J", "kinetic energy of the centre-of-mass motion", comKinetic,
+                 false),
+      RUBBLE_COL("d_all", "m", "mean displacement since the previous period end", dAll, false),
+      RUBBLE_COL("d_small", "m", "mean displacement of small grains", dSmall, false),
+      RUBBLE_COL("d_large", "m", "mean displacement of large grains", dLarge, false),
+      RUBBLE_COL("steps", "", "steps integrated in the period", steps, true),
+      RUBBLE_COL("rest_skipped", "", "1 if rest detection ended the period early", restSkipped,
+                 true),
+  };
+  return defs;
+}
+
+#undef RUBBLE_COL
+
+}  // namespace
+
+const std::vector<SeriesColumn>& seriesColumns() {
+  static const std::vector<SeriesColumn> cols = [] {
+    std::vector<SeriesColumn> c;
+    for (const ColumnDef& d : columnDefs()) c.push_back(d.info);
+    return c;
+  }();
+  return cols;
+}
+
+SeriesRow observePeriodEnd(const World& world, const GrainState* previous) {
+  const GrainModel& m = world.model();
+  const GrainState& s = world.state();
+  SeriesRow row;
+  row.quake = world.period();
+  row.time = world.time();
+  row.psi = segregationPsi(m, s);
+  row.bigPsi = normalizedPsi(m, s);
+  row.kinetic = kineticEnergy(m, s);
+  row.maxSpeed = maxSpeed(s);
+  const ContactTotals totals = world.backend().totals();
+  std::vector<ContactSample> contacts;
+  world.backend().contacts(m, s, contacts);
+  row.contacts = static_cast<std::int64_t>(contacts.size());
+  row.coordination = 2.0 * static_cast<double>(contacts.size()) / static_cast<double>(m.size());
+  row.maxOverlap = totals.maxOverlapRatio;
+  row.slidingFraction = totals.contactSteps > 0 ? static_cast<double>(totals.slidingSteps) /
+                                                      static_cast<double>(totals.contactSteps)
+                                                : 0.0;
+  std::int64_t slidingNow = 0;
+  for (const ContactSample& c : contacts) slidingNow += c.sliding;
+  row.restSliding = contacts.empty() ? 0.0
+                                     : static_cast<double>(slidingNow) /
+                                           static_cast<double>(contacts.size());
+  const CentreOfMass com = centreOfMass(m, s);
+  row.comOffset = com.offset();
+  row.comKinetic = com.kinetic;
+  if (previous && previous->size() == s.size()) {
+    double all = 0.0, small = 0.0, large = 0.0;
+    std::size_t nl = 0;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const double d = std::hypot(s.x[i] - previous->x[i], s.y[i] - previous->y[i]);
+      all += d;
+      if (m.large[i]) {
+        large += d;
+        ++nl;
+      } else {
+        small += d;
+      }
+    }
+    const std::size_t ns = m.size() - nl;
+    row.dAll = all / static_cast<double>(m.size());
+    row.dSmall = ns ? small / static_cast<double>(ns) : 0.0;
+    row.dLarge = nl ? large / static_cast<double>(nl) : 0.0;
+  }
+  row.steps = world.stepsIntegratedInPeriod();
+  row.restSkipped = world.skippedRest() ? 1 : 0;
+  return row;
+}
+
+Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source) {
+  std::vector<SeriesRow> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::vector<const ColumnDef*> order;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::istringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (order.empty()) {
+      for (const std::string& name : cells) {
+        const ColumnDef* found = nullptr;
+        for (const ColumnDef& d : columnDefs())
+          if (name == d.info.name) found = &d;
+        order.push_back(found);  // unknown columns (from a newer rubble) are skipped
+      }
+      if (order.empty() || !order[0] || std::string(order[0]->info.name) != "quake")
+        return Error{source + ":1: not a rubble series (first column must be 'quake')"};
+      continue;
+    }
+    if (cells.size() != order.size())
+      return Error{source + ":" + std::to_string(lineNo) + ": has " + std::to_string(cells.size()) +
+                   " cells, the header has " + std::to_string(order.size())};
+    SeriesRow row;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (!order[c]) continue;
+      double v = 0.0;
+      const char* b = cells[c].data();
+      auto res = std::from_chars(b, b + cells[c].size(), v);
+      if (res.ec != std::errc() || res.ptr != b + cells[c].size())
+        return Error{source + ":" + std::to_string(lineNo) + ": column '" + order[c]->info.name +
+                     "' holds '" + cells[c] + "', not a number"};
+      order[c]->set(row, v);
+    }
+    rows.push_back(row);
+  }
+  if (order.empty()) return Error{source + ": empty series"};
+  return rows;
+}
+
+std::string seriesHeader() {
+  std::string h;
+  for (const ColumnDef& d : columnDefs()) h += (h.empty() ? "" : ",") + std::string(d.info.name);
+  return h + "\n";
+}
+
+std::string formatSeriesRow(const SeriesRow& row) {
+  std::string line;
+  char buf[64];
+  for (const ColumnDef& d : columnDefs()) {
+    if (!line.empty()) line += ',';
+    const double v = d.get(row);
+    auto res = d.integer ? std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v))
+                         : std::to_chars(buf, buf + sizeof buf, v);
+    line.append(buf, res.ptr);
+  }
+  return line + "\n";
+}
+
+}  // namespace rubble::sim

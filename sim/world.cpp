@@ -1,0 +1,196 @@
+#include "sim/world.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sim/central_field.h"
+#include "sim/observables.h"
+#include "sim/placement.h"
+
+namespace rubble::sim {
+namespace {
+
+constexpr std::int64_t kHealthEvery = 16;    // steps between finite/overlap checks
+constexpr std::int64_t kEnergyEvery = 2000;  // steps between energy-growth checks
+constexpr std::int64_t kRestEvery = 100;     // steps between rest checks
+
+std::string describeStep(const World& w) {
+  std::ostringstream os;
+  os << "step " << w.stepsTaken() << " (t = " << w.time() << " s, period " << w.period() << ")";
+  return os.str();
+}
+
+}  // namespace
+
+double autoAsteroidRadius(const GrainModel& model, double packingFraction) {
+  double area = 0.0;
+  for (double r : model.radius) area += r * r;
+  return std::sqrt(area / packingFraction);
+}
+
+Result<std::unique_ptr<World>> World::create(const SceneDef& scene) {
+  GrainModel model = drawGrains(scene);
+  GrainState state = placeOnRings(scene, model);
+  return create(scene, std::move(model), std::move(state));
+}
+
+Result<std::unique_ptr<World>> World::create(const SceneDef& scene, GrainModel model,
+                                             GrainState state) {
+  if (model.size() != state.size() || model.size() == 0)
+    return Error{"the world needs at least one grain and a state for every grain"};
+  auto backend = createBackend(scene);
+  if (!backend) return backend.error();
+  std::unique_ptr<World> w(
+      new World(scene, std::move(model), std::move(state), std::move(backend.value())));
+  return w;
+}
+
+World::World(const SceneDef& scene, GrainModel model, GrainState state, std::unique_ptr<Backend> b)
+    : scene_(scene),
+      model_(std::move(model)),
+      state_(std::move(state)),
+      backend_(std::move(b)),
+      schedule_(scene.quake.period, scene.quake.duration) {
+  if (scene_.field.rAst > 0.0) {
+    rAst_ = scene_.field.rAst;
+    rAstRule_ = "scene value";
+  } else {
+    rAst_ = autoAsteroidRadius(model_, scene_.field.packingFraction);
+    std::ostringstream os;
+    os << "auto: sqrt(sum R_i^2 / " << scene_.field.packingFraction << ")";
+    rAstRule_ = os.str();
+  }
+  gain_ = scene_.field.g / rAst_;
+  const double wanted = findBackend(scene_.backend)->timeStep(scene_);
+  // Whole steps per period so that every quake starts on a step boundary.
+  stepsPerPeriod_ = static_cast<std::int64_t>(std::ceil(scene_.quake.period / wanted - 1e-9));
+  dt_ = scene_.quake.period / static_cast<double>(stepsPerPeriod_);
+  backend_->attach(model_, state_, fieldCoefficient(0.0));
+}
+
+double World::time() const {
+  return static_cast<double>(period_) * scene_.quake.period +
+         static_cast<double>(stepInPeriod_) * dt_;
+}
+
+double World::fieldCoefficient(double t) const { return -schedule_.sign(t) * gain_; }
+
+void World::stateChanged() {
+  backend_->attach(model_, state_, fieldCoefficient(time()));
+  energyCheckArmed_ = false;
+}
+
+void World::setClock(std::int64_t period, std::int64_t stepInPeriod, std::int64_t stepsTaken) {
+  period_ = period;
+  stepInPeriod_ = stepInPeriod;
+  integratedInPeriod_ = stepInPeriod;
+  stepsTaken_ = stepsTaken;
+  energyCheckArmed_ = false;
+}
+
+StepOutcome World::step() {
+  if (stepInPeriod_ >= stepsPerPeriod_) {  // (1) open the next period
+    ++period_;
+    stepInPeriod_ = 0;
+    skippedRest_ = false;
+    integratedInPeriod_ = 0;
+    backend_->resetCounters();
+    energyCheckArmed_ = false;
+  }
+  const double t = time();
+  if (scene_.rest.detect && stepInPeriod_ % kRestEvery == 0 && atRest()) {  // (2) rest skip
+    stepInPeriod_ = stepsPerPeriod_;
+    skippedRest_ = true;
+    return StepOutcome::PeriodEnd;
+  }
+  StepInput in;  // (3) the field for this step, -s g/R_ast averaged as each scheme samples it
+  in.dt = dt_;
+  in.fieldEnd = -schedule_.meanSign(t + 0.5 * dt_, t + 1.5 * dt_) * gain_;
+  in.fieldMean = -schedule_.meanSign(t, t + dt_) * gain_;
+  backend_->step(in, model_, state_);  // (4)
+  ++stepInPeriod_;                      // (5)
+  ++stepsTaken_;
+  ++integratedInPeriod_;
+  if (stepsTaken_ % kHealthEvery == 0 || stepInPeriod_ == stepsPerPeriod_) {  // (6)
+    if (!checkHealth()) return StepOutcome::Failed;
+  }
+  return stepInPeriod_ == stepsPerPeriod_ ? StepOutcome::PeriodEnd : StepOutcome::Advanced;
+}
+
+bool World::atRest() const {
+  const double sinceQuake = static_cast<double>(stepInPeriod_) * dt_ -
+                            (period_ >= 1 ? scene_.quake.duration : 0.0);
+  if (sinceQuake < scene_.rest.minSettle) return false;
+  const double n = static_cast<double>(model_.size());
+  return kineticEnergy(model_, state_) / n < scene_.rest.keThreshold &&
+         maxSpeed(state_) < scene_.rest.speedThreshold;
+}
+
+bool World::checkHealth() {
+  // Non-finite state: one reduction over positions and velocities (NaN and inf propagate).
+  double sum = 0.0;
+  for (std::size_t i = 0; i < model_.size(); ++i)
+    sum += state_.x[i] + state_.y[i] + state_.vx[i] + state_.vy[i] + state_.omega[i];
+  if (!std::isfinite(sum)) {
+    std::size_t bad = 0;
+    while (bad < model_.size() && std::isfinite(state_.x[bad] + state_.y[bad] + state_.vx[bad] +
+                                                state_.vy[bad] + state_.omega[bad]))
+      ++bad;
+    std::ostringstream os;
+    os << describeStep(*this) << ": grain " << bad << " has a non-finite position or velocity; "
+       << "likely cause: dt = " << dt_ << " s is past a stability limit (rubble check SCENE)";
+    failure_ = os.str();
+    return false;
+  }
+  const ContactTotals totals = backend_->totals();
+  if (totals.maxOverlapRatio > scene_.health.maxOverlap) {
+    std::ostringstream os;
+    os << describeStep(*this) << ": an overlap reached " << totals.maxOverlapRatio
+       << " of the smaller radius (limit health.max_overlap = " << scene_.health.maxOverlap
+       << "); likely cause: grains collide too fast for k_n (raise contact.kn) or dt too large";
+    failure_ = os.str();
+    return false;
+  }
+  // Energy growth: outside quakes the field is constant and contacts only dissipate, so the
+  // mechanical energy may only fall (up to the integrator's bounded fluctuation).
+  const double t = time();
+  const bool calm = schedule_.sign(t) > 0.0 && schedule_.sign(t - kEnergyEvery * dt_) > 0.0 &&
+                    t >= kEnergyEvery * dt_;
+  if (stepsTaken_ % kEnergyEvery == 0) {
+    if (!calm) {
+      energyCheckArmed_ = false;
+    } else {
+      const Energies e = energies();
+      const double scale = e.kinetic + e.rotational + e.contact;
+      if (energyCheckArmed_ &&
+          e.total() - energyAtCheck_ >
+              scene_.health.energyGrowth * (scaleAtCheck_ + scale) + 1e-9 * std::abs(e.field)) {
+        std::ostringstream os;
+        os << describeStep(*this) << ": mechanical energy grew from " << energyAtCheck_ << " to "
+           << e.total() << " J outside a quake; likely cause: dt past the rotational or "
+           << "normal stability limit (rubble check SCENE)";
+        failure_ = os.str();
+        return false;
+      }
+      energyAtCheck_ = e.total();
+      scaleAtCheck_ = scale;
+      energyCheckArmed_ = true;
+    }
+  }
+  return true;
+}
+
+Energies World::energies() const {
+  Energies e;
+  for (std::size_t i = 0; i < model_.size(); ++i) {
+    e.kinetic += 0.5 * model_.mass[i] *
+                 (state_.vx[i] * state_.vx[i] + state_.vy[i] * state_.vy[i]);
+    if (model_.invInertia[i] > 0.0)
+      e.rotational += 0.5 * model_.inertia[i] * state_.omega[i] * state_.omega[i];
+  }
+  e.field = centralFieldEnergy(model_, state_, fieldCoefficient(time()));
+  e.contact = backend_->contactEnergy(model_, state_);
+  return e;
+}
+
+}  // namespace rubble::sim

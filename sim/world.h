@@ -1,0 +1,118 @@
+#pragma once
+// The World: owns the grains, the quake schedule and the backend, and advances them with one
+// entry point, step() (cf. b2World_Step). app/, tests/ and examples/ drive only this.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "sim/backend.h"
+#include "sim/grains.h"
+#include "sim/quake_schedule.h"
+#include "sim/result.h"
+#include "sim/scene.h"
+
+namespace rubble::sim {
+
+/// What one call of World::step() did.
+enum class StepOutcome {
+  Advanced,   ///< integrated one step inside the current period
+  PeriodEnd,  ///< reached the end of a period (just before the next quake): record now
+  Failed,     ///< health check failed; failure() says why, the state is left as it was found
+};
+
+/// Energy budget [J]: translational + rotational kinetic, field potential, contact springs.
+struct Energies {
+  double kinetic = 0.0;
+  double rotational = 0.0;
+  double field = 0.0;
+  double contact = 0.0;
+  double total() const { return kinetic + rotational + field + contact; }
+};
+
+class World {
+ public:
+  /// Builds the scene's grains on rings (paper §II) and its backend.
+  static Result<std::unique_ptr<World>> create(const SceneDef& scene);
+  /// Uses the given grains instead of the ring placement (tests, checkpoints).
+  static Result<std::unique_ptr<World>> create(const SceneDef& scene, GrainModel model,
+                                               GrainState state);
+
+  /// Advances by one step. Phases: (1) at a period boundary, open the next period (reset the
+  /// backend's counters); (2) if rest detection is on and the pile is still, jump to the
+  /// period end; (3) choose the field coefficient for the step from the quake schedule;
+  /// (4) one backend step; (5) advance the clock; (6) health checks. Never throws.
+  StepOutcome step();
+
+  /// Current time t = period * T + stepInPeriod * dt [s].
+  double time() const;
+  /// Index of the current period: 0 is the initial collapse, n ends just before quake n + 1.
+  std::int64_t period() const { return period_; }
+  /// Steps taken in the current period.
+  std::int64_t stepInPeriod() const { return stepInPeriod_; }
+  /// Steps per period; dt() * stepsPerPeriod() == T exactly.
+  std::int64_t stepsPerPeriod() const { return stepsPerPeriod_; }
+  /// Steps integrated in the current period (fewer than stepsPerPeriod() after a rest skip).
+  std::int64_t stepsIntegratedInPeriod() const { return integratedInPeriod_; }
+  /// Steps integrated since the start (skipped rest time is not counted).
+  std::int64_t stepsTaken() const { return stepsTaken_; }
+  /// Step used [s]: the backend's step shortened, if needed, so a period holds whole steps.
+  double dt() const { return dt_; }
+  /// R_ast [m] used by the field.
+  double rAst() const { return rAst_; }
+  /// How R_ast was obtained ("scene" or the auto rule with its numbers).
+  const std::string& rAstRule() const { return rAstRule_; }
+  /// Field coefficient c = -s g / R_ast at time t (F = c m r).
+  double fieldCoefficient(double t) const;
+
+  const SceneDef& scene() const { return scene_; }
+  const GrainModel& model() const { return model_; }
+  const GrainState& state() const { return state_; }
+  /// Mutable state for tests and checkpoint loading; call stateChanged() afterwards.
+  GrainState& mutableState() { return state_; }
+  /// Re-attaches the backend after the state was edited (recomputes forces).
+  void stateChanged();
+  Backend& backend() { return *backend_; }
+  const Backend& backend() const { return *backend_; }
+  const QuakeSchedule& schedule() const { return schedule_; }
+
+  /// Energy budget now.
+  Energies energies() const;
+  /// Why the last step failed ("" if it did not).
+  const std::string& failure() const { return failure_; }
+  /// Sets the clock (checkpoint restore).
+  void setClock(std::int64_t period, std::int64_t stepInPeriod, std::int64_t stepsTaken);
+  /// True once a rest skip ended the current period early.
+  bool skippedRest() const { return skippedRest_; }
+
+ private:
+  World(const SceneDef& scene, GrainModel model, GrainState state, std::unique_ptr<Backend> b);
+  bool atRest() const;
+  bool checkHealth();
+
+  SceneDef scene_;
+  GrainModel model_;
+  GrainState state_;
+  std::unique_ptr<Backend> backend_;
+  QuakeSchedule schedule_;
+  double rAst_ = 1.0;
+  std::string rAstRule_;
+  double gain_ = 0.0;  // g / R_ast [1/s^2]
+  double dt_ = 0.0;
+  std::int64_t stepsPerPeriod_ = 0;
+  std::int64_t period_ = 0;
+  std::int64_t stepInPeriod_ = 0;
+  std::int64_t stepsTaken_ = 0;
+  std::int64_t integratedInPeriod_ = 0;
+  bool skippedRest_ = false;
+  double energyAtCheck_ = 0.0;   // mechanical energy at the last energy-growth check
+  double scaleAtCheck_ = 0.0;    // kinetic + contact energy then
+  bool energyCheckArmed_ = false;
+  std::string failure_;
+};
+
+/// R_ast by the auto rule: the radius of a disk whose area, at packing fraction φ, holds all
+/// the grains: π R_ast^2 φ = Σ π R_i^2  ⇒  R_ast = sqrt(Σ R_i^2 / φ).
+double autoAsteroidRadius(const GrainModel& model, double packingFraction);
+
+}  // namespace rubble::sim
