@@ -1,0 +1,24 @@
+# GoogleTest suites mirroring the source tree (tests/sim, tests/render, tests/app).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# rubble_test(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
+# One executable per suite; every TEST becomes its own ctest entry (gtest_discover_tests).
+function(rubble_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RUBBLE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  set(labels ${T_LABELS})
+  if(NOT labels)
+    set(labels unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(sim)
+add_subdirectory(app)
+if(TARGET rubble_render)
+  add_subdirectory(render)
+endif()
