@@ -1,0 +1,13 @@
+# Google Benchmark programs (never run by ctest: speed is measured here, not in tests).
+find_package(benchmark REQUIRED)
+
+# rubble_bench(<name> SOURCES <files...> LIBS <targets...>)
+function(rubble_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
+endfunction()
+
+rubble_bench(bench_soft_step SOURCES bench_soft_step.cpp LIBS rubble_sim)
