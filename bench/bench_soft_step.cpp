@@ -31,10 +31,10 @@ void BM_SoftStepCollapse(benchmark::State& st) {
 }
 BENCHMARK(BM_SoftStepCollapse)->Unit(benchmark::kMicrosecond)->Iterations(8000);
 
-// The settled pile at the end of the first period (t ≈ 12 s): a dense contact network.
+// The pile settling after quake 1 (t = 20 s .. 24 s): a dense contact network, ~1200 contacts.
 void BM_SoftStepAtRest(benchmark::State& st) {
   auto world = referenceWorld();
-  while (world->time() < 12.0) world->step();
+  while (world->time() < 20.0) world->step();
   for (auto _ : st) world->step();
   st.counters["us_per_step"] =
       benchmark::Counter(static_cast<double>(st.iterations()) * 1e-6,
