@@ -1,2 +1,36 @@
 # render/: GL-free scene building, the OSMesa renderer, PNG, movies (rubble_render) and plots
-# (rubble_plot). Depends on sim's public snapshot headers only.
+# (rubble_plot, render/plot/). Depends on sim's public snapshot headers only.
+#
+# OSMesa comes through pkg-config, never find_package(OpenGL): libGL linked beside libOSMesa
+# takes over the gl* entry points and silently breaks the off-screen context (DESIGN.md §6).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RUBBLE_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(RUBBLE_AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+
+add_library(rubble_render STATIC
+  color.cpp
+  colormap.cpp
+  draw_list.cpp
+  figure.cpp
+  figure_layout.cpp
+  font.cpp
+  gl_context.cpp
+  image.cpp
+  movie_writer.cpp
+  png_io.cpp
+  renderer.cpp
+  scene_builder.cpp
+)
+rubble_expose_headers(rubble_render render)
+target_link_libraries(rubble_render
+  PUBLIC rubble_sim
+  PRIVATE PkgConfig::RUBBLE_OSMESA PkgConfig::RUBBLE_AV PNG::PNG Freetype::Freetype)
+target_compile_definitions(rubble_render PUBLIC
+  RUBBLE_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets"
+  RUBBLE_FONT_DIR="/usr/share/fonts/truetype/dejavu")
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt")
+  add_subdirectory(plot)
+endif()

@@ -13,6 +13,8 @@ add_library(rubble_sim STATIC
   scene_io.cpp
   scene_params.cpp
   series.cpp
+  snapshot.cpp
+  trajectory.cpp
   world.cpp
   backends/soft/neighbor_list.cpp
   backends/soft/soft_backend.cpp

@@ -1,0 +1,68 @@
+#include "render/figure.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "render/figure_layout.h"
+#include "render/renderer.h"
+
+namespace rubble::render {
+namespace {
+
+constexpr int kMaxSide = 16384;  // OSMesa's largest viewport side
+
+}  // namespace
+
+DiskStyle defaultDiskStyle(double smallGrainRadiusPx) {
+  DiskStyle d;
+  d.outlineWidth = smallGrainRadiusPx >= 1.5 ? 1.0f : 0.0f;
+  return d;
+}
+
+sim::Result<DrawList> buildFigure(const std::vector<const sim::Snapshot*>& panels,
+                                  const std::vector<std::string>& labels,
+                                  const Colormap& colormap, const FigureStyle& style) {
+  if (panels.empty()) return sim::Error{"a figure needs at least one snapshot"};
+  if (labels.size() != panels.size())
+    return sim::Error{"a figure of " + std::to_string(panels.size()) + " panels got " +
+                      std::to_string(labels.size()) + " labels"};
+  const int n = static_cast<int>(panels.size());
+  const FigureLayout layout =
+      style.width > 0 && style.height > 0
+          ? layoutForImageSize(n, style.columns, style.width, style.height, style.colorBar)
+          : layoutForPanelSize(n, style.columns, style.panelSize, style.colorBar);
+  if (layout.width > kMaxSide || layout.height > kMaxSide)
+    return sim::Error{"figure of " + std::to_string(layout.width) + "x" +
+                      std::to_string(layout.height) + " px is larger than " +
+                      std::to_string(kMaxSide) + " px a side; use a smaller panel size"};
+  DrawList list;
+  list.width = layout.width;
+  list.height = layout.height;
+  list.background = style.background;
+  const View view = style.view ? *style.view : fitView(panels);
+  const ColorScale scale = style.scale ? *style.scale : radiusScale(colormap.kind(), panels);
+  double rSmall = std::numeric_limits<double>::infinity();
+  for (const sim::Snapshot* s : panels)
+    for (double r : s->radius) rSmall = std::min(rSmall, r);
+  const PanelMapping first{layout.panels[0], view};
+  list.diskStyle = style.disks ? *style.disks : defaultDiskStyle(rSmall * first.scale());
+  for (int k = 0; k < n; ++k) {
+    const PanelMapping map{layout.panels[static_cast<std::size_t>(k)], view};
+    addGrains(list, *panels[static_cast<std::size_t>(k)], map, colormap, scale, style.panel);
+    addForceChains(list, *panels[static_cast<std::size_t>(k)], map, style.panel);
+    addOverlays(list, *panels[static_cast<std::size_t>(k)], map.rect,
+                labels[static_cast<std::size_t>(k)], style.panel);
+  }
+  if (style.colorBar) addColorBar(list, layout.colorBar, colormap, scale, style.panel);
+  return list;
+}
+
+sim::Status renderFigure(Renderer& renderer, const std::vector<const sim::Snapshot*>& panels,
+                         const std::vector<std::string>& labels, const Colormap& colormap,
+                         const FigureStyle& style) {
+  auto list = buildFigure(panels, labels, colormap, style);
+  if (!list) return list.error();
+  return renderer.render(*list);
+}
+
+}  // namespace rubble::render

@@ -1,0 +1,164 @@
+#include "render/movie_writer.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+#include <cstdio>
+
+namespace rubble::render {
+namespace {
+
+std::string avError(int code) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, buf, sizeof buf);
+  return buf;
+}
+
+}  // namespace
+
+struct MovieWriter::Av {
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+  bool fileOpen = false;
+  ~Av() {
+    sws_freeContext(sws);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (format) {
+      if (fileOpen) avio_closep(&format->pb);
+      avformat_free_context(format);
+    }
+  }
+};
+
+MovieWriter::~MovieWriter() {
+  if (!finished_ && av_) {
+    av_.reset();
+    std::remove(tmpPath_.c_str());
+  }
+}
+
+sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& path,
+                                                            const MovieOptions& o) {
+  if (o.width <= 0 || o.height <= 0 || o.width % 2 || o.height % 2)
+    return sim::Error{"movie size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                      ": H.264 with 4:2:0 chroma needs positive, even sides"};
+  if (o.fps < 1 || o.fps > 240)
+    return sim::Error{"movie fps " + std::to_string(o.fps) + " out of range [1, 240]"};
+  const AVCodec* encoder = avcodec_find_encoder_by_name(o.encoder.c_str());
+  if (!encoder)
+    return sim::Error{"the H.264 encoder '" + o.encoder + "' is not in this libavcodec " +
+                      "(Debian 12's libavcodec59 includes libx264); write a PNG sequence "
+                      "instead with --frames-dir DIR"};
+  std::unique_ptr<MovieWriter> w(new MovieWriter);
+  w->path_ = path;
+  w->tmpPath_ = path + ".tmp";
+  w->options_ = o;
+  w->av_ = std::make_unique<Av>();
+  Av& av = *w->av_;
+  int err = avformat_alloc_output_context2(&av.format, nullptr, "mp4", w->tmpPath_.c_str());
+  if (err < 0 || !av.format) return sim::Error{"MP4 muxer unavailable: " + avError(err)};
+  av.codec = avcodec_alloc_context3(encoder);
+  av.codec->width = o.width;
+  av.codec->height = o.height;
+  av.codec->time_base = AVRational{1, o.fps};
+  av.codec->framerate = AVRational{o.fps, 1};
+  av.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  av.codec->gop_size = 2 * o.fps;  // a key frame every 2 s: seeking stays quick
+  av.codec->color_primaries = AVCOL_PRI_BT709;
+  av.codec->color_trc = AVCOL_TRC_BT709;
+  av.codec->colorspace = AVCOL_SPC_BT709;
+  av.codec->color_range = AVCOL_RANGE_MPEG;
+  if (av.format->oformat->flags & AVFMT_GLOBALHEADER)
+    av.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  av_opt_set(av.codec->priv_data, "preset", o.preset.c_str(), 0);
+  av_opt_set(av.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
+  if ((err = avcodec_open2(av.codec, encoder, nullptr)) < 0)
+    return sim::Error{"cannot open encoder '" + o.encoder + "' for " + std::to_string(o.width) +
+                      "x" + std::to_string(o.height) + " at " + std::to_string(o.fps) +
+                      " fps: " + avError(err)};
+  av.stream = avformat_new_stream(av.format, nullptr);
+  av.stream->time_base = av.codec->time_base;
+  avcodec_parameters_from_context(av.stream->codecpar, av.codec);
+  if ((err = avio_open(&av.format->pb, w->tmpPath_.c_str(), AVIO_FLAG_WRITE)) < 0)
+    return sim::Error{"cannot write '" + w->tmpPath_ + "': " + avError(err)};
+  av.fileOpen = true;
+  AVDictionary* muxOptions = nullptr;
+  av_dict_set(&muxOptions, "movflags", "+faststart", 0);  // index first: plays while loading
+  err = avformat_write_header(av.format, &muxOptions);
+  av_dict_free(&muxOptions);
+  if (err < 0) return sim::Error{"cannot start MP4 '" + w->tmpPath_ + "': " + avError(err)};
+  av.frame = av_frame_alloc();
+  av.frame->format = AV_PIX_FMT_YUV420P;
+  av.frame->width = o.width;
+  av.frame->height = o.height;
+  if ((err = av_frame_get_buffer(av.frame, 0)) < 0)
+    return sim::Error{"cannot allocate a video frame: " + avError(err)};
+  av.packet = av_packet_alloc();
+  av.sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height,
+                          AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  if (!av.sws) return sim::Error{"libswscale cannot convert RGBA to YUV 4:2:0"};
+  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+  sws_setColorspaceDetails(av.sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  return w;
+}
+
+sim::Status MovieWriter::addFrame(const Image& image) {
+  if (finished_) return sim::Error{"movie '" + path_ + "' is already finished"};
+  if (image.width != options_.width || image.height != options_.height)
+    return sim::Error{"movie frame of " + std::to_string(image.width) + "x" +
+                      std::to_string(image.height) + " px, the movie is " +
+                      std::to_string(options_.width) + "x" + std::to_string(options_.height)};
+  Av& av = *av_;
+  if (int err = av_frame_make_writable(av.frame); err < 0)
+    return sim::Error{"video frame not writable: " + avError(err)};
+  const std::uint8_t* src[1] = {image.rgba.data()};
+  const int srcStride[1] = {image.stride()};
+  sws_scale(av.sws, src, srcStride, 0, image.height, av.frame->data, av.frame->linesize);
+  av.frame->pts = frames_;
+  if (int err = avcodec_send_frame(av.codec, av.frame); err < 0)
+    return sim::Error{"encoding frame " + std::to_string(frames_) + " failed: " + avError(err)};
+  ++frames_;
+  return drain();
+}
+
+sim::Status MovieWriter::drain() {
+  Av& av = *av_;
+  while (true) {
+    const int err = avcodec_receive_packet(av.codec, av.packet);
+    if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) break;
+    if (err < 0) return sim::Error{"encoder failed: " + avError(err)};
+    av_packet_rescale_ts(av.packet, av.codec->time_base, av.stream->time_base);
+    av.packet->stream_index = av.stream->index;
+    if (int werr = av_interleaved_write_frame(av.format, av.packet); werr < 0)
+      return sim::Error{"cannot write to '" + tmpPath_ + "': " + avError(werr)};
+  }
+  return sim::okStatus();
+}
+
+sim::Status MovieWriter::finish() {
+  if (finished_) return sim::okStatus();
+  Av& av = *av_;
+  if (int err = avcodec_send_frame(av.codec, nullptr); err < 0)
+    return sim::Error{"cannot flush the encoder: " + avError(err)};
+  if (sim::Status s = drain(); !s) return s;
+  if (int err = av_write_trailer(av.format); err < 0)
+    return sim::Error{"cannot finish MP4 '" + tmpPath_ + "': " + avError(err)};
+  avio_closep(&av.format->pb);
+  av.fileOpen = false;
+  if (std::rename(tmpPath_.c_str(), path_.c_str()) != 0)
+    return sim::Error{"cannot move '" + tmpPath_ + "' to '" + path_ + "'"};
+  finished_ = true;
+  return sim::okStatus();
+}
+
+}  // namespace rubble::render

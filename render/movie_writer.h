@@ -1,0 +1,55 @@
+#pragma once
+// H.264 MP4 movies through libavcodec/libavformat (Debian 12: ffmpeg 5.1, encoder libx264).
+// Frames are RGBA images, converted to YUV 4:2:0 (BT.709, limited range) with libswscale.
+// The file is written beside the target and renamed into place by finish(): a failed or
+// interrupted movie never leaves a half-written file under the requested name.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "render/image.h"
+#include "sim/result.h"
+
+namespace rubble::render {
+
+/// Encoder settings.
+struct MovieOptions {
+  int width = 1920;                  ///< frame width [px], even; 1920 for 1080p
+  int height = 1080;                 ///< frame height [px], even
+  int fps = 30;                      ///< frames per second, 1..240
+  int crf = 20;                      ///< x264 constant rate factor: 0 lossless .. 51; 18–23 good
+  std::string preset = "veryfast";   ///< x264 speed preset (ultrafast … veryslow)
+  std::string encoder = "libx264";   ///< libavcodec encoder name
+};
+
+class MovieWriter {
+ public:
+  /// Opens the encoder and the MP4 muxer. Errors: encoder missing (names it and the
+  /// alternative, a PNG sequence), odd frame size, unwritable path.
+  static sim::Result<std::unique_ptr<MovieWriter>> open(const std::string& path,
+                                                        const MovieOptions& options);
+  /// Abandons an unfinished movie (its temporary file is removed).
+  ~MovieWriter();
+  MovieWriter(const MovieWriter&) = delete;
+  MovieWriter& operator=(const MovieWriter&) = delete;
+
+  /// Encodes one frame; it must have the movie's size.
+  sim::Status addFrame(const Image& frame);
+  /// Drains the encoder, writes the trailer and renames the file into place.
+  sim::Status finish();
+  /// Frames added so far.
+  std::int64_t frames() const { return frames_; }
+
+ private:
+  MovieWriter() = default;
+  sim::Status drain();
+  struct Av;
+  std::unique_ptr<Av> av_;
+  std::string path_, tmpPath_;
+  MovieOptions options_;
+  std::int64_t frames_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace rubble::render

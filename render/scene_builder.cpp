@@ -1,0 +1,193 @@
+#include "render/scene_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace rubble::render {
+namespace {
+
+int overlaySize(const Rect& panel) {
+  return std::max(10, static_cast<int>(std::lround(0.032 * panel.h)));
+}
+
+std::string formatNumber(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+}  // namespace
+
+float PanelMapping::px(double x) const {
+  return static_cast<float>(rect.x + 0.5 * rect.w + (x - view.cx) * scale());
+}
+
+float PanelMapping::py(double y) const {
+  return static_cast<float>(rect.y + 0.5 * rect.h - (y - view.cy) * scale());
+}
+
+View fitView(const std::vector<const sim::Snapshot*>& snapshots, double margin) {
+  double extent = 0.0;
+  for (const sim::Snapshot* s : snapshots)
+    for (std::size_t i = 0; i < s->size(); ++i)
+      extent = std::max(extent, std::max(std::abs(s->x[i]), std::abs(s->y[i])) + s->radius[i]);
+  View v;
+  v.halfWidth = extent > 0.0 ? extent * (1.0 + margin) : 1.0;
+  return v;
+}
+
+ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::Snapshot*>& snapshots) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double lo = kInf, hi = -kInf, maxSmall = -kInf, minLarge = kInf;
+  for (const sim::Snapshot* s : snapshots)
+    for (std::size_t i = 0; i < s->size(); ++i) {
+      const double r = s->radius[i];
+      lo = std::min(lo, r);
+      hi = std::max(hi, r);
+      if (s->large[i]) minLarge = std::min(minLarge, r);
+      else maxSmall = std::max(maxSmall, r);
+    }
+  if (!(hi >= lo)) return {};
+  if (hi == lo) return {lo * 0.5, hi * 1.5};
+  if (kind == ColormapKind::Sequential || !std::isfinite(maxSmall) || !std::isfinite(minLarge))
+    return {lo, hi};
+  const double mid = 0.5 * (maxSmall + minLarge);
+  const double half = std::max(mid - lo, hi - mid);
+  return {mid - half, mid + half};
+}
+
+void addGrains(DrawList& list, const sim::Snapshot& s, const PanelMapping& map,
+               const Colormap& colormap, const ColorScale& scale, const PanelStyle& style) {
+  const bool fade = style.chains && s.hasContacts;
+  const float k = static_cast<float>(map.scale());
+  list.disks.reserve(list.disks.size() + s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    DiskItem d;
+    d.x = map.px(s.x[i]);
+    d.y = map.py(s.y[i]);
+    d.r = static_cast<float>(s.radius[i]) * k;
+    d.fill = colormap.sample(scale.unit(s.radius[i]));
+    if (fade) d.fill = mix(d.fill, list.background, style.chainFade);
+    d.mark = style.marks;
+    d.markAngle = -static_cast<float>(s.angle[i]);  // world counter-clockwise, image y down
+    list.disks.push_back(d);
+  }
+}
+
+void addForceChains(DrawList& list, const sim::Snapshot& s, const PanelMapping& map,
+                    const PanelStyle& style) {
+  if (!style.chains || !s.hasContacts || s.contacts.empty()) return;
+  double sum = 0.0;
+  std::size_t pushing = 0;
+  for (const auto& c : s.contacts)
+    if (c.fn > 0.0) {
+      sum += c.fn;
+      ++pushing;
+    }
+  if (pushing == 0) return;
+  const double mean = sum / static_cast<double>(pushing);
+  double rSmall = std::numeric_limits<double>::infinity();
+  for (double r : s.radius) rSmall = std::min(rSmall, r);
+  const double unitPx = rSmall * map.scale();
+  for (const auto& c : s.contacts) {
+    if (c.fn <= 0.0) continue;
+    const double w = style.chainWidth * unitPx * c.fn / mean;
+    LineItem line;
+    line.x0 = map.px(s.x[c.i]);
+    line.y0 = map.py(s.y[c.i]);
+    line.x1 = map.px(s.x[c.j]);
+    line.y1 = map.py(s.y[c.j]);
+    line.halfWidth = static_cast<float>(std::clamp(w, 0.3, 0.8 * unitPx));
+    line.color = style.chainColor;
+    list.lines.push_back(line);
+  }
+}
+
+std::string quakeLabel(const sim::Snapshot& s) { return "quake " + std::to_string(s.quake); }
+
+std::string timeLabel(const sim::Snapshot& s) {
+  return formatNumber(s.periodEnd ? "t = %.1f s" : "t = %.2f s", s.time);
+}
+
+std::string psiLabel(const sim::Snapshot& s) { return formatNumber("Ψ = %.3f", s.bigPsi); }
+
+std::string sourceLabel(const sim::Snapshot& s) { return s.scene + " · " + s.backend; }
+
+std::string panelLetter(int index) {
+  std::string letters;
+  for (int k = index; k >= 0; k = k / 26 - 1) letters.insert(letters.begin(), char('a' + k % 26));
+  return "(" + letters + ")";
+}
+
+void addOverlays(DrawList& list, const sim::Snapshot& s, const Rect& panel,
+                 const std::string& label, const PanelStyle& style) {
+  const int size = overlaySize(panel);
+  const float pad = 0.4f * static_cast<float>(size);
+  const float left = panel.x + pad, right = panel.x + panel.w - pad;
+  const float top = panel.y + pad, bottom = panel.y + panel.h - pad;
+  if (!label.empty())
+    list.texts.push_back({label, left, top, static_cast<int>(std::lround(1.4 * size)), true,
+                          style.text, TextAnchor::TopLeft});
+  if (!style.overlays) return;
+  const float line = 1.25f * static_cast<float>(size);
+  list.texts.push_back({quakeLabel(s), right, top, size, false, style.text, TextAnchor::TopRight});
+  list.texts.push_back({timeLabel(s), right, top + line, size, false, style.text,
+                        TextAnchor::TopRight});
+  if (s.shaking())
+    list.texts.push_back({"shaking", right, top + 2 * line, size, true,
+                          Color{0.7f, 0.1f, 0.1f, 1.0f}, TextAnchor::TopRight});
+  list.texts.push_back({sourceLabel(s), left, bottom, size, false, style.text,
+                        TextAnchor::BottomLeft});
+  list.texts.push_back({psiLabel(s), right, bottom, size, false, style.text,
+                        TextAnchor::BottomRight});
+}
+
+std::vector<double> colorBarTicks(double lo, double hi) {
+  std::vector<double> ticks;
+  if (!(hi > lo)) return ticks;
+  const double decade = std::pow(10.0, std::floor(std::log10(hi - lo)));
+  for (double m : {0.1, 0.2, 0.25, 0.5, 1.0, 2.0, 2.5, 5.0, 10.0}) {
+    const double step = m * decade;
+    const double first = std::ceil(lo / step - 1e-9) * step;
+    const int count = static_cast<int>(std::floor((hi - first) / step + 1e-9)) + 1;
+    if (count > 7) continue;
+    for (int k = 0; k < count; ++k) ticks.push_back(first + k * step);
+    return ticks;
+  }
+  return ticks;
+}
+
+void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
+                 const ColorScale& scale, const PanelStyle& style) {
+  if (strip.w <= 0 || strip.h <= 0) return;
+  const int size = std::max(10, static_cast<int>(std::lround(0.2 * strip.w)));
+  const float barX0 = std::round(strip.x + 0.12f * strip.w);
+  const float barX1 = barX0 + std::max(8.0f, std::round(0.2f * strip.w));
+  const float top = std::round(strip.y + 0.15f * strip.h);
+  const float bottom = std::round(strip.y + 0.85f * strip.h);
+  // One row of pixels per rectangle, coloured at the row's centre.
+  for (float y = top; y < bottom; y += 1.0f) {
+    const double t = (bottom - (y + 0.5f)) / (bottom - top);
+    list.addRect(barX0, y, barX1, y + 1.0f, colormap.sample(t));
+  }
+  const Color frame = style.text;
+  list.addRect(barX0 - 1, top - 1, barX1 + 1, top, frame);
+  list.addRect(barX0 - 1, bottom, barX1 + 1, bottom + 1, frame);
+  list.addRect(barX0 - 1, top, barX0, bottom, frame);
+  list.addRect(barX1, top, barX1 + 1, bottom, frame);
+  const std::vector<double> ticks = colorBarTicks(scale.lo, scale.hi);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  const char* format = step >= 1.0 ? "%.0f" : step >= 0.1 - 1e-12 ? "%.1f" : "%.2f";
+  for (double v : ticks) {
+    const float y = std::round(bottom - static_cast<float>(scale.unit(v)) * (bottom - top));
+    list.addRect(barX1, y - 0.5f, barX1 + 0.25f * (barX1 - barX0), y + 0.5f, frame);
+    list.texts.push_back({formatNumber(format, v), barX1 + 0.4f * (barX1 - barX0), y, size, false,
+                          frame, TextAnchor::MiddleLeft});
+  }
+  list.texts.push_back({"radius", barX0, top - 0.8f * static_cast<float>(size), size, false,
+                        frame, TextAnchor::BottomLeft});
+}
+
+}  // namespace rubble::render

@@ -1,0 +1,139 @@
+#pragma once
+// Trajectory files (trajectory.bin in a run directory; format in docs/FORMATS.md, "Trajectory"):
+// the frames a run's pictures and movies need. Radii and population flags are written once;
+// each frame holds its clock, Ψ, positions quantised to 16 bits on the frame's own bounding
+// square, angles quantised to 16 bits of a turn and, when asked, the contact list (i, j, f_n).
+// 80 + 6 n bytes per frame (+ 12 per contact): 6 080 B for the paper's 1000 grains.
+//
+// Written append-only, one checksummed record per frame, so a killed run leaves a readable
+// prefix (a torn last record is ignored on reading) and a resumed run cuts the file back to
+// the checkpoint's clock before it appends. Pictures only: exact state lives in checkpoints.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/result.h"
+#include "sim/snapshot.h"
+
+namespace rubble::sim {
+
+class World;
+
+/// Current trajectory format version.
+inline constexpr std::uint32_t kTrajectoryVersion = 1;
+
+/// What a trajectory holds once, ahead of its frames.
+struct TrajectoryHeader {
+  std::string scene;                ///< scene name
+  std::string backend;              ///< backend name
+  std::string plan;                 ///< the recording plan, as text (app/frame_recorder.h)
+  double rAst = 0.0;                ///< R_ast [m]
+  double quakePeriod = 12.5;        ///< T [s]
+  double quakeDuration = 1.25;      ///< T_S [s]
+  double dt = 5e-4;                 ///< step [s]
+  std::int64_t stepsPerPeriod = 0;  ///< steps per period, T / dt
+  std::vector<double> radius;       ///< R_i [m], length n (stored as float32)
+  std::vector<std::uint8_t> large;  ///< 1 for the large population, length n
+
+  std::size_t size() const { return radius.size(); }
+};
+
+/// The header for a run of this world, with its recording plan.
+TrajectoryHeader trajectoryHeaderFor(const World& world, const std::string& plan);
+
+/// One frame as listed by a reader (from its record head, without decoding the grains).
+struct FrameInfo {
+  std::int64_t quake = 0;          ///< period index (Snapshot::quake)
+  std::int64_t stepInPeriod = 0;   ///< steps into the period
+  double time = 0.0;               ///< t [s]
+  double bigPsi = 0.0;             ///< Ψ
+  bool periodEnd = true;           ///< recorded at a period end
+  std::uint32_t contacts = 0;      ///< contacts stored with the frame
+  bool hasContacts = false;        ///< whether the frame stores a contact list
+  std::uint64_t offset = 0;        ///< byte offset of the record in the file
+  std::uint32_t recordBytes = 0;   ///< record length, framing included
+};
+
+/// Bytes one frame record takes for n grains and c contacts: 80 + 6 n + 12 c.
+std::uint64_t trajectoryFrameBytes(std::uint64_t n, std::uint64_t c);
+
+/// Appends frames to a trajectory file. Move-only; the file is closed on destruction.
+class TrajectoryWriter {
+ public:
+  /// Creates (or replaces) `path` holding only the header; written atomically.
+  static Result<TrajectoryWriter> create(const std::string& path, const TrajectoryHeader& header);
+  /// Reopens `path` to continue a resumed run: keeps the frames at or before the clock
+  /// (quake, stepInPeriod), checks them, and cuts off everything after.
+  static Result<TrajectoryWriter> resume(const std::string& path, std::int64_t quake,
+                                         std::int64_t stepInPeriod);
+
+  TrajectoryWriter(TrajectoryWriter&& other) noexcept;
+  TrajectoryWriter& operator=(TrajectoryWriter&& other) noexcept;
+  TrajectoryWriter(const TrajectoryWriter&) = delete;
+  TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
+  ~TrajectoryWriter();
+
+  /// Appends one frame (one write call); its grain count must match the header's.
+  Status append(const Snapshot& snapshot);
+  /// Flushes written frames to disk (called before each checkpoint).
+  Status sync();
+  /// The header the file starts with.
+  const TrajectoryHeader& header() const { return header_; }
+  /// Frames in the file, those kept on resume included.
+  std::int64_t frames() const { return frames_; }
+  /// Path written.
+  const std::string& path() const { return path_; }
+
+ private:
+  TrajectoryWriter(std::string path, int fd, TrajectoryHeader header, std::int64_t frames);
+  std::string path_;
+  int fd_ = -1;
+  TrajectoryHeader header_;
+  std::int64_t frames_ = 0;
+  std::string buffer_;  // one record, reused
+};
+
+/// Reads a trajectory file: lists its frames on open, decodes one on request.
+class TrajectoryReader {
+ public:
+  /// Opens `path` and lists its frames. A torn or damaged last record (a killed run) is left
+  /// out and reported by droppedTail(); a damaged header is an error.
+  static Result<TrajectoryReader> open(const std::string& path);
+
+  TrajectoryReader(TrajectoryReader&& other) noexcept;
+  TrajectoryReader& operator=(TrajectoryReader&& other) noexcept;
+  TrajectoryReader(const TrajectoryReader&) = delete;
+  TrajectoryReader& operator=(const TrajectoryReader&) = delete;
+  ~TrajectoryReader();
+
+  const TrajectoryHeader& header() const { return header_; }
+  /// Every complete frame, in the order written (time order).
+  const std::vector<FrameInfo>& frames() const { return frames_; }
+  /// Bytes after the last complete frame that were ignored (0 for a cleanly closed file).
+  std::uint64_t droppedTail() const { return droppedTail_; }
+  /// Bytes up to the end of the last complete frame.
+  std::uint64_t validBytes() const { return validBytes_; }
+  /// Bytes of the header, where the first frame starts.
+  std::uint64_t headerBytes() const { return headerBytes_; }
+  /// Decodes frame `index`; a checksum mismatch is an error naming the frame.
+  Result<Snapshot> read(std::size_t index) const;
+  /// Checks frame `index`'s checksum without decoding it.
+  Status verify(std::size_t index) const;
+  /// Index of the period-end frame of `quake`, or -1.
+  std::int64_t findPeriodEnd(std::int64_t quake) const;
+  /// Path read.
+  const std::string& path() const { return path_; }
+
+ private:
+  TrajectoryReader() = default;
+  std::string path_;
+  int fd_ = -1;
+  TrajectoryHeader header_;
+  std::vector<FrameInfo> frames_;
+  std::uint64_t droppedTail_ = 0;
+  std::uint64_t validBytes_ = 0;
+  std::uint64_t headerBytes_ = 0;
+};
+
+}  // namespace rubble::sim
