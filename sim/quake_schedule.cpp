@@ -7,7 +7,7 @@ namespace rubble::sim {
 
 double QuakeSchedule::sign(double t) const {
   const double n = std::floor(t / period_);
-  if (n < 1.0) return 1.0;
+  if (n < 1.0 || duration_ <= 0.0) return 1.0;
   return (t - n * period_) <= duration_ ? -1.0 : 1.0;
 }
 

@@ -1,5 +1,6 @@
 #include "sim/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -65,7 +66,7 @@ World::World(const SceneDef& scene, GrainModel model, GrainState state, std::uni
   // Whole steps per period so that every quake starts on a step boundary.
   stepsPerPeriod_ = static_cast<std::int64_t>(std::ceil(scene_.quake.period / wanted - 1e-9));
   dt_ = scene_.quake.period / static_cast<double>(stepsPerPeriod_);
-  backend_->attach(model_, state_, fieldCoefficient(0.0));
+  backend_->attach(model_, state_, fieldSample(0.0));
 }
 
 double World::time() const {
@@ -73,10 +74,17 @@ double World::time() const {
          static_cast<double>(stepInPeriod_) * dt_;
 }
 
-double World::fieldCoefficient(double t) const { return -schedule_.sign(t) * gain_; }
+double World::fieldCoefficient(double t) const {
+  if (t <= 0.0) return -schedule_.sign(0.0) * gain_;
+  return -schedule_.meanSign(std::max(0.0, t - 0.5 * dt_), t) * gain_;
+}
+
+double World::fieldSample(double t) const {
+  return -schedule_.meanSign(t - 0.5 * dt_, t + 0.5 * dt_) * gain_;
+}
 
 void World::stateChanged() {
-  backend_->attach(model_, state_, fieldCoefficient(time()));
+  backend_->attach(model_, state_, fieldSample(time()));
   energyCheckArmed_ = false;
 }
 
@@ -105,7 +113,7 @@ StepOutcome World::step() {
   }
   StepInput in;  // (3) the field for this step, -s g/R_ast averaged as each scheme samples it
   in.dt = dt_;
-  in.fieldEnd = -schedule_.meanSign(t + 0.5 * dt_, t + 1.5 * dt_) * gain_;
+  in.fieldEnd = fieldSample(t + dt_);
   in.fieldMean = -schedule_.meanSign(t, t + dt_) * gain_;
   backend_->step(in, model_, state_);  // (4)
   ++stepInPeriod_;                      // (5)

@@ -62,7 +62,8 @@ class World {
   double rAst() const { return rAst_; }
   /// How R_ast was obtained ("scene" or the auto rule with its numbers).
   const std::string& rAstRule() const { return rAstRule_; }
-  /// Field coefficient c = -s g / R_ast at time t (F = c m r).
+  /// Field coefficient c = -s g / R_ast acting just before t (F = c m r): at a period end,
+  /// the normal field, not the quake that starts there.
   double fieldCoefficient(double t) const;
 
   const SceneDef& scene() const { return scene_; }
@@ -88,6 +89,9 @@ class World {
  private:
   World(const SceneDef& scene, GrainModel model, GrainState state, std::unique_ptr<Backend> b);
   bool atRest() const;
+  /// The field sample velocity Verlet uses at t: c averaged over [t - dt/2, t + dt/2], so the
+  /// trapezoid rule integrates the quake's step function exactly.
+  double fieldSample(double t) const;
   bool checkHealth();
 
   SceneDef scene_;

@@ -18,6 +18,7 @@ struct ContactParams {
 /// closing. The default law never pulls: f_n = max(0, ·), so a contact's force ends where
 /// k_n δ + γ v_n = 0, before the overlap does (docs/PHYSICS.md derives the restitution).
 struct NeverAttractive {
+  static constexpr bool kAttractive = false;
   static double force(const ContactParams& p, double delta, double vn) {
     const double f = p.kn * delta + p.gamma * vn;
     return f > 0.0 ? f : 0.0;
@@ -25,10 +26,26 @@ struct NeverAttractive {
 };
 /// The same law with the dashpot allowed to pull while δ > 0: e = exp(-πβ/√(1-β²)).
 struct Attractive {
+  static constexpr bool kAttractive = true;
   static double force(const ContactParams& p, double delta, double vn) {
     return p.kn * delta + p.gamma * vn;
   }
 };
+
+/// Impulse-exact sampling of the dashpot across a contact's start and end.
+///
+/// Velocity Verlet gives each force sample f_k the impulse f_k dt of the window
+/// [t_k - dt/2, t_k + dt/2]. The dashpot force γ v_n jumps at the instant the grains touch, so a
+/// plain sample misses up to half a step of it (an O(dt) error in e: 6 % for two R = 0.4 grains
+/// at the paper's dt). At the first overlapping sample, τ = δ/v_n ago, the true dashpot impulse
+/// over this window and the previous (force-free) one is γ v_n (τ + dt/2): weight the dashpot
+/// by (τ + dt/2)/dt; the slip ξ likewise accumulates over τ only. With the attractive law the pull γ v_n < 0 also stops abruptly at
+/// separation: at the first separated sample, τ' = |δ|/|v_n| after it, the missing impulse is
+/// γ v_n (dt/2 - τ'). Both make the collision's impulse exact to O(dt²).
+/// τ, the time since a fresh contact began (δ grew from 0 at the approach speed v_n), at most dt.
+inline double onsetTime(double delta, double vn, double dt) {
+  return (vn > 0.0 && delta < vn * dt) ? delta / vn : dt;
+}
 
 /// Result of the Cundall tangential spring for one step.
 struct Tangential {

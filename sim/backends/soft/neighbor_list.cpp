@@ -37,6 +37,10 @@ void NeighborList::configure(double skin, double maxRadius, std::size_t grainCou
   history_.reserve(guess);
   oldHistory_.clear();
   oldHistory_.reserve(guess);
+  touching_.clear();
+  touching_.reserve(guess);
+  oldTouching_.clear();
+  oldTouching_.reserve(guess);
   candidates_.reserve(64);
 }
 
@@ -61,9 +65,11 @@ void NeighborList::build(const GrainModel& model, const GrainState& state) {
   first_.swap(oldFirst_);
   second_.swap(oldSecond_);
   history_.swap(oldHistory_);
+  touching_.swap(oldTouching_);
   first_.clear();
   second_.clear();
   history_.clear();
+  touching_.clear();
 
   // Counting sort of grains into hash buckets; ascending index inside each bucket.
   std::fill(bucketStart_.begin(), bucketStart_.end(), 0u);
@@ -109,6 +115,7 @@ void NeighborList::build(const GrainModel& model, const GrainState& state) {
       first_.push_back(static_cast<std::uint32_t>(i));
       second_.push_back(j);
       history_.push_back(kept ? oldHistory_[old] : 0.0);
+      touching_.push_back(kept ? oldTouching_[old] : 0);
     }
   }
 }

@@ -19,7 +19,7 @@ class NeighborList {
   /// True when a grain has moved more than skin/2 since the last build (a pair could be missed).
   bool stale(const GrainState& state) const;
   /// Rebuilds the pairs with |r_j - r_i| < R_i + R_j + skin, carrying each surviving pair's
-  /// tangential history over. Allocation-free once the buffers have grown to the pile's needs.
+  /// tangential history and touching flag over. Allocation-free once the buffers have grown to the pile's needs.
   void build(const GrainModel& model, const GrainState& state);
   /// Number of pairs.
   std::size_t size() const { return first_.size(); }
@@ -30,6 +30,8 @@ class NeighborList {
   const std::uint32_t* second() const { return second_.data(); }
   double* history() { return history_.data(); }
   const double* history() const { return history_.data(); }
+  std::uint8_t* touching() { return touching_.data(); }
+  const std::uint8_t* touching() const { return touching_.data(); }
 
  private:
   std::uint64_t bucketOf(std::int64_t cx, std::int64_t cy) const;
@@ -39,8 +41,10 @@ class NeighborList {
   std::int64_t builds_ = 0;
   std::vector<std::uint32_t> first_, second_;  // pair (i, j), i < j, sorted; length P
   std::vector<double> history_;                // tangential displacement ξ [m]; length P
+  std::vector<std::uint8_t> touching_;         // 1 if the pair overlapped at the last step; P
   std::vector<std::uint32_t> oldFirst_, oldSecond_;
   std::vector<double> oldHistory_;
+  std::vector<std::uint8_t> oldTouching_;
   std::vector<double> xBuild_, yBuild_;        // positions at the last build [m]; length n
   std::vector<std::int64_t> cellX_, cellY_;    // cell of each grain; length n
   std::vector<std::uint32_t> bucketStart_;     // CSR over hash buckets; length buckets + 1

@@ -8,7 +8,8 @@
 
 namespace rubble::sim::soft {
 
-// Contact forces over the neighbour list, added to state.fx/fy/torque.
+// Contact forces over the neighbour list, added to state.fx/fy/torque. dt = 0 at attach (no
+// slip accumulates, contacts found then count as established).
 //
 // Geometry: n = (r_j - r_i)/|r_j - r_i|, t̂ = (-n_y, n_x), overlap δ = R_i + R_j - |r_j - r_i|.
 // Normal: approach speed v_n = (v_i - v_j)·n from the predicted velocities v(t+dt) ≈
@@ -17,13 +18,15 @@ namespace rubble::sim::soft {
 // v_t = (v_i - v_j)·t̂ + ω_i R_i + ω_j R_j at the half step, the velocity that moved the grains,
 // so ξ += v_t dt is the slip over the step. Forces on i: -f_n n + F_t t̂; on j the opposite;
 // torques R_i F_t on i and R_j F_t on j (both signs follow from r × F with levers ±R n).
+// Contact start and (attractive law) end are sampled impulse-exactly: see onsetTime().
 template <class Normal, bool kRotation, bool kSliding>
-void contactForces(SoftBackend& b, const GrainModel& model, GrainState& s, double dtTangential) {
+void contactForces(SoftBackend& b, const GrainModel& model, GrainState& s, double dt) {
   const ContactParams p = b.params_;
   const std::size_t pairs = b.list_.size();
   const std::uint32_t* first = b.list_.first();
   const std::uint32_t* second = b.list_.second();
   double* hist = b.list_.history();
+  std::uint8_t* touch = b.list_.touching();
   const double* x = s.x.data();
   const double* y = s.y.data();
   const double* vx = s.vx.data();
@@ -36,6 +39,8 @@ void contactForces(SoftBackend& b, const GrainModel& model, GrainState& s, doubl
   double* fx = s.fx.data();
   double* fy = s.fy.data();
   double* tq = s.torque.data();
+  const bool stepping = dt > 0.0;
+  const double invDt = stepping ? 1.0 / dt : 0.0;
   std::int64_t touching = 0, sliding = 0;
   double maxRatio = b.totals_.maxOverlapRatio;
   for (std::size_t k = 0; k < pairs; ++k) {
@@ -44,7 +49,20 @@ void contactForces(SoftBackend& b, const GrainModel& model, GrainState& s, doubl
     const double rsum = rad[i] + rad[j];
     const double d2 = dx * dx + dy * dy;
     if (d2 >= rsum * rsum) {
+      if constexpr (Normal::kAttractive) {
+        if (touch[k] && stepping) {  // just parted: the rest of the dashpot's pull
+          const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
+          const double vn = (vpx[i] - vpx[j]) * nx + (vpy[i] - vpy[j]) * ny;
+          const double after = onsetTime(d - rsum, -vn, dt);
+          const double fn = p.gamma * vn * (0.5 - after * invDt);
+          fx[i] -= fn * nx;
+          fy[i] -= fn * ny;
+          fx[j] += fn * nx;
+          fy[j] += fn * ny;
+        }
+      }
       hist[k] = 0.0;  // contact over: the history dies with it
+      touch[k] = 0;
       continue;
     }
     const double d = std::sqrt(d2);
@@ -52,10 +70,16 @@ void contactForces(SoftBackend& b, const GrainModel& model, GrainState& s, doubl
     const double nx = dx * inv, ny = dy * inv;
     const double delta = rsum - d;
     const double vn = (vpx[i] - vpx[j]) * nx + (vpy[i] - vpy[j]) * ny;
-    const double fn = Normal::force(p, delta, vn);
+    double slipTime = dt, dashWeight = 1.0;
+    if (!touch[k] && stepping) {  // fresh contact, began τ ago
+      slipTime = onsetTime(delta, vn, dt);
+      dashWeight = slipTime * invDt + 0.5;
+    }
+    touch[k] = 1;
+    const double fn = Normal::force(p, delta, dashWeight * vn);
     double vt = (vy[i] - vy[j]) * nx - (vx[i] - vx[j]) * ny;
     if constexpr (kRotation) vt += w[i] * rad[i] + w[j] * rad[j];
-    const Tangential t = cundall(p, hist[k] + vt * dtTangential, fn);
+    const Tangential t = cundall(p, hist[k] + vt * slipTime, fn);
     hist[k] = t.xi;
     const double fxk = -fn * nx - t.force * ny;
     const double fyk = -fn * ny + t.force * nx;
@@ -120,12 +144,12 @@ void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
 }
 
 void SoftBackend::computeForces(const GrainModel& model, GrainState& state, double c,
-                                double dtTangential) {
+                                double dt) {
   std::fill(state.fx.begin(), state.fx.end(), 0.0);
   std::fill(state.fy.begin(), state.fy.end(), 0.0);
   std::fill(state.torque.begin(), state.torque.end(), 0.0);
   addCentralField(model, state, c);
-  kernel_(*this, model, state, dtTangential);
+  kernel_(*this, model, state, dt);
 }
 
 // Velocity Verlet (paper §II): v(t+dt/2) = v + a dt/2; r(t+dt) = r + v(t+dt/2) dt; forces at
@@ -197,11 +221,11 @@ double SoftBackend::contactEnergy(const GrainModel& model, const GrainState& s) 
 }
 
 std::vector<std::uint8_t> SoftBackend::saveHistory() const {
-  // Records (i, j, ξ) for every pair with ξ ≠ 0, as raw little-endian bytes.
+  // Records (i, j, ξ) for every touching pair, as raw little-endian bytes.
   std::vector<std::uint8_t> bytes;
   const double* hist = list_.history();
   for (std::size_t k = 0; k < list_.size(); ++k) {
-    if (hist[k] == 0.0) continue;
+    if (!list_.touching()[k]) continue;
     const std::uint32_t ij[2] = {list_.first()[k], list_.second()[k]};
     const std::size_t at = bytes.size();
     bytes.resize(at + sizeof ij + sizeof(double));
@@ -226,8 +250,9 @@ Status SoftBackend::restoreHistory(const std::vector<std::uint8_t>& bytes) {
       ++k;
     if (k == list_.size() || list_.first()[k] != ij[0] || list_.second()[k] != ij[1])
       return Error{"soft contact history names pair (" + std::to_string(ij[0]) + ", " +
-                   std::to_string(ij[1]) + ") that is not in contact in the saved state"};
+                   std::to_string(ij[1]) + ") that is not near in the saved state"};
     hist[k] = xi;
+    list_.touching()[k] = 1;
   }
   return okStatus();
 }

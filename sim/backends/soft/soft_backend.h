@@ -28,12 +28,12 @@ class SoftBackend final : public Backend {
   std::int64_t listBuilds() const { return list_.builds(); }
 
   /// Which kernel variant the scene selected (one row of the kernel table).
-  using ForceKernel = void (*)(SoftBackend&, const GrainModel&, GrainState&, double dtTangential);
+  using ForceKernel = void (*)(SoftBackend&, const GrainModel&, GrainState&, double dt);
 
  private:
   template <class Normal, bool kRotation, bool kSliding>
   friend void contactForces(SoftBackend&, const GrainModel&, GrainState&, double);
-  void computeForces(const GrainModel& model, GrainState& state, double c, double dtTangential);
+  void computeForces(const GrainModel& model, GrainState& state, double c, double dt);
 
   ContactParams params_;
   bool attractive_ = false;

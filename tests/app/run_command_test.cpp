@@ -1,0 +1,124 @@
+// `rubble run` end to end through the real binary: files, exit codes, messages, resume.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Ran {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Ran rubble(const std::string& args) {
+  const std::string cmd = std::string(RUBBLE_BINARY_DIR) + "/rubble " + args + " 2>&1";
+  Ran r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class RunCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("rubble_run_test_" + std::to_string(::getpid()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    scene = (dir / "small.toml").string();
+    std::ofstream(scene) << "name = \"small\"\n[grains]\nn_large = 20\nn_small = 80\n"
+                            "[quake]\nperiod = 2.0\nduration = 0.2\n";
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path dir;
+  std::string scene;
+};
+
+TEST_F(RunCommand, WritesTheRunDirectory) {
+  const fs::path out = dir / "run";
+  Ran r = rubble("run " + scene + " --quakes 3 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"scene.toml", "series.csv", "summary.json", "checkpoint.bin", "log.txt"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string series = slurp(out / "series.csv");
+  EXPECT_EQ(series.rfind("quake,time,psi,Psi,", 0), 0u);
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 5);  // header + quakes 0..3
+  const std::string resolved = slurp(out / "scene.toml");
+  EXPECT_NE(resolved.find("n_large = 20"), std::string::npos);
+  EXPECT_NE(resolved.find("kn = 10000.0"), std::string::npos);  // defaults written out
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos);
+  EXPECT_NE(summary.find("\"us_per_step\""), std::string::npos);
+  EXPECT_NE(summary.find("\"r_ast_rule\""), std::string::npos);
+}
+
+TEST_F(RunCommand, ResumeGivesTheSameSeriesAsAStraightRun) {
+  ASSERT_EQ(rubble("run " + scene + " --quakes 4 --out " + (dir / "a").string()).code, 0);
+  ASSERT_EQ(rubble("run " + scene + " --quakes 2 --out " + (dir / "b").string()).code, 0);
+  Ran r = rubble("run --resume --out " + (dir / "b").string() + " --quakes 4");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(slurp(dir / "a" / "series.csv"), slurp(dir / "b" / "series.csv"));
+}
+
+TEST_F(RunCommand, RefusesToOverwriteARun) {
+  const std::string out = (dir / "run").string();
+  ASSERT_EQ(rubble("run " + scene + " --quakes 1 --out " + out).code, 0);
+  const std::string before = slurp(dir / "run" / "series.csv");
+  Ran r = rubble("run " + scene + " --quakes 1 --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("already holds a run"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(dir / "run" / "series.csv"), before);  // nothing lost
+}
+
+TEST_F(RunCommand, BadInputGivesMessageAndExitCode) {
+  Ran r = rubble("run " + scene + " --set contact.mu=-2 --out " + (dir / "x").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("contact.mu"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "x"));
+  r = rubble("run /no/such/scene.toml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/no/such/scene.toml"), std::string::npos);
+  r = rubble("run " + scene + " --quakes lots");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--quakes lots"), std::string::npos);
+  r = rubble("run --resume --out " + (dir / "none").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no checkpoint"), std::string::npos) << r.output;
+  r = rubble("frobnicate");
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST_F(RunCommand, DamagedCheckpointIsRefusedAndKept) {
+  const fs::path out = dir / "run";
+  ASSERT_EQ(rubble("run " + scene + " --quakes 1 --out " + out.string()).code, 0);
+  {
+    std::fstream f(out / "checkpoint.bin", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('\x7f');
+  }
+  const std::string series = slurp(out / "series.csv");
+  Ran r = rubble("run --resume --out " + out.string() + " --quakes 2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("damaged"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(out / "series.csv"), series);
+}
+
+}  // namespace

@@ -1,0 +1,22 @@
+# Tests of the DEM core (sim/). Each suite mirrors one source file or one physical property.
+rubble_test(sim_unit_tests
+  SOURCES
+    scene_io_test.cpp
+    quake_schedule_test.cpp
+    placement_test.cpp
+    random_test.cpp
+    observables_test.cpp
+    contact_restitution_test.cpp
+  LIBS rubble_sim)
+
+# Physics against analytic values (paper model), and determinism/restart.
+rubble_test(sim_physics_tests
+  SOURCES
+    backends/soft/restitution_test.cpp
+    backends/soft/coulomb_test.cpp
+    field_motion_test.cpp
+    energy_conservation_test.cpp
+    determinism_test.cpp
+    checkpoint_test.cpp
+  LIBS rubble_sim
+  LABELS physics)

@@ -1,0 +1,107 @@
+// Two-grain head-on collisions in the soft backend against the exact solution of the linear
+// contact equation (sim/contact_restitution.h), for both contact-end rules.
+//
+// The integrator is second order in dt (contact onset sampled impulse-exactly, dashpot from the
+// predicted velocity). At the paper's dt = 5e-4 s its error in e is ~2 % for the smallest pair
+// (ω dt = 0.18 and γ dt / m_eff = 0.19 per step) and < 0.2 % for R = 1 grains; the 0.5 % check
+// runs at dt = 1e-4 s, and the paper-dt errors are bounded separately (docs/PHYSICS.md has the
+// table; bench/speed_vs_error measures it against cost).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "../../test_worlds.h"
+#include "sim/contact_restitution.h"
+
+namespace rubble::sim {
+namespace {
+
+struct Measured {
+  double restitution;
+  double forceDuration;
+};
+
+// Grain 0 at x < 0 moving right at v0, grain 1 at rest; measures the relative speed after
+// they part and the force duration, with contact start (δ = 0) and force end (k δ + γ v_n = 0)
+// located by linear interpolation between steps.
+Measured collide(double r0, double r1, bool attractive, double dt) {
+  SceneDef scene = testing::contactOnlyScene();
+  scene.contact.attractiveDashpot = attractive;
+  scene.dt = dt;
+  scene.grains.inertiaScale = INFINITY;
+  GrainModel m;
+  m.add(r0, r0 > 0.7, 1.0, INFINITY);
+  m.add(r1, r1 > 0.7, 1.0, INFINITY);
+  GrainState s;
+  s.resize(2);
+  const double v0 = 0.5;
+  s.x = {-r0 - 0.01, r1};
+  s.vx = {v0, 0.0};
+  auto w = testing::makeWorld(scene, m, s);
+  const double kn = scene.contact.kn, gamma = scene.contact.gamma;
+  auto gap = [&] { return w->state().x[1] - w->state().x[0] - r0 - r1; };  // -δ
+  auto force = [&] {
+    const double vn = w->state().vx[0] - w->state().vx[1];
+    return kn * -gap() + gamma * vn;
+  };
+  double tStart = -1, tEnd = -1;
+  double prevGap = gap(), prevForce = 0, prevT = 0;
+  for (int k = 0; k < 200000 && gap() < 0.02; ++k) {
+    w->step();
+    const double t = w->time(), g = gap(), f = force();
+    if (tStart < 0 && g < 0) tStart = prevT + (t - prevT) * prevGap / (prevGap - g);
+    if (tStart >= 0 && tEnd < 0 && prevGap < 0) {
+      if (attractive && g >= 0) tEnd = prevT + (t - prevT) * -prevGap / (g - prevGap);
+      if (!attractive && f <= 0) tEnd = prevT + (t - prevT) * prevForce / (prevForce - f);
+    }
+    prevGap = g;
+    prevForce = f;
+    prevT = t;
+  }
+  const double vRel = w->state().vx[1] - w->state().vx[0];
+  return {vRel / v0, tEnd - tStart};
+}
+
+class Restitution : public ::testing::TestWithParam<std::tuple<double, double, bool>> {};
+
+TEST_P(Restitution, MatchesExactLinearContact) {
+  const auto [r0, r1, attractive] = GetParam();
+  const double mEff = effectiveMass(r0 * r0, r1 * r1);
+  const LinearContactSolution exact = linearContact(1e4, 30.0, mEff, attractive);
+  const Measured got = collide(r0, r1, attractive, 1e-4);
+  EXPECT_NEAR(got.restitution, exact.restitution, 0.005 * exact.restitution)
+      << "e exact " << exact.restitution;
+  EXPECT_NEAR(got.forceDuration, exact.forceDuration, 0.02 * exact.forceDuration)
+      << "t_c exact " << exact.forceDuration;
+}
+
+TEST_P(Restitution, PaperDtErrorIsBounded) {
+  const auto [r0, r1, attractive] = GetParam();
+  const double mEff = effectiveMass(r0 * r0, r1 * r1);
+  const LinearContactSolution exact = linearContact(1e4, 30.0, mEff, attractive);
+  const Measured got = collide(r0, r1, attractive, 5e-4);
+  const double bound = std::min(r0, r1) >= 1.0 ? 0.005 : 0.05;
+  EXPECT_NEAR(got.restitution, exact.restitution, bound * exact.restitution);
+  EXPECT_NEAR(got.forceDuration, exact.forceDuration, 0.05 * exact.forceDuration);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SizePairs, Restitution,
+    ::testing::Values(std::make_tuple(0.4, 0.4, false), std::make_tuple(0.5, 0.5, false),
+                      std::make_tuple(0.5, 1.0, false), std::make_tuple(1.0, 1.0, false),
+                      std::make_tuple(1.2, 1.2, false), std::make_tuple(0.4, 0.4, true),
+                      std::make_tuple(0.5, 0.5, true), std::make_tuple(0.5, 1.0, true),
+                      std::make_tuple(1.2, 1.2, true)));
+
+TEST(Restitution, ConvergesAtSecondOrderInDt) {
+  const double exact = linearContact(1e4, 30.0, effectiveMass(0.25, 0.25), false).restitution;
+  const double e1 = std::abs(collide(0.5, 0.5, false, 5e-4).restitution - exact);
+  const double e2 = std::abs(collide(0.5, 0.5, false, 2.5e-4).restitution - exact);
+  EXPECT_LT(e2, e1 / 3.0) << e1 << " " << e2;  // first order would only halve it
+}
+
+}  // namespace
+}  // namespace rubble::sim

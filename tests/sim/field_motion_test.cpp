@@ -1,0 +1,78 @@
+// Grains out of contact in the central field of paper eq. (1): harmonic motion with period
+// 2π√(R_ast/g), and the energy one quake injects (DESIGN.md §2).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/central_field.h"
+#include "test_worlds.h"
+
+namespace rubble::sim {
+namespace {
+
+TEST(FieldMotion, LoneGrainKeepsHarmonicPeriod) {
+  SceneDef scene;
+  scene.field.g = 1.0;
+  scene.field.rAst = 20.0;
+  scene.quake.duration = 0.0;
+  GrainModel m;
+  m.add(0.5, false, 1.0, 1.0);
+  GrainState s;
+  s.resize(1);
+  s.x = {15.0};
+  auto w = testing::makeWorld(scene, m, s);
+  const double period = 2.0 * std::numbers::pi * std::sqrt(20.0 / 1.0);
+  // Upward zero crossings of x located by linear interpolation; 10 periods ≈ 281 s.
+  std::vector<double> crossings;
+  double prevX = w->state().x[0], prevT = 0.0;
+  while (crossings.size() < 11) {
+    w->step();
+    const double x = w->state().x[0], t = w->time();
+    if (prevX < 0.0 && x >= 0.0) crossings.push_back(prevT + (t - prevT) * -prevX / (x - prevX));
+    prevX = x;
+    prevT = t;
+  }
+  const double measured = (crossings.back() - crossings.front()) / 10.0;
+  EXPECT_NEAR(measured, period, 1e-4 * period);
+}
+
+// Grains at rest, far apart, at the start of quake 1. During the quake r = r0 cosh ωt,
+// v = r0 ω sinh ωt (ω = √(g/R_ast)); back in the normal field the energy ½ m v² + ½ m ω² r² has
+// grown by ΔE = Σ m_i ω² r_i² sinh²(ω T_S) — for a uniform disk (Σ m r² = M R²/2) that is
+// ½ M g R_ast sinh², not the 3/2 the paper prints.
+TEST(FieldMotion, QuakeInjectsTheEnergyTheFieldPredicts) {
+  SceneDef scene;
+  scene.field.g = 1.0;
+  scene.field.rAst = 22.0;
+  GrainModel m;
+  GrainState start;
+  start.resize(8);
+  for (int i = 0; i < 8; ++i) {
+    m.add(0.5 + 0.1 * i, i % 2 == 0, 1.0, 1.0);
+    const double r = 4.0 + 2.5 * i, th = 0.8 * i;
+    start.x[i] = r * std::cos(th);
+    start.y[i] = r * std::sin(th);
+  }
+  auto w = testing::makeWorld(scene, m, start);
+  w->setClock(1, 0, 0);  // t = T: quake 1 begins now
+  w->stateChanged();
+  const double omega2 = scene.field.g / scene.field.rAst;
+  double sumMr2 = 0.0;
+  for (int i = 0; i < 8; ++i)
+    sumMr2 += m.mass[i] * (start.x[i] * start.x[i] + start.y[i] * start.y[i]);
+  const double sinh2 = std::pow(std::sinh(scene.quake.duration * std::sqrt(omega2)), 2);
+  const double expected = sumMr2 * omega2 * sinh2;
+  auto energy = [&] {  // in the normal field: kinetic + ½ ω² Σ m r²
+    const Energies e = w->energies();
+    return e.kinetic + e.rotational + e.field;
+  };
+  const double before = 0.5 * omega2 * sumMr2;
+  while (w->time() < scene.quake.period + scene.quake.duration + 2.0) w->step();
+  EXPECT_EQ(w->backend().totals().contactSteps, 0);  // out of contact throughout
+  EXPECT_NEAR(energy() - before, expected, 0.01 * expected);
+}
+
+}  // namespace
+}  // namespace rubble::sim

@@ -1,0 +1,134 @@
+#include "sim/scene_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rubble::sim {
+namespace {
+
+TEST(SceneIo, EmptyFileGivesPaperDefaults) {
+  auto s = parseScene("", "<test>");
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(s->grains.nLarge, 200);
+  EXPECT_EQ(s->grains.nSmall, 800);
+  EXPECT_EQ(s->contact.kn, 1e4);
+  EXPECT_EQ(s->contact.gamma, 30.0);
+  EXPECT_DOUBLE_EQ(s->kt(), 2e4 / 7.0);
+  EXPECT_EQ(s->quake.period, 12.5);
+  EXPECT_EQ(s->quake.duration, 1.25);
+  EXPECT_EQ(s->dt, 5e-4);
+  EXPECT_FALSE(s->contact.attractiveDashpot);
+}
+
+TEST(SceneIo, ReadsSectionsAndInfiniteInertia) {
+  auto s = parseScene("name = \"x\"\n[contact]\nmu = 0.3\n[grains]\ninertia_scale = inf\n",
+                      "<test>");
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(s->name, "x");
+  EXPECT_EQ(s->contact.mu, 0.3);
+  EXPECT_TRUE(std::isinf(s->grains.inertiaScale));
+}
+
+TEST(SceneIo, UnknownKeyIsNamedWithItsLine) {
+  auto s = parseScene("[contact]\nmu = 0.5\nfriction = 0.3\n", "scene.toml");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("scene.toml:3"), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("unknown key 'contact.friction'"), std::string::npos);
+  EXPECT_NE(s.error().message.find("contact.mu"), std::string::npos);  // lists the known keys
+}
+
+TEST(SceneIo, OutOfRangeNamesKeyValueAndRange) {
+  auto s = parseScene("[contact]\nmu = -0.5\n", "scene.toml");
+  ASSERT_FALSE(s);
+  const std::string& m = s.error().message;
+  EXPECT_NE(m.find("contact.mu"), std::string::npos) << m;
+  EXPECT_NE(m.find("-0.5"), std::string::npos) << m;
+  EXPECT_NE(m.find("[0.0, 100.0]"), std::string::npos) << m;
+}
+
+TEST(SceneIo, WrongTypeIsAnError) {
+  auto s = parseScene("[grains]\nn_large = 2.5\n", "scene.toml");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("must be an integer"), std::string::npos);
+  auto b = parseScene("backend = \"bullet\"\n", "scene.toml");
+  ASSERT_FALSE(b);
+  EXPECT_NE(b.error().message.find("soft|box2d"), std::string::npos) << b.error().message;
+}
+
+TEST(SceneIo, CrossFieldChecks) {
+  EXPECT_FALSE(parseScene("[quake]\nduration = 13.0\n", "s"));
+  EXPECT_FALSE(parseScene("[grains]\nlarge_min = 1.5\n", "s"));
+  EXPECT_FALSE(parseScene("[grains]\nn_large = 0\nn_small = 0\n", "s"));
+}
+
+TEST(SceneIo, InvalidTomlReportsLine) {
+  auto s = parseScene("[contact\nmu = 1\n", "bad.toml");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("bad.toml:1"), std::string::npos) << s.error().message;
+}
+
+TEST(SceneIo, FormattedSceneReadsBackIdentically) {
+  SceneDef a;
+  a.name = "quote\"d";
+  a.contact.mu = 0.123456789012345;
+  a.grains.inertiaScale = INFINITY;
+  a.field.rAst = 0.0;  // auto
+  a.init.seed = 1234567890123ULL;
+  a.box2d.dt = 1.0 / 60.0;
+  const std::string text = formatScene(a);
+  auto b = parseScene(text, "<formatted>");
+  ASSERT_TRUE(b) << b.error().message << "\n" << text;
+  EXPECT_EQ(formatScene(*b), text);
+  EXPECT_EQ(b->contact.mu, a.contact.mu);
+  EXPECT_EQ(b->box2d.dt, a.box2d.dt);
+  EXPECT_EQ(b->name, a.name);
+  EXPECT_EQ(b->init.seed, a.init.seed);
+  EXPECT_NE(text.find("r_ast = \"auto\""), std::string::npos);
+}
+
+TEST(SceneIo, EveryKeyIsWrittenOut) {
+  const std::string text = formatScene(SceneDef{});
+  for (const std::string& key : sceneKeys()) {
+    const std::string leaf = key.substr(key.find('.') == std::string::npos ? 0 : key.find('.') + 1);
+    EXPECT_NE(text.find("\n" + leaf + " = "), std::string::npos) << key;
+  }
+}
+
+TEST(SceneIo, OverridesApplyAndValidate) {
+  SceneDef s;
+  ASSERT_TRUE(applyOverride(s, "contact.mu=0.5"));
+  EXPECT_EQ(s.contact.mu, 0.5);
+  ASSERT_TRUE(applyOverride(s, "backend=box2d"));
+  EXPECT_EQ(s.backend, "box2d");
+  ASSERT_TRUE(applyOverride(s, "grains.inertia_scale=inf"));
+  EXPECT_TRUE(std::isinf(s.grains.inertiaScale));
+  auto bad = applyOverride(s, "contact.mu=-1");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(s.contact.mu, 0.5);  // unchanged on error
+  EXPECT_FALSE(applyOverride(s, "contact.nope=1"));
+  EXPECT_FALSE(applyOverride(s, "novalue"));
+  EXPECT_FALSE(applyOverride(s, "quake.duration=20"));  // longer than the period
+}
+
+TEST(SceneIo, PresetsParse) {
+  for (const char* name : {"reference", "realistic_rotation"}) {
+    auto s = loadScene(std::string(RUBBLE_SOURCE_DIR) + "/assets/scenes/" + name + ".toml");
+    ASSERT_TRUE(s) << s.error().message;
+    EXPECT_EQ(s->name, name);
+  }
+  auto ref = loadScene(std::string(RUBBLE_SOURCE_DIR) + "/assets/scenes/reference.toml");
+  EXPECT_EQ(ref->contact.mu, 0.8);
+  EXPECT_EQ(ref->grains.inertiaScale, 1e4);
+  EXPECT_EQ(ref->quake.duration, 1.25);
+  EXPECT_EQ(ref->field.g, 1.0);
+}
+
+TEST(SceneIo, MissingFileIsAnError) {
+  auto s = loadScene("/nonexistent/scene.toml");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("/nonexistent/scene.toml"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rubble::sim
