@@ -18,6 +18,7 @@ struct Command {
 const Command kCommands[] = {
     {"run", &rubble::app::runCommand, "simulate a scene into a run directory"},
     {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},
+    {"columns", &rubble::app::columnsCommand, "list the series.csv columns (markdown)"},
 };
 
 void usage(std::FILE* out) {

@@ -11,3 +11,4 @@ function(rubble_bench name)
 endfunction()
 
 rubble_bench(bench_soft_step SOURCES bench_soft_step.cpp LIBS rubble_sim)
+rubble_bench(quake_energy SOURCES quake_energy.cpp LIBS rubble_sim)

@@ -25,9 +25,7 @@ void BM_SoftStepCollapse(benchmark::State& st) {
   auto world = referenceWorld();
   for (int i = 0; i < 1000; ++i) world->step();
   for (auto _ : st) world->step();
-  st.counters["us_per_step"] =
-      benchmark::Counter(static_cast<double>(st.iterations()) * 1e-6,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["contacts"] = static_cast<double>(world->backend().totals().contacts);
 }
 BENCHMARK(BM_SoftStepCollapse)->Unit(benchmark::kMicrosecond)->Iterations(8000);
 
@@ -36,9 +34,7 @@ void BM_SoftStepAtRest(benchmark::State& st) {
   auto world = referenceWorld();
   while (world->time() < 20.0) world->step();
   for (auto _ : st) world->step();
-  st.counters["us_per_step"] =
-      benchmark::Counter(static_cast<double>(st.iterations()) * 1e-6,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["contacts"] = static_cast<double>(world->backend().totals().contacts);
 }
 BENCHMARK(BM_SoftStepAtRest)->Unit(benchmark::kMicrosecond)->Iterations(8000);
 
