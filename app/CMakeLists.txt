@@ -1,6 +1,7 @@
 # rubble_app: the `rubble` command. Depends on sim (and render when built).
 add_library(rubble_app STATIC
   cli_args.cpp
+  frame_recorder.cpp
   keys_command.cpp
   progress.cpp
   run_command.cpp
@@ -10,6 +11,12 @@ add_library(rubble_app STATIC
 rubble_expose_headers(rubble_app app)
 target_link_libraries(rubble_app PUBLIC rubble_sim)
 target_compile_definitions(rubble_app PUBLIC RUBBLE_VERSION="${PROJECT_VERSION}")
+if(TARGET rubble_render)
+  target_sources(rubble_app PRIVATE movie_command.cpp picture_options.cpp snap_command.cpp)
+  target_link_libraries(rubble_app PUBLIC rubble_render)
+else()
+  target_sources(rubble_app PRIVATE render_unavailable.cpp)
+endif()
 
 add_executable(rubble main.cpp)
 target_link_libraries(rubble PRIVATE rubble_app)

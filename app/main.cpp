@@ -19,6 +19,8 @@ const Command kCommands[] = {
     {"run", &rubble::app::runCommand, "simulate a scene into a run directory"},
     {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},
     {"columns", &rubble::app::columnsCommand, "list the series.csv columns (markdown)"},
+    {"snap", &rubble::app::snapCommand, "picture a run: a grid of snapshots (paper Fig. 2)"},
+    {"movie", &rubble::app::movieCommand, "movie of a run: H.264 MP4 or a PNG sequence"},
 };
 
 void usage(std::FILE* out) {

@@ -1,10 +1,12 @@
 // rubble run SCENE [--quakes N] [--out DIR] [--set key=value ...] [--resume] [--force]
+//                  [--frames-quakes 10,11 [--frames-every 0.05s]] [--frames-contacts] [--no-frames]
 
 #include <cstdio>
 #include <filesystem>
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/frame_recorder.h"
 #include "app/run_session.h"
 #include "app/scene_args.h"
 
@@ -19,8 +21,32 @@ const std::vector<OptionSpec> kRunOptions = {
     {"resume", false, false, "continue the run in --out from its checkpoint"},
     {"force", false, false, "replace an existing run in --out"},
     {"checkpoint-seconds", true, false, "wall seconds between checkpoints (default 10)"},
+    {"frames-quakes", true, false, "also record frames through these quakes: 10,11 or 10-12"},
+    {"frames-every", true, false, "interval of those frames (default 0.05s)"},
+    {"frames-contacts", false, false, "record contact forces with every frame (force chains)"},
+    {"no-frames", false, false, "record no trajectory (then no pictures or movies)"},
     {"help", false, false, "show this help"},
 };
+
+// The trajectory's frame plan from --frames-* and --no-frames.
+sim::Result<FramePlan> framePlanFromArgs(const Args& args) {
+  FramePlan plan;
+  plan.enabled = !args.has("no-frames");
+  plan.contacts = args.has("frames-contacts");
+  if (args.has("frames-every") && !args.has("frames-quakes"))
+    return sim::Error{"--frames-every needs --frames-quakes (which quakes to record in slow motion)"};
+  if (args.has("frames-quakes")) {
+    auto list = parseQuakeList(args.get("frames-quakes"), "--frames-quakes");
+    if (!list) return list.error();
+    plan.quakes = *list;
+    auto every = parseSeconds(args.get("frames-every", "0.05s"), "--frames-every");
+    if (!every) return every.error();
+    plan.everySeconds = *every;
+  }
+  if (!plan.enabled && (args.has("frames-quakes") || args.has("frames-contacts")))
+    return sim::Error{"--no-frames contradicts --frames-quakes and --frames-contacts"};
+  return plan;
+}
 
 }  // namespace
 
@@ -47,12 +73,24 @@ int runCommand(const std::vector<std::string>& argv) {
   }
   req.quakes = *quakes;
   req.checkpointSeconds = *cps;
+  auto frames = framePlanFromArgs(*args);
+  if (!frames) {
+    std::fprintf(stderr, "rubble run: %s\n", frames.error().message.c_str());
+    return kExitUsage;
+  }
+  req.frames = *frames;
   if (req.resume) {
     if (!args->has("out") || !args->positional.empty() || args->has("set")) {
       std::fprintf(stderr, "rubble run --resume takes --out DIR and no SCENE or --set: the "
                            "checkpoint holds the scene\n");
       return kExitUsage;
     }
+    for (const char* o : {"frames-quakes", "frames-every", "frames-contacts", "no-frames"})
+      if (args->has(o)) {
+        std::fprintf(stderr, "rubble run --resume takes no --%s: the trajectory holds the "
+                             "recording plan\n", o);
+        return kExitUsage;
+      }
     req.outDir = args->get("out");
   } else {
     if (args->positional.size() != 1) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 
+#include "app/frame_recorder.h"
 #include "app/progress.h"
 #include "sim/atomic_file.h"
 #include "sim/checkpoint.h"
@@ -149,9 +150,15 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
            std::to_string(world->rAst()) + " (" + world->rAstRule() + "), target " +
            std::to_string(req.quakes) + " quakes");
 
+  // Trajectory frames for pictures and movies: open, afterStep each step, sync before checkpoints.
+  FrameRecorder recorder(req.frames, files.trajectory());
+  if (sim::Status s = recorder.open(*world, req.resume); !s) return s.error();
+  log.line(recorder.note());
+
   sim::GrainState previous = world->state();  // positions at the last period end
   auto writeAll = [&](const std::string& status) -> sim::Status {
     if (sim::Status s = sim::writeFileAtomic(files.series(), seriesText(out.series)); !s) return s;
+    if (sim::Status s = recorder.sync(); !s) return s;  // frames on disk before the checkpoint
     if (status != "failed") {
       const auto cp = sim::encodeCheckpoint(*world, static_cast<std::int64_t>(out.series.size()));
       if (sim::Status s = sim::writeFileAtomic(files.checkpoint(), cp); !s) return s;
@@ -174,6 +181,10 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
     const sim::StepOutcome r = world->step();
     if (r == sim::StepOutcome::Failed) {
       out.failure = world->failure();
+      break;
+    }
+    if (sim::Status s = recorder.afterStep(*world, r == sim::StepOutcome::PeriodEnd); !s) {
+      ioError = s;
       break;
     }
     if (r != sim::StepOutcome::PeriodEnd) continue;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/frame_recorder.h"
 #include "sim/result.h"
 #include "sim/scene.h"
 #include "sim/series.h"
@@ -21,6 +22,8 @@ struct RunRequest {
   bool force = false;              ///< replace an existing run directory's files
   double checkpointSeconds = 10.0; ///< wall time between checkpoints
   bool progress = true;            ///< draw a progress bar when stderr is a terminal
+  FramePlan frames;                ///< trajectory frames to record (ignored on resume: the
+                                   ///< trajectory's stored plan wins)
 };
 
 struct RunOutcome {
@@ -45,6 +48,7 @@ struct RunFiles {
   std::string summary() const { return dir + "/summary.json"; }
   std::string checkpoint() const { return dir + "/checkpoint.bin"; }
   std::string log() const { return dir + "/log.txt"; }
+  std::string trajectory() const { return dir + "/trajectory.bin"; }
 };
 
 }  // namespace rubble::app

@@ -5,7 +5,7 @@
 # takes over the gl* entry points and silently breaks the off-screen context (DESIGN.md §6).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(RUBBLE_OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(RUBBLE_AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(RUBBLE_AV REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libavutil libswscale)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 

@@ -54,6 +54,7 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
                       ": H.264 with 4:2:0 chroma needs positive, even sides"};
   if (o.fps < 1 || o.fps > 240)
     return sim::Error{"movie fps " + std::to_string(o.fps) + " out of range [1, 240]"};
+  av_log_set_level(AV_LOG_ERROR);  // x264's per-movie statistics are noise on a terminal
   const AVCodec* encoder = avcodec_find_encoder_by_name(o.encoder.c_str());
   if (!encoder)
     return sim::Error{"the H.264 encoder '" + o.encoder + "' is not in this libavcodec " +
@@ -137,6 +138,9 @@ sim::Status MovieWriter::drain() {
     const int err = avcodec_receive_packet(av.codec, av.packet);
     if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) break;
     if (err < 0) return sim::Error{"encoder failed: " + avError(err)};
+    // Every frame lasts one tick: without a duration the MP4 edit list ends at the last frame's
+    // start and players drop that frame.
+    av.packet->duration = 1;
     av_packet_rescale_ts(av.packet, av.codec->time_base, av.stream->time_base);
     av.packet->stream_index = av.stream->index;
     if (int werr = av_interleaved_write_frame(av.format, av.packet); werr < 0)

@@ -237,8 +237,9 @@ sim::Status Renderer::initGl() {
 sim::Status Renderer::render(const DrawList& list) {
   if (sim::Status s = context_->bind(image_, list.width, list.height); !s) return s;
   glViewport(0, 0, list.width, list.height);
-  const Color& bg = list.background;
-  glClearColor(bg.r, bg.g, bg.b, 1.0f);
+  // Clear with the 8-bit colour itself: GL's own float-to-byte rounding may differ by one.
+  const Rgba8 bg = toRgba8(list.background);
+  glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   drawDisks(list);
   std::vector<LineInstance> lines;

@@ -8,7 +8,8 @@
 namespace rubble::sim {
 
 bool Snapshot::shaking() const {
-  if (quakePeriod <= 0.0) return false;
+  // A period-end frame sits at t = (N + 1) T, just before quake N + 1 starts: not shaking.
+  if (periodEnd || quakePeriod <= 0.0) return false;
   const double n = std::floor(time / quakePeriod);
   return n >= 1.0 && time - n * quakePeriod < quakeDuration;
 }

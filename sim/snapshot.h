@@ -38,7 +38,7 @@ struct Snapshot {
   std::vector<SnapshotContact> contacts;  ///< touching pairs, when recorded
 
   std::size_t size() const { return radius.size(); }
-  /// True while the field is reversed (t in [N T, N T + T_S], N ≥ 1).
+  /// True while the field is reversed (t in [N T, N T + T_S), N ≥ 1), never at a period end.
   bool shaking() const;
 };
 

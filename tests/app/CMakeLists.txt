@@ -2,6 +2,7 @@
 rubble_test(app_tests
   SOURCES
     cli_args_test.cpp
+    frame_recorder_test.cpp
     run_command_test.cpp
   LIBS rubble_app)
 add_dependencies(app_tests rubble)

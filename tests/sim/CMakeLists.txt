@@ -7,6 +7,8 @@ rubble_test(sim_unit_tests
     random_test.cpp
     observables_test.cpp
     contact_restitution_test.cpp
+    snapshot_test.cpp
+    trajectory_test.cpp
   LIBS rubble_sim)
 
 # Physics against analytic values (paper model), and determinism/restart.

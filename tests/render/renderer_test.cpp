@@ -1,0 +1,199 @@
+// Pixels of small OSMesa renders. Expected colours come from the colormap definition and the
+// geometry (coverage clamp(r - d + 0.5, 0, 1) at pixel centres), never from an earlier render.
+
+#include "render/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/colormap.h"
+#include "render/scene_builder.h"
+#include "test_snapshots.h"
+
+namespace rubble::render {
+namespace {
+
+const std::string kAssets = RUBBLE_SOURCE_DIR "/assets";
+
+class RendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto r = Renderer::create();
+    ASSERT_TRUE(r) << r.error().message;
+    renderer = std::move(*r).release();
+  }
+  static void TearDownTestSuite() { delete renderer; }
+
+  const Image& draw(const DrawList& list) {
+    auto s = renderer->render(list);
+    EXPECT_TRUE(s) << (s ? "" : s.error().message);
+    return renderer->image();
+  }
+
+  static Renderer* renderer;
+};
+
+Renderer* RendererTest::renderer = nullptr;
+
+// |a - b| <= tol in r, g, b.
+::testing::AssertionResult near(Rgba8 a, Rgba8 b, int tol) {
+  if (std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol)
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "(" << int(a.r) << "," << int(a.g) << "," << int(a.b)
+                                       << ") vs (" << int(b.r) << "," << int(b.g) << ","
+                                       << int(b.b) << ")";
+}
+
+Rgba8 blend(Rgba8 fg, Rgba8 bg, double a) {
+  auto c = [&](int f, int b) { return static_cast<std::uint8_t>(std::lround(a * f + (1 - a) * b)); };
+  return {c(fg.r, bg.r), c(fg.g, bg.g), c(fg.b, bg.b), 255};
+}
+
+Rgba8 shade(Rgba8 c, double k) {
+  auto s = [&](int v) { return static_cast<std::uint8_t>(std::lround(v * k)); };
+  return {s(c.r), s(c.g), s(c.b), 255};
+}
+
+TEST_F(RendererTest, ContextIsCoreProfileOnLlvmpipe) {
+  EXPECT_NE(renderer->glVersion().find("Core Profile"), std::string::npos) << renderer->glVersion();
+  EXPECT_NE(renderer->glRenderer().find("llvmpipe"), std::string::npos) << renderer->glRenderer();
+}
+
+TEST_F(RendererTest, DiskCentreHasItsColormapColourAndTheBackgroundIsTheBackground) {
+  auto cm = Colormap::load(kDefaultColormap, kAssets);
+  ASSERT_TRUE(cm);
+  // A small grain (R = 0.5) at O, seen through a 10 m window on a 64 px panel.
+  const sim::Snapshot s = testing::makeSnapshot({{0, 0, 0.5, false}, {2.5, 2.5, 1.1, true}});
+  const PanelMapping map{{0, 0, 64, 64}, {0, 0, 5}};
+  const ColorScale scale{0.2, 1.2};
+  DrawList list;
+  list.width = list.height = 64;
+  list.background = {0.1f, 0.2f, 0.3f, 1.0f};
+  addGrains(list, s, map, *cm, scale, PanelStyle{});
+  const Image& im = draw(list);
+  EXPECT_EQ(im.at(32, 32), toRgba8(cm->sample(scale.unit(0.5))));   // small: red side
+  EXPECT_EQ(im.at(48, 15), toRgba8(cm->sample(scale.unit(1.1))));   // large, up and right
+  for (auto [x, y] : {std::pair{0, 0}, {63, 0}, {0, 63}, {63, 63}, {10, 50}})
+    EXPECT_EQ(im.at(x, y), toRgba8(list.background)) << x << "," << y;
+}
+
+TEST_F(RendererTest, AnAntiAliasedEdgeLiesBetweenDiskAndBackground) {
+  const Color fill{0.9f, 0.1f, 0.2f, 1.0f}, bg{0.0f, 0.3f, 1.0f, 1.0f};
+  DrawList list;
+  list.width = list.height = 64;
+  list.background = bg;
+  list.disks.push_back({32.0f, 32.5f, 10.3f, fill, 0.0f, false});
+  const Image& im = draw(list);
+  const Rgba8 f = toRgba8(fill), b = toRgba8(bg);
+  // Row 32 (pixel centres at y = 32.5): column 41 lies at d = 9.5 (inside), 42 at d = 10.5
+  // (coverage 10.3 - 10.5 + 0.5 = 0.3), 43 at d = 11.5 (outside).
+  EXPECT_TRUE(near(im.at(41, 32), f, 1));
+  EXPECT_TRUE(near(im.at(42, 32), blend(f, b, 0.3), 2));
+  EXPECT_TRUE(near(im.at(43, 32), b, 0));
+  const Rgba8 edge = im.at(42, 32);
+  EXPECT_LT(edge.r, f.r);
+  EXPECT_GT(edge.r, b.r);
+  EXPECT_GT(edge.b, f.b);
+  EXPECT_LT(edge.b, b.b);
+  // The same on the left side: column 21 at d = 10.5.
+  EXPECT_TRUE(near(im.at(21, 32), blend(f, b, 0.3), 2));
+}
+
+TEST_F(RendererTest, TheRimIsTheFillDarkened) {
+  const Color fill{0.2f, 0.4f, 0.8f, 1.0f};
+  DrawList list;
+  list.width = list.height = 64;
+  list.diskStyle.outlineWidth = 2.0f;
+  list.disks.push_back({32.0f, 32.5f, 20.0f, fill, 0.0f, false});
+  const Image& im = draw(list);
+  // Column 50: d = 18.5, one pixel inside the 2 px rim's inner edge at 18.
+  EXPECT_TRUE(near(im.at(50, 32), shade(toRgba8(fill), list.diskStyle.outlineShade), 1));
+  EXPECT_TRUE(near(im.at(40, 32), toRgba8(fill), 0));
+}
+
+TEST_F(RendererTest, AGrainsOrientationMarkTurnsWhenItsAngleTurns) {
+  auto cm = Colormap::load(kDefaultColormap, kAssets);
+  ASSERT_TRUE(cm);
+  const PanelMapping map{{0, 0, 80, 80}, {0, 0, 2}};  // 20 px per metre
+  const ColorScale scale{0.2, 1.2};
+  PanelStyle style;
+  style.marks = true;
+  auto render = [&](double angle) {
+    const sim::Snapshot s = testing::makeSnapshot({{0, 0, 1.0, true, angle}});
+    DrawList list;
+    list.width = list.height = 80;
+    addGrains(list, s, map, *cm, scale, style);
+    return draw(list);  // copies the image
+  };
+  const Rgba8 fill = toRgba8(cm->sample(scale.unit(1.0)));
+  const Rgba8 mark = shade(fill, DiskStyle{}.markShade);
+  // The disk spans 20 px around (40, 40). Probe 10 px right of the centre and 10 px above it.
+  const Image east = render(0.0);
+  EXPECT_TRUE(near(east.at(50, 40), mark, 1));
+  EXPECT_TRUE(near(east.at(40, 30), fill, 0));
+  const Image north = render(M_PI / 2);  // counter-clockwise in the world: up on the image
+  EXPECT_TRUE(near(north.at(40, 30), mark, 1));
+  EXPECT_TRUE(near(north.at(50, 40), fill, 0));
+  const Image west = render(M_PI);
+  EXPECT_TRUE(near(west.at(30, 40), mark, 1));
+  EXPECT_TRUE(near(west.at(50, 40), fill, 0));
+}
+
+TEST_F(RendererTest, RowZeroIsTheTopOfTheImage) {
+  DrawList list;
+  list.width = 40;
+  list.height = 30;
+  list.disks.push_back({20.0f, 5.0f, 3.0f, {0, 0, 0, 1}, 0.0f, false});
+  const Image& im = draw(list);
+  EXPECT_EQ(im.width, 40);
+  EXPECT_EQ(im.height, 30);
+  EXPECT_EQ(im.at(20, 5), (Rgba8{0, 0, 0, 255}));
+  EXPECT_EQ(im.at(20, 24), (Rgba8{255, 255, 255, 255}));
+}
+
+TEST_F(RendererTest, RectanglesChainsAndTextLandWhereAsked) {
+  DrawList list;
+  list.width = 120;
+  list.height = 60;
+  list.addRect(10, 10, 30, 20, {1, 0, 0, 1});
+  list.lines.push_back({40, 40, 100, 40, 2.0f, {0, 0, 1, 1}});
+  list.texts.push_back({"Ψ", 60, 5, 20, false, {0, 0, 0, 1}, TextAnchor::TopLeft});
+  const Image& im = draw(list);
+  EXPECT_EQ(im.at(10, 10), (Rgba8{255, 0, 0, 255}));  // rectangle edges are exact
+  EXPECT_EQ(im.at(29, 19), (Rgba8{255, 0, 0, 255}));
+  EXPECT_EQ(im.at(30, 15), (Rgba8{255, 255, 255, 255}));
+  EXPECT_EQ(im.at(15, 20), (Rgba8{255, 255, 255, 255}));
+  EXPECT_EQ(im.at(70, 40), (Rgba8{0, 0, 255, 255}));  // segment of half-width 2 about y = 40
+  EXPECT_EQ(im.at(70, 38), (Rgba8{0, 0, 255, 255}));
+  EXPECT_EQ(im.at(70, 43), (Rgba8{255, 255, 255, 255}));
+  // The glyph: dark pixels right of x = 60 and below y = 5, none left of it.
+  int dark = 0, stray = 0;
+  for (int y = 0; y < 35; ++y)
+    for (int x = 40; x < 100; ++x) {
+      const bool isDark = im.at(x, y).r < 128;
+      if (isDark && x >= 60 && y >= 5) ++dark;
+      if (isDark && (x < 59 || y < 4)) ++stray;
+    }
+  EXPECT_GT(dark, 20);
+  EXPECT_EQ(stray, 0);
+}
+
+TEST_F(RendererTest, SizesChangeBetweenFrames) {
+  for (int size : {32, 200, 48}) {
+    DrawList list;
+    list.width = size;
+    list.height = size / 2;
+    list.background = {0, 1, 0, 1};
+    const Image& im = draw(list);
+    EXPECT_EQ(im.width, size);
+    EXPECT_EQ(im.at(size - 1, size / 2 - 1), (Rgba8{0, 255, 0, 255}));
+  }
+  DrawList huge;
+  huge.width = 20000;
+  huge.height = 10;
+  EXPECT_FALSE(renderer->render(huge));
+}
+
+}  // namespace
+}  // namespace rubble::render

@@ -1,0 +1,160 @@
+// Scene building without a GL context: world-to-pixel mapping, colours from the colormap
+// definition, marks, chains, overlays and the colour bar.
+
+#include "render/scene_builder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_snapshots.h"
+
+namespace rubble::render {
+namespace {
+
+const std::string kAssets = RUBBLE_SOURCE_DIR "/assets";
+
+Colormap defaultMap() {
+  auto map = Colormap::load(kDefaultColormap, kAssets);
+  EXPECT_TRUE(map) << map.error().message;
+  return *map;
+}
+
+TEST(SceneBuilder, MapsTheWorldIntoThePanelWithYUp) {
+  const PanelMapping map{{100, 50, 400, 400}, {0.0, 0.0, 20.0}};
+  EXPECT_DOUBLE_EQ(map.scale(), 10.0);
+  EXPECT_FLOAT_EQ(map.px(0.0), 300.0f);   // O at the panel centre
+  EXPECT_FLOAT_EQ(map.py(0.0), 250.0f);
+  EXPECT_FLOAT_EQ(map.px(20.0), 500.0f);  // the window's right edge
+  EXPECT_FLOAT_EQ(map.py(5.0), 200.0f);   // world up is image up
+}
+
+TEST(SceneBuilder, FitViewHoldsEveryGrain) {
+  const sim::Snapshot s = testing::makeSnapshot({{-8, 1, 0.5, false}, {3, 9, 1.2, true}});
+  const View v = fitView({&s}, 0.0);
+  EXPECT_DOUBLE_EQ(v.halfWidth, 10.2);  // 9 + 1.2
+  EXPECT_DOUBLE_EQ(fitView({&s}, 0.1).halfWidth, 10.2 * 1.1);
+}
+
+TEST(SceneBuilder, RadiusScaleCentresDivergingMapsOnThePopulationGap) {
+  const sim::Snapshot s = testing::paperExtremes();
+  const ColorScale d = radiusScale(ColormapKind::Diverging, {&s});
+  EXPECT_DOUBLE_EQ(d.lo, 0.2);  // centre (0.6 + 0.8) / 2 = 0.7, half-width 1.2 - 0.7
+  EXPECT_DOUBLE_EQ(d.hi, 1.2);
+  EXPECT_LT(d.unit(0.6), 0.5);   // every small grain on the red side
+  EXPECT_GT(d.unit(0.8), 0.5);   // every large grain on the blue side
+  const ColorScale q = radiusScale(ColormapKind::Sequential, {&s});
+  EXPECT_DOUBLE_EQ(q.lo, 0.4);
+  EXPECT_DOUBLE_EQ(q.hi, 1.2);
+}
+
+TEST(SceneBuilder, GrainsTakeTheirColormapColourSizeAndMark) {
+  const Colormap cm = defaultMap();
+  sim::Snapshot s = testing::paperExtremes();
+  s.angle = {0.0, M_PI / 2, 1.0, -2.0};
+  const PanelMapping map{{0, 0, 200, 200}, {0, 0, 5}};
+  const ColorScale scale{0.2, 1.2};
+  DrawList list;
+  PanelStyle style;
+  style.marks = true;
+  addGrains(list, s, map, cm, scale, style);
+  ASSERT_EQ(list.disks.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const DiskItem& d = list.disks[i];
+    EXPECT_EQ(toRgba8(d.fill), toRgba8(cm.sample((s.radius[i] - 0.2) / 1.0))) << i;
+    EXPECT_FLOAT_EQ(d.r, static_cast<float>(s.radius[i] * 20.0));
+    EXPECT_FLOAT_EQ(d.x, map.px(s.x[i]));
+    EXPECT_TRUE(d.mark);
+    // World counter-clockwise is image clockwise (y down): the mark of angle π/2 points up.
+    EXPECT_FLOAT_EQ(d.markAngle, -static_cast<float>(s.angle[i]));
+  }
+  EXPECT_LT(std::sin(list.disks[1].markAngle), -0.99f);
+  const Color smallest = list.disks[0].fill, largest = list.disks[3].fill;
+  EXPECT_GT(smallest.r, smallest.b);  // paper look: small red
+  EXPECT_GT(largest.b, largest.r);    // large blue
+}
+
+TEST(SceneBuilder, ForceChainsScaleWithTheNormalForce) {
+  sim::Snapshot s = testing::makeSnapshot(
+      {{0, 0, 0.5, false}, {1, 0, 0.5, false}, {2, 0, 0.5, false}, {3, 0, 0.5, false}});
+  const PanelMapping map{{0, 0, 100, 100}, {0, 0, 5}};  // 10 px per metre
+  PanelStyle style;
+  style.chains = true;
+  DrawList none;
+  addForceChains(none, s, map, style);
+  EXPECT_TRUE(none.lines.empty());  // no contacts recorded: nothing drawn
+  s.hasContacts = true;
+  s.contacts = {{0, 1, 1.0}, {1, 2, 3.0}, {2, 3, 0.0}};  // mean of the pushing ones: 2
+  DrawList list;
+  addForceChains(list, s, map, style);
+  ASSERT_EQ(list.lines.size(), 2u);  // f_n = 0 is no chain
+  EXPECT_FLOAT_EQ(list.lines[0].x0, map.px(0));
+  EXPECT_FLOAT_EQ(list.lines[0].x1, map.px(1));
+  EXPECT_NEAR(list.lines[1].halfWidth / list.lines[0].halfWidth, 3.0, 1e-6);
+  EXPECT_NEAR(list.lines[0].halfWidth, style.chainWidth * 0.5 * 10.0 * 0.5, 1e-6);
+  // With chains the grains fade towards the background.
+  DrawList grains;
+  addGrains(grains, s, map, defaultMap(), {0.2, 1.2}, style);
+  const Color plain = defaultMap().sample(0.3);
+  EXPECT_GT(grains.disks[0].fill.g, plain.g);
+}
+
+TEST(SceneBuilder, OverlaysSayQuakeTimePsiSceneAndBackend) {
+  sim::Snapshot s = testing::paperExtremes();
+  EXPECT_EQ(quakeLabel(s), "quake 500");
+  EXPECT_EQ(timeLabel(s), "t = 6262.5 s");
+  EXPECT_EQ(psiLabel(s), "Ψ = 0.418");
+  EXPECT_EQ(sourceLabel(s), "reference · soft");
+  DrawList list;
+  addOverlays(list, s, {0, 0, 600, 600}, "(b)", PanelStyle{});
+  std::vector<std::string> texts;
+  for (const auto& t : list.texts) texts.push_back(t.text);
+  EXPECT_EQ(texts, (std::vector<std::string>{"(b)", "quake 500", "t = 6262.5 s",
+                                             "reference · soft", "Ψ = 0.418"}));
+  EXPECT_TRUE(list.texts[0].bold);
+  // During a quake the frame says so; without overlays only the label remains.
+  s.periodEnd = false;
+  s.time = 12.5 * 500 + 0.6;
+  DrawList shaking;
+  addOverlays(shaking, s, {0, 0, 600, 600}, "", PanelStyle{});
+  bool said = false;
+  for (const auto& t : shaking.texts) said = said || t.text == "shaking";
+  EXPECT_TRUE(said);
+  PanelStyle quiet;
+  quiet.overlays = false;
+  DrawList bare;
+  addOverlays(bare, s, {0, 0, 600, 600}, "(a)", quiet);
+  ASSERT_EQ(bare.texts.size(), 1u);
+  EXPECT_EQ(bare.texts[0].text, "(a)");
+}
+
+TEST(SceneBuilder, ColourBarRowsFollowTheColormapUpwards) {
+  const Colormap cm = defaultMap();
+  DrawList list;
+  addColorBar(list, {600, 0, 100, 400}, cm, {0.2, 1.2}, PanelStyle{});
+  // One rectangle per pixel row between 15 % and 85 % of the strip height (rows 60 … 339),
+  // sampled at the row centre, t rising upwards: large (blue) at the top.
+  const LineItem& top = list.lines.front();
+  EXPECT_FLOAT_EQ(top.y0, 60.5f);
+  EXPECT_EQ(toRgba8(top.color), toRgba8(cm.sample((340.0 - 60.5) / 280.0)));
+  const LineItem& bottom = list.lines[279];
+  EXPECT_FLOAT_EQ(bottom.y0, 339.5f);
+  EXPECT_EQ(toRgba8(bottom.color), toRgba8(cm.sample(0.5 / 280.0)));
+  std::vector<std::string> ticks;
+  for (const auto& t : list.texts) ticks.push_back(t.text);
+  EXPECT_EQ(ticks, (std::vector<std::string>{"0.2", "0.4", "0.6", "0.8", "1.0", "1.2", "radius"}));
+}
+
+TEST(SceneBuilder, TicksAndLetters) {
+  const auto t = colorBarTicks(0.2, 1.2);
+  ASSERT_EQ(t.size(), 6u);
+  EXPECT_NEAR(t.front(), 0.2, 1e-12);
+  EXPECT_NEAR(t.back(), 1.2, 1e-12);
+  EXPECT_EQ(colorBarTicks(0.0, 100.0).size(), 6u);  // 0, 20, …, 100
+  EXPECT_EQ(panelLetter(0), "(a)");
+  EXPECT_EQ(panelLetter(3), "(d)");
+  EXPECT_EQ(panelLetter(26), "(aa)");
+}
+
+}  // namespace
+}  // namespace rubble::render

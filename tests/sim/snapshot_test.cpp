@@ -1,0 +1,56 @@
+// Snapshots taken from a live world carry what pictures need, and nothing stale.
+
+#include "sim/snapshot.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/observables.h"
+#include "test_worlds.h"
+
+namespace rubble::sim {
+namespace {
+
+TEST(Snapshot, CopiesTheWorldAndItsContactsWhenAsked) {
+  SceneDef scene = testing::smallPileScene(60);
+  scene.name = "pile";
+  auto world = testing::makeWorld(scene);
+  ASSERT_TRUE(world);
+  while (world->step() != StepOutcome::PeriodEnd) {
+  }
+  const Snapshot s = takeSnapshot(*world, true);
+  EXPECT_EQ(s.scene, "pile");
+  EXPECT_EQ(s.backend, "soft");
+  EXPECT_EQ(s.quake, 0);
+  EXPECT_TRUE(s.periodEnd);
+  EXPECT_DOUBLE_EQ(s.time, scene.quake.period);
+  EXPECT_DOUBLE_EQ(s.bigPsi, normalizedPsi(world->model(), world->state()));
+  EXPECT_EQ(s.x, world->state().x);
+  EXPECT_EQ(s.angle, world->state().angle);
+  EXPECT_EQ(s.radius, world->model().radius);
+  EXPECT_TRUE(s.hasContacts);
+  std::vector<ContactSample> contacts;
+  world->backend().contacts(world->model(), world->state(), contacts);
+  ASSERT_EQ(s.contacts.size(), contacts.size());
+  ASSERT_FALSE(contacts.empty());  // a collapsed pile touches
+  EXPECT_EQ(s.contacts[0].fn, contacts[0].fn);
+  EXPECT_FALSE(takeSnapshot(*world, false).hasContacts);
+}
+
+TEST(Snapshot, ShakingOnlyInsideAQuake) {
+  Snapshot s;
+  s.quakePeriod = 12.5;
+  s.quakeDuration = 1.25;
+  s.periodEnd = false;
+  s.time = 5.0;  // initial collapse: no quake yet
+  EXPECT_FALSE(s.shaking());
+  s.time = 25.6;  // quake 2 runs over [25, 26.25)
+  EXPECT_TRUE(s.shaking());
+  s.time = 26.3;
+  EXPECT_FALSE(s.shaking());
+  s.time = 25.0;  // the period end of period 1 is the instant before quake 2
+  s.periodEnd = true;
+  EXPECT_FALSE(s.shaking());
+}
+
+}  // namespace
+}  // namespace rubble::sim
