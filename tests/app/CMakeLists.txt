@@ -6,3 +6,14 @@ rubble_test(app_tests
     run_command_test.cpp
   LIBS rubble_app)
 add_dependencies(app_tests rubble)
+
+# `rubble snap` and `rubble movie` (only when the renderer is built).
+if(TARGET rubble_render)
+  rubble_test(app_picture_tests
+    SOURCES
+      snap_command_test.cpp
+      movie_command_test.cpp
+    LIBS rubble_render PkgConfig::RUBBLE_AV
+    LABELS render)
+  add_dependencies(app_picture_tests rubble)
+endif()

@@ -1,0 +1,89 @@
+// `rubble movie` through the real binary: an MP4 with one frame per recorded frame, a PNG
+// sequence, and the errors.
+
+#include <gtest/gtest.h>
+
+extern "C" {
+#include <libavformat/avformat.h>
+}
+
+#include "picture_commands_test.h"
+#include "render/png_io.h"
+
+namespace rubble::app {
+namespace {
+
+using testing::PictureRun;
+using testing::rubble;
+
+struct Probe {
+  int frames = 0, width = 0, height = 0;
+};
+
+Probe probe(const std::string& path) {
+  Probe p;
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return p;
+  avformat_find_stream_info(fmt, nullptr);
+  p.width = fmt->streams[0]->codecpar->width;
+  p.height = fmt->streams[0]->codecpar->height;
+  AVPacket* pkt = av_packet_alloc();
+  while (av_read_frame(fmt, pkt) >= 0) {
+    p.frames += pkt->stream_index == 0;
+    av_packet_unref(pkt);
+  }
+  av_packet_free(&pkt);
+  avformat_close_input(&fmt);
+  return p;
+}
+
+// The fixture's run: period ends 0..3, and quake 1 every 0.25 s (steps 500 … 3500: 7 frames).
+constexpr int kAllFrames = 4 + 7;
+
+TEST_F(PictureRun, MovieHasOneFramePerRecordedFrame) {
+  const std::string out = (dir / "all.mp4").string();
+  const auto r = rubble("movie " + run + " --out " + out + " --size 320x240 --fps 10");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Probe p = probe(out);
+  EXPECT_EQ(p.frames, kAllFrames);
+  EXPECT_EQ(p.width, 320);
+  EXPECT_EQ(p.height, 240);
+  // --from/--to select quakes; --every thins.
+  const std::string part = (dir / "part.mp4").string();
+  ASSERT_EQ(rubble("movie " + run + " --out " + part + " --size 160x120 --from 1 --to 1").code, 0);
+  EXPECT_EQ(probe(part).frames, 7 + 1);  // quake 1's slow-motion frames and its period end
+  ASSERT_EQ(rubble("movie " + run + " --out " + part + " --size 160x120 --every 2").code, 0);
+  EXPECT_EQ(probe(part).frames, (kAllFrames + 1) / 2);
+}
+
+TEST_F(PictureRun, MovieAsAPngSequence) {
+  const std::string seq = (dir / "seq").string();
+  const auto r = rubble("movie " + run + " --frames-dir " + seq + " --size 64x48 --from 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"/frame_000000.png", "/frame_000001.png"}) {
+    auto png = render::readPng(seq + f);
+    ASSERT_TRUE(png) << f;
+    EXPECT_EQ(png->width, 64);
+  }
+  EXPECT_FALSE(std::filesystem::exists(seq + "/frame_000002.png"));
+}
+
+TEST_F(PictureRun, MovieErrorsSayWhatToDo) {
+  const std::string out = (dir / "bad.mp4").string();
+  auto r = rubble("movie " + run + " --out " + out + " --encoder no_such_encoder");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("'no_such_encoder' is not in this libavcodec"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--frames-dir"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  r = rubble("movie " + run + " --out " + out + " --size 321x240");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("even"), std::string::npos) << r.output;
+  r = rubble("movie " + run + " --out " + out + " --from 50");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no recorded frame between quakes 50"), std::string::npos) << r.output;
+  r = rubble("movie " + run);
+  EXPECT_EQ(r.code, 2);
+}
+
+}  // namespace
+}  // namespace rubble::app
