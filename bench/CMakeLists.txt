@@ -12,3 +12,6 @@ endfunction()
 
 rubble_bench(bench_soft_step SOURCES bench_soft_step.cpp LIBS rubble_sim)
 rubble_bench(quake_energy SOURCES quake_energy.cpp LIBS rubble_sim)
+if(TARGET rubble_render)
+  rubble_bench(bench_render SOURCES bench_render.cpp LIBS rubble_render)
+endif()

@@ -16,7 +16,8 @@ inline constexpr int kDefaultPngLevel = 3;
 /// How a PNG is compressed.
 struct PngOptions {
   int level = kDefaultPngLevel;  ///< zlib level 0 (store) .. 9 (smallest, slowest)
-  bool filters = true;           ///< let libpng choose row filters (smaller files, slower)
+  bool filters = false;          ///< let libpng choose row filters: slower and, for flat-colour
+                                 ///< pictures like ours, larger (docs/PERFORMANCE.md)
 };
 
 /// Encodes an image as an RGB PNG in memory.

@@ -150,8 +150,10 @@ std::vector<double> colorBarTicks(double lo, double hi) {
   const double decade = std::pow(10.0, std::floor(std::log10(hi - lo)));
   for (double m : {0.1, 0.2, 0.25, 0.5, 1.0, 2.0, 2.5, 5.0, 10.0}) {
     const double step = m * decade;
-    const double first = std::ceil(lo / step - 1e-9) * step;
-    const int count = static_cast<int>(std::floor((hi - first) / step + 1e-9)) + 1;
+    // Ends within 2 % of a step still get their tick: radii stored as float32 put the paper's
+    // range at [0.2003, 1.1998], and its ticks belong at 0.2 and 1.2.
+    const double first = std::ceil(lo / step - 0.02) * step;
+    const int count = static_cast<int>(std::floor((hi - first) / step + 0.02)) + 1;
     if (count > 7) continue;
     for (int k = 0; k < count; ++k) ticks.push_back(first + k * step);
     return ticks;

@@ -17,3 +17,14 @@ rubble_test(render_gl_tests
     movie_writer_test.cpp
   LIBS rubble_render PkgConfig::RUBBLE_AV
   LABELS render)
+
+# Smoke tests of the picture examples (examples/*.sh), shrunk to a few quakes and frames.
+set(smoke "${CMAKE_BINARY_DIR}/examples_smoke")
+foreach(example fig2_grid lobe_movie slow_quake_movie force_chains)
+  add_test(NAME examples.${example}
+    COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble QUAKES=2 PANELS=0,1,2 QUAKE=1 FRAMES_EVERY=1s
+            RUN=${smoke}/${example} OUT=${smoke}/${example}.out
+            bash ${CMAKE_SOURCE_DIR}/examples/${example}.sh
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(examples.${example} PROPERTIES LABELS examples)
+endforeach()

@@ -151,6 +151,10 @@ TEST(SceneBuilder, TicksAndLetters) {
   EXPECT_NEAR(t.front(), 0.2, 1e-12);
   EXPECT_NEAR(t.back(), 1.2, 1e-12);
   EXPECT_EQ(colorBarTicks(0.0, 100.0).size(), 6u);  // 0, 20, …, 100
+  const auto nearly = colorBarTicks(0.2003, 1.1998);  // float32 radii of the paper's range
+  ASSERT_EQ(nearly.size(), 6u);
+  EXPECT_NEAR(nearly.front(), 0.2, 1e-12);
+  EXPECT_NEAR(nearly.back(), 1.2, 1e-12);
   EXPECT_EQ(panelLetter(0), "(a)");
   EXPECT_EQ(panelLetter(3), "(d)");
   EXPECT_EQ(panelLetter(26), "(aa)");

@@ -1,0 +1,172 @@
+// Rendering costs: draw list + OSMesa render + read-back per frame (1000 and 100 000 grains at
+// 1024² and 2048²), PNG encoding at several zlib levels, and 1080p H.264 encoding in frames/s.
+// Run: build/bench/bench_render  (results in docs/PERFORMANCE.md, "Rendering")
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <random>
+
+#include "render/colormap.h"
+#include "render/figure.h"
+#include "render/movie_writer.h"
+#include "render/png_io.h"
+#include "render/renderer.h"
+#include "sim/snapshot.h"
+
+namespace {
+
+using namespace rubble;
+
+// n grains of the paper's populations (20 % large) on a hexagonal lattice inside a disk, about
+// as dense as a collapsed pile (large grains overlap their neighbours a little: the renderer
+// does not care).
+sim::Snapshot pile(int n, std::uint64_t seed = 7) {
+  sim::Snapshot s;
+  s.scene = "bench";
+  s.backend = "soft";
+  s.periodEnd = true;
+  std::mt19937_64 bits(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double spacing = 1.5;  // a lattice cell holds spacing² √3/2 of area per grain
+  const double radius = spacing * std::sqrt(n * std::sqrt(3.0) / 2.0 / M_PI) + spacing;
+  for (int row = -1000; row <= 1000 && static_cast<int>(s.x.size()) < n; ++row)
+    for (int col = -1000; col <= 1000 && static_cast<int>(s.x.size()) < n; ++col) {
+      const double x = spacing * (col + 0.5 * (row & 1)), y = spacing * row * std::sqrt(3.0) / 2;
+      if (std::hypot(x, y) > radius) continue;
+      const bool large = u(bits) < 0.2;
+      s.x.push_back(x);
+      s.y.push_back(y);
+      s.radius.push_back(large ? 0.8 + 0.4 * u(bits) : 0.4 + 0.2 * u(bits));
+      s.large.push_back(large ? 1 : 0);
+      s.angle.push_back(6.28 * u(bits));
+    }
+  return s;
+}
+
+render::Renderer& renderer() {
+  static std::unique_ptr<render::Renderer> r = [] {
+    auto made = render::Renderer::create();
+    if (!made) std::abort();
+    return std::move(*made);
+  }();
+  return *r;
+}
+
+const render::Colormap& colormap() {
+  static const render::Colormap map =
+      *render::Colormap::load(render::kDefaultColormap, RUBBLE_SOURCE_DIR "/assets");
+  return map;
+}
+
+// One square panel of `size` px plus the colour bar, overlays on: what `rubble snap` draws.
+render::FigureStyle panelStyle(int size, bool marks) {
+  render::FigureStyle style;
+  style.panelSize = size;
+  style.panel.marks = marks;
+  return style;
+}
+
+void BM_RenderFrame(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0)), size = static_cast<int>(st.range(1));
+  const sim::Snapshot s = pile(n);
+  const render::FigureStyle style = panelStyle(size, st.range(2) != 0);
+  for (auto _ : st) {
+    auto list = render::buildFigure({&s}, {""}, colormap(), style);
+    if (!renderer().render(*list)) st.SkipWithError("render failed");
+    benchmark::DoNotOptimize(renderer().image().rgba.data());
+  }
+  st.counters["grains"] = static_cast<double>(s.size());
+  st.counters["pixels"] = static_cast<double>(renderer().image().width) * renderer().image().height;
+}
+BENCHMARK(BM_RenderFrame)
+    ->ArgNames({"grains", "px", "marks"})
+    ->Args({1000, 1024, 0})
+    ->Args({1000, 1024, 1})
+    ->Args({1000, 2048, 0})
+    ->Args({100000, 1024, 0})
+    ->Args({100000, 2048, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+
+// The GL-free part alone: snapshot to draw list.
+void BM_BuildDrawList(benchmark::State& st) {
+  const sim::Snapshot s = pile(static_cast<int>(st.range(0)));
+  const render::FigureStyle style = panelStyle(1024, false);
+  for (auto _ : st) benchmark::DoNotOptimize(render::buildFigure({&s}, {""}, colormap(), style));
+}
+BENCHMARK(BM_BuildDrawList)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+// PNG of a rendered 1000-grain 1024² frame: zlib level and libpng's row filters.
+void BM_PngEncode(benchmark::State& st) {
+  const sim::Snapshot s = pile(1000);
+  auto list = render::buildFigure({&s}, {""}, colormap(), panelStyle(1024, false));
+  renderer().render(*list);
+  const render::Image image = renderer().image();
+  const render::PngOptions o{static_cast<int>(st.range(0)), st.range(1) != 0};
+  std::size_t bytes = 0;
+  for (auto _ : st) bytes = render::encodePng(image, o)->size();
+  st.counters["kB"] = static_cast<double>(bytes) / 1000.0;
+}
+BENCHMARK(BM_PngEncode)
+    ->ArgNames({"level", "filters"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({3, 0})
+    ->Args({3, 1})
+    ->Args({6, 1})
+    ->Args({9, 1})
+    ->Unit(benchmark::kMillisecond);
+
+// A 300-frame 1080p movie of a 1000-grain pile whose grains drift a little every frame (so the
+// encoder sees motion): render + encode per frame, reported as frames/s.
+void BM_Movie1080p(benchmark::State& st) {
+  const bool encodeOnly = st.range(0) != 0;
+  sim::Snapshot s = pile(1000);
+  render::FigureStyle style = panelStyle(0, false);
+  style.width = 1920;
+  style.height = 1080;
+  style.view = render::fitView({&s}, 0.1);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "rubble_bench_movie.mp4").string();
+  std::mt19937_64 bits(1);
+  std::normal_distribution<double> jitter(0.0, 0.02);
+  constexpr int kFrames = 300;
+  auto list = render::buildFigure({&s}, {""}, colormap(), style);
+  renderer().render(*list);
+  const render::Image still = renderer().image();
+  for (auto _ : st) {
+    auto movie = render::MovieWriter::open(path, render::MovieOptions{});
+    for (int f = 0; f < kFrames; ++f) {
+      if (encodeOnly) {
+        (*movie)->addFrame(still);
+        continue;
+      }
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        s.x[i] += jitter(bits);
+        s.y[i] += jitter(bits);
+      }
+      auto frame = render::buildFigure({&s}, {""}, colormap(), style);
+      renderer().render(*frame);
+      (*movie)->addFrame(renderer().image());
+    }
+    (*movie)->finish();
+  }
+  std::filesystem::remove(path);
+  st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(kFrames) * st.iterations(),
+                                                   benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Movie1080p)
+    ->ArgName("encode_only")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
