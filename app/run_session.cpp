@@ -13,6 +13,7 @@
 #include "sim/checkpoint.h"
 #include "sim/json_writer.h"
 #include "sim/observables.h"
+#include "sim/run_analysis.h"
 #include "sim/scene_io.h"
 #include "sim/world.h"
 
@@ -94,6 +95,7 @@ std::string summaryJson(const sim::World& w, const RunOutcome& out, const std::s
       maxComKe = std::max(maxComKe, r.comKinetic);
       maxOverlap = std::max(maxOverlap, r.maxOverlap);
     }
+    sim::writeAnalysis(j, sim::analyzeSeries(out.series));
     j.beginObject("health");
     j.value("max_com_offset", maxOffset).value("max_com_kinetic", maxComKe);
     j.value("max_overlap", maxOverlap);

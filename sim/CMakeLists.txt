@@ -2,6 +2,7 @@
 find_package(tomlplusplus REQUIRED)
 
 add_library(rubble_sim STATIC
+  angular_modes.cpp
   atomic_file.cpp
   backend_registry.cpp
   checkpoint.cpp
@@ -11,15 +12,18 @@ add_library(rubble_sim STATIC
   observables.cpp
   placement.cpp
   quake_schedule.cpp
+  run_analysis.cpp
   scene_io.cpp
   scene_params.cpp
+  segregation_fit.cpp
   series.cpp
   world.cpp
   backends/soft/neighbor_list.cpp
   backends/soft/soft_backend.cpp
 )
 rubble_expose_headers(rubble_sim sim)
-target_link_libraries(rubble_sim PRIVATE tomlplusplus::tomlplusplus)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(rubble_sim PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen)
 
 if(RUBBLE_WITH_BOX2D)
   find_package(box2d QUIET)

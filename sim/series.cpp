@@ -3,8 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
+#include "sim/angular_modes.h"
 #include "sim/observables.h"
 #include "sim/world.h"
 
@@ -20,7 +22,10 @@ struct ColumnDef {
 
 #define RUBBLE_COL(name, unit, doc, field, integer)                                       \
   {{name, unit, doc}, [](const SeriesRow& r) { return static_cast<double>(r.field); },   \
-   [](SeriesRow& r, double v) { r.field = static_cast<decltype(r.field)>(v); }, integer}
+   [](SeriesRow& r, double v) {                                                          \
+     r.field = static_cast<std::remove_reference_t<decltype(r.field)>>(v);              \
+   },                                                                                    \
+   integer}
 
 const std::vector<ColumnDef>& columnDefs() {
   static const std::vector<ColumnDef> defs = {
@@ -47,6 +52,18 @@ const std::vector<ColumnDef>& columnDefs() {
       RUBBLE_COL("d_all", "m", "mean displacement since the previous period end", dAll, false),
       RUBBLE_COL("d_small", "m", "mean displacement of small grains", dSmall, false),
       RUBBLE_COL("d_large", "m", "mean displacement of large grains", dLarge, false),
+      RUBBLE_COL("mode_1", "", "angular Fourier amplitude A_1 of surface large grains", modes[0], false),
+      RUBBLE_COL("mode_2", "", "A_2", modes[1], false),
+      RUBBLE_COL("mode_3", "", "A_3", modes[2], false),
+      RUBBLE_COL("mode_4", "", "A_4", modes[3], false),
+      RUBBLE_COL("mode_5", "", "A_5", modes[4], false),
+      RUBBLE_COL("mode_6", "", "A_6", modes[5], false),
+      RUBBLE_COL("mode_7", "", "A_7", modes[6], false),
+      RUBBLE_COL("mode_8", "", "A_8", modes[7], false),
+      RUBBLE_COL("lobes", "", "number of lobes: the dominant mode if A_k > 3x noise, else 0", lobes,
+                 true),
+      RUBBLE_COL("lobe_significance", "", "A_dominant / noise of randomly placed grains",
+                 lobeSignificance, false),
       RUBBLE_COL("steps", "", "steps integrated in the period", steps, true),
       RUBBLE_COL("rest_skipped", "", "1 if rest detection ended the period early", restSkipped,
                  true),
@@ -112,6 +129,10 @@ SeriesRow observePeriodEnd(const World& world, const GrainState* previous) {
     row.dSmall = ns ? small / static_cast<double>(ns) : 0.0;
     row.dLarge = nl ? large / static_cast<double>(nl) : 0.0;
   }
+  const AngularModes modes = surfaceLargeGrainModes(m, s);
+  for (int k = 1; k <= kAngularModes; ++k) row.modes[k - 1] = modes.amplitude[k];
+  row.lobes = modes.lobes;
+  row.lobeSignificance = modes.significance;
   row.steps = world.stepsIntegratedInPeriod();
   row.restSkipped = world.skippedRest() ? 1 : 0;
   return row;

@@ -32,6 +32,10 @@ struct SeriesRow {
   double dAll = 0.0;             ///< d̄: mean |Δr| since the previous period end [m]
   double dSmall = 0.0;           ///< d̄_s: the same over small grains [m]
   double dLarge = 0.0;           ///< d̄_l: the same over large grains [m]
+  double modes[8] = {};          ///< A_1..A_8: angular Fourier amplitudes of the surface-shell
+                                 ///< large grains (sim/angular_modes.h)
+  std::int64_t lobes = 0;        ///< significant dominant mode (0 = none): number of lobes
+  double lobeSignificance = 0.0; ///< A_dominant / random-placement noise
   std::int64_t steps = 0;        ///< steps integrated in the period (fewer after a rest skip)
   std::int64_t restSkipped = 0;  ///< 1 if rest detection ended the period early
 };

@@ -7,6 +7,9 @@ rubble_test(sim_unit_tests
     random_test.cpp
     observables_test.cpp
     contact_restitution_test.cpp
+    angular_modes_test.cpp
+    segregation_fit_test.cpp
+    series_test.cpp
   LIBS rubble_sim)
 
 # Physics against analytic values (paper model), and determinism/restart.

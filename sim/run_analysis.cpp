@@ -1,0 +1,76 @@
+#include "sim/run_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rubble::sim {
+
+RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows) {
+  RunAnalysis a;
+  std::vector<double> n, psi;
+  for (const SeriesRow& r : rows) {
+    n.push_back(static_cast<double>(r.quake));
+    psi.push_back(r.bigPsi);
+  }
+  a.fit = fitSaturatingExponential(n, psi);
+  // Mobility window: the first τ quakes (rows 1..ceil τ), all rows when τ is unknown or longer.
+  const int available = static_cast<int>(rows.size()) - 1;
+  int window = available;
+  if (a.fit.ok() && std::ceil(a.fit.tau) <= available) {
+    window = std::max(1, static_cast<int>(std::ceil(a.fit.tau)));
+    a.mobility.coversTau = true;
+  }
+  a.mobility.quakes = std::max(0, window);
+  for (int i = 1; i <= window; ++i) {
+    const SeriesRow& r = rows[static_cast<std::size_t>(i)];
+    a.mobility.dAll += r.dAll;
+    a.mobility.dSmall += r.dSmall;
+    a.mobility.dLarge += r.dLarge;
+    a.alphaS += r.slidingFraction;
+    a.alphaSRest += r.restSliding;
+    a.coordination += r.coordination;
+  }
+  if (window > 0) {
+    const double w = window;
+    a.mobility.dAll /= w;
+    a.mobility.dSmall /= w;
+    a.mobility.dLarge /= w;
+    a.alphaS /= w;
+    a.alphaSRest /= w;
+    a.coordination /= w;
+  }
+  if (!rows.empty()) {
+    a.finalLobes = static_cast<int>(rows.back().lobes);
+    const std::size_t from = rows.size() - std::max<std::size_t>(1, rows.size() / 4);
+    for (std::size_t i = from; i < rows.size(); ++i) a.meanLobes += static_cast<double>(rows[i].lobes);
+    a.meanLobes /= static_cast<double>(rows.size() - from);
+  }
+  return a;
+}
+
+void writeAnalysis(JsonWriter& j, const RunAnalysis& a) {
+  j.beginObject("analysis");
+  j.beginObject("psi_fit");
+  j.value("model", "Psi(n) = Psi_inf (1 - exp(-n / tau))");
+  j.value("status", a.fit.status);
+  if (!a.fit.reason.empty()) j.value("reason", a.fit.reason);
+  j.value("points", a.fit.points);
+  if (a.fit.ok()) {
+    j.value("psi_inf", a.fit.psiInf).value("psi_inf_error", a.fit.psiInfError);
+    j.value("tau", a.fit.tau).value("tau_error", a.fit.tauError);
+    j.value("correlation", a.fit.correlation);
+    j.value("rms_residual", a.fit.rmsResidual).value("r_squared", a.fit.rSquared);
+  }
+  j.endObject();
+  j.beginObject("mobility");
+  j.value("d_all", a.mobility.dAll).value("d_small", a.mobility.dSmall);
+  j.value("d_large", a.mobility.dLarge).value("d_large_minus_small", a.mobility.dLarge - a.mobility.dSmall);
+  j.value("quakes", a.mobility.quakes).value("covers_tau", a.mobility.coversTau);
+  j.endObject();
+  j.value("alpha_s", a.alphaS).value("alpha_s_rest", a.alphaSRest);
+  j.value("coordination", a.coordination);
+  j.value("final_lobes", a.finalLobes).value("mean_lobes_last_quarter", a.meanLobes);
+  j.endObject();
+}
+
+}  // namespace rubble::sim

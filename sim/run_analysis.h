@@ -1,0 +1,37 @@
+#pragma once
+// What a run's series says about the paper's questions (DESIGN.md §3): the Ψ fit, the mobility
+// over the first τ quakes, the sliding fraction and the lobes.
+
+#include <vector>
+
+#include "sim/json_writer.h"
+#include "sim/segregation_fit.h"
+#include "sim/series.h"
+
+namespace rubble::sim {
+
+/// Mean displacements between consecutive quakes over the first τ quakes (paper §IV B).
+struct Mobility {
+  double dAll = 0.0;     ///< d̄ [m]
+  double dSmall = 0.0;   ///< d̄_s [m]
+  double dLarge = 0.0;   ///< d̄_l [m]
+  int quakes = 0;        ///< quakes averaged (rows 1..quakes)
+  bool coversTau = false;  ///< false when the run is shorter than τ (or τ unknown): all rows used
+};
+
+struct RunAnalysis {
+  ExponentialFit fit;         ///< Ψ(n) = Ψ∞ (1 - e^{-n/τ}), rows n >= 0
+  Mobility mobility;
+  double alphaS = 0.0;        ///< mean of alpha_s over the rows of the mobility window
+  double alphaSRest = 0.0;    ///< mean of alpha_s_rest over the same rows
+  double coordination = 0.0;  ///< mean coordination at period ends, same rows
+  int finalLobes = 0;         ///< lobes of the last row
+  double meanLobes = 0.0;     ///< mean lobes over the last quarter of the rows
+};
+
+/// Analyses a series (rows in quake order, row 0 first).
+RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows);
+/// Writes the analysis as the "analysis" object of a summary.
+void writeAnalysis(JsonWriter& json, const RunAnalysis& a);
+
+}  // namespace rubble::sim
