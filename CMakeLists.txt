@@ -22,15 +22,21 @@ option(RUBBLE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
-# rubble_expose_headers(<target> <layer>): makes "<layer>/..." includable by <target> and its users,
-# and nothing else of the source tree.
-function(rubble_expose_headers target layer)
+# rubble_expose_headers_root(<layer>): only creates the include root (for layers whose targets
+# live in subdirectories and add it themselves).
+function(rubble_expose_headers_root layer)
   set(root "${CMAKE_BINARY_DIR}/include_${layer}")
   file(MAKE_DIRECTORY "${root}")
   if(NOT EXISTS "${root}/${layer}")
     file(CREATE_LINK "${CMAKE_SOURCE_DIR}/${layer}" "${root}/${layer}" SYMBOLIC)
   endif()
-  target_include_directories(${target} PUBLIC "${root}")
+endfunction()
+
+# rubble_expose_headers(<target> <layer>): makes "<layer>/..." includable by <target> and its users,
+# and nothing else of the source tree.
+function(rubble_expose_headers target layer)
+  rubble_expose_headers_root(${layer})
+  target_include_directories(${target} PUBLIC "${CMAKE_BINARY_DIR}/include_${layer}")
 endfunction()
 
 enable_testing()

@@ -2,13 +2,15 @@
 add_library(rubble_app STATIC
   cli_args.cpp
   keys_command.cpp
+  plot_command.cpp
   progress.cpp
   run_command.cpp
+  run_data.cpp
   run_session.cpp
   scene_args.cpp
 )
 rubble_expose_headers(rubble_app app)
-target_link_libraries(rubble_app PUBLIC rubble_sim)
+target_link_libraries(rubble_app PUBLIC rubble_sim rubble_plot)
 target_compile_definitions(rubble_app PUBLIC RUBBLE_VERSION="${PROJECT_VERSION}")
 
 add_executable(rubble main.cpp)

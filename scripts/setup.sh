@@ -10,6 +10,7 @@ packages=(
   libbox2d-dev                                 # sim/backends/box2d
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core   # render
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # movies (H.264 via libx264)
+  libplplot-dev plplot-driver-cairo            # plots (PNG, SVG, PDF)
 )
 
 missing=()

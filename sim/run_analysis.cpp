@@ -13,6 +13,7 @@ RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows) {
     psi.push_back(r.bigPsi);
   }
   a.fit = fitSaturatingExponential(n, psi);
+  a.offsetFit = fitSaturatingExponential(n, psi, true);
   // Mobility window: the first τ quakes (rows 1..ceil τ), all rows when τ is unknown or longer.
   const int available = static_cast<int>(rows.size()) - 1;
   int window = available;
@@ -48,20 +49,31 @@ RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows) {
   return a;
 }
 
-void writeAnalysis(JsonWriter& j, const RunAnalysis& a) {
-  j.beginObject("analysis");
-  j.beginObject("psi_fit");
-  j.value("model", "Psi(n) = Psi_inf (1 - exp(-n / tau))");
-  j.value("status", a.fit.status);
-  if (!a.fit.reason.empty()) j.value("reason", a.fit.reason);
-  j.value("points", a.fit.points);
-  if (a.fit.ok()) {
-    j.value("psi_inf", a.fit.psiInf).value("psi_inf_error", a.fit.psiInfError);
-    j.value("tau", a.fit.tau).value("tau_error", a.fit.tauError);
-    j.value("correlation", a.fit.correlation);
-    j.value("rms_residual", a.fit.rmsResidual).value("r_squared", a.fit.rSquared);
+namespace {
+
+void writeFit(JsonWriter& j, const char* key, const ExponentialFit& f) {
+  j.beginObject(key);
+  j.value("model", f.withOffset ? "Psi(n) = Psi_0 + (Psi_inf - Psi_0) (1 - exp(-n / tau))"
+                                : "Psi(n) = Psi_inf (1 - exp(-n / tau))");
+  j.value("status", f.status);
+  if (!f.reason.empty()) j.value("reason", f.reason);
+  j.value("points", f.points);
+  if (f.ok()) {
+    j.value("psi_inf", f.psiInf).value("psi_inf_error", f.psiInfError);
+    j.value("tau", f.tau).value("tau_error", f.tauError);
+    if (f.withOffset) j.value("psi_0", f.psi0).value("psi_0_error", f.psi0Error);
+    j.value("correlation", f.correlation);
+    j.value("rms_residual", f.rmsResidual).value("r_squared", f.rSquared);
   }
   j.endObject();
+}
+
+}  // namespace
+
+void writeAnalysis(JsonWriter& j, const RunAnalysis& a) {
+  j.beginObject("analysis");
+  writeFit(j, "psi_fit", a.fit);
+  writeFit(j, "psi_fit_offset", a.offsetFit);
   j.beginObject("mobility");
   j.value("d_all", a.mobility.dAll).value("d_small", a.mobility.dSmall);
   j.value("d_large", a.mobility.dLarge).value("d_large_minus_small", a.mobility.dLarge - a.mobility.dSmall);

@@ -20,7 +20,8 @@ struct Mobility {
 };
 
 struct RunAnalysis {
-  ExponentialFit fit;         ///< Ψ(n) = Ψ∞ (1 - e^{-n/τ}), rows n >= 0
+  ExponentialFit fit;         ///< Ψ(n) = Ψ∞ (1 - e^{-n/τ}), rows n >= 0 (the paper's form)
+  ExponentialFit offsetFit;   ///< Ψ0 + (Ψ∞ - Ψ0)(1 - e^{-n/τ}): the initial mixture's Ψ free
   Mobility mobility;
   double alphaS = 0.0;        ///< mean of alpha_s over the rows of the mobility window
   double alphaSRest = 0.0;    ///< mean of alpha_s_rest over the same rows

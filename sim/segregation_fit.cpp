@@ -6,30 +6,39 @@
 
 namespace rubble::sim {
 
-double ExponentialFit::at(double n) const { return psiInf * (1.0 - std::exp(-n / tau)); }
-
 namespace {
 
-// Residuals r_i = Ψ_model(n_i) - ψ_i and Jacobian for parameters p = (Ψ∞, τ):
-// ∂/∂Ψ∞ = 1 - e^{-n/τ}, ∂/∂τ = -Ψ∞ (n/τ²) e^{-n/τ}.
-void evaluate(const Eigen::VectorXd& n, const Eigen::VectorXd& y, const Eigen::Vector2d& p,
-              Eigen::VectorXd& r, Eigen::MatrixX2d& J) {
+// Residuals r_i = model(n_i) - ψ_i and Jacobian. Parameters p = (Ψ∞, τ) or (Ψ∞, τ, Ψ0) for the
+// model Ψ0 + (Ψ∞ - Ψ0)(1 - e^{-n/τ}) (Ψ0 = 0 in the paper's form):
+// ∂/∂Ψ∞ = 1 - e, ∂/∂τ = -(Ψ∞ - Ψ0)(n/τ²) e, ∂/∂Ψ0 = e, with e = e^{-n/τ}.
+void evaluate(const Eigen::VectorXd& n, const Eigen::VectorXd& y, const Eigen::VectorXd& p,
+              Eigen::VectorXd& r, Eigen::MatrixXd& J) {
+  const bool offset = p.size() == 3;
+  const double p0 = offset ? p[2] : 0.0;
   for (Eigen::Index i = 0; i < n.size(); ++i) {
     const double e = std::exp(-n[i] / p[1]);
-    r[i] = p[0] * (1.0 - e) - y[i];
+    r[i] = p0 + (p[0] - p0) * (1.0 - e) - y[i];
     J(i, 0) = 1.0 - e;
-    J(i, 1) = -p[0] * n[i] / (p[1] * p[1]) * e;
+    J(i, 1) = -(p[0] - p0) * n[i] / (p[1] * p[1]) * e;
+    if (offset) J(i, 2) = e;
   }
 }
 
 }  // namespace
 
-ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn, const std::vector<double>& yIn) {
+double ExponentialFit::at(double n) const {
+  return psi0 + (psiInf - psi0) * (1.0 - std::exp(-n / tau));
+}
+
+ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn, const std::vector<double>& yIn,
+                                        bool withOffset) {
   ExponentialFit fit;
+  fit.withOffset = withOffset;
   const Eigen::Index m = static_cast<Eigen::Index>(std::min(nIn.size(), yIn.size()));
+  const Eigen::Index np = withOffset ? 3 : 2;
   fit.points = static_cast<int>(m);
-  if (m < 4) {
-    fit.reason = "needs at least 4 points";
+  if (m < np + 2) {
+    fit.reason = "needs at least " + std::to_string(np + 2) + " points";
     return fit;
   }
   Eigen::VectorXd n(m), y(m);
@@ -38,44 +47,44 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn, const st
     y[i] = yIn[static_cast<std::size_t>(i)];
   }
   const double span = n.maxCoeff() - n.minCoeff();
-  // Start: Ψ∞ from the last fifth of the data, τ where the data first pass (1 - 1/e) of it.
+  // Start: Ψ∞ from the last fifth of the data, Ψ0 from the first point, τ where the data first
+  // pass (1 - 1/e) of the way.
   const Eigen::Index tail = std::max<Eigen::Index>(1, m / 5);
-  Eigen::Vector2d p(y.tail(tail).mean(), std::max(1.0, span / 3.0));
+  Eigen::VectorXd p(np);
+  p[0] = y.tail(tail).mean();
+  p[1] = std::max(1.0, span / 3.0);
+  const double start = withOffset ? y[0] : 0.0;
+  if (withOffset) p[2] = start;
   for (Eigen::Index i = 0; i < m; ++i)
-    if (std::abs(y[i]) >= (1.0 - std::exp(-1.0)) * std::abs(p[0]) && n[i] > 0) {
+    if (std::abs(y[i] - start) >= (1.0 - std::exp(-1.0)) * std::abs(p[0] - start) && n[i] > 0) {
       p[1] = std::max(0.5, n[i]);
       break;
     }
-  if (p[0] == 0.0) p[0] = 1e-3;
+  if (p[0] == start) p[0] = start + 1e-3;
   const double tauFloor = 1e-3 * std::max(1.0, span);
   Eigen::VectorXd r(m);
-  Eigen::MatrixX2d J(m, 2);
+  Eigen::MatrixXd J(m, np);
   evaluate(n, y, p, r, J);
   double ssr = r.squaredNorm(), lambda = 1e-3;
   bool converged = false;
-  for (fit.iterations = 0; fit.iterations < 200; ++fit.iterations) {
-    const Eigen::Matrix2d jtj = J.transpose() * J;
-    const Eigen::Vector2d g = J.transpose() * r;
-    Eigen::Matrix2d a = jtj;
+  for (fit.iterations = 0; fit.iterations < 300; ++fit.iterations) {
+    const Eigen::MatrixXd jtj = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * r;
+    Eigen::MatrixXd a = jtj;
     a.diagonal() += lambda * jtj.diagonal().cwiseMax(1e-12);
-    const Eigen::Vector2d step = a.ldlt().solve(-g);
-    Eigen::Vector2d trial = p + step;
+    const Eigen::VectorXd step = a.ldlt().solve(-g);
+    Eigen::VectorXd trial = p + step;
     trial[1] = std::max(trial[1], tauFloor);  // τ > 0
     Eigen::VectorXd rt(m);
-    Eigen::MatrixX2d Jt(m, 2);
+    Eigen::MatrixXd Jt(m, np);
     evaluate(n, y, trial, rt, Jt);
     const double ssrTrial = rt.squaredNorm();
     if (ssrTrial < ssr) {
-      const double gain = ssr - ssrTrial;
       p = trial;
       r = rt;
       J = Jt;
       ssr = ssrTrial;
       lambda = std::max(lambda / 3.0, 1e-12);
-      if (gain <= 1e-12 * (ssr + 1e-30) && step.norm() <= 1e-9 * (p.norm() + 1e-9)) {
-        converged = true;
-        break;
-      }
       if (step.norm() <= 1e-10 * (p.norm() + 1e-10)) {
         converged = true;
         break;
@@ -90,14 +99,16 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn, const st
   }
   fit.psiInf = p[0];
   fit.tau = p[1];
+  if (withOffset) fit.psi0 = p[2];
   const double mean = y.mean();
   const double sst = (y.array() - mean).square().sum();
   fit.rmsResidual = std::sqrt(ssr / static_cast<double>(m));
   fit.rSquared = sst > 0 ? 1.0 - ssr / sst : 0.0;
-  const double s2 = ssr / static_cast<double>(m - 2);
-  const Eigen::Matrix2d cov = s2 * (J.transpose() * J).inverse();
+  const double s2 = ssr / static_cast<double>(m - np);
+  const Eigen::MatrixXd cov = s2 * (J.transpose() * J).inverse();
   fit.psiInfError = std::sqrt(std::max(0.0, cov(0, 0)));
   fit.tauError = std::sqrt(std::max(0.0, cov(1, 1)));
+  if (withOffset) fit.psi0Error = std::sqrt(std::max(0.0, cov(2, 2)));
   fit.correlation = cov(0, 1) / std::sqrt(std::max(1e-300, cov(0, 0) * cov(1, 1)));
   // Data without a rise drive τ to a boundary (0: a constant; ∞: a straight line), where LM
   // creeps without converging: that is a verdict on the data, not a failure of the fit.
@@ -111,12 +122,12 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn, const st
   if (!converged || !std::isfinite(fit.psiInf) || !std::isfinite(fit.tau) ||
       !std::isfinite(fit.psiInfError) || !std::isfinite(fit.tauError)) {
     fit.status = "not-converged";
-    fit.reason = "Levenberg-Marquardt did not converge in 200 iterations";
+    fit.reason = "Levenberg-Marquardt did not converge in 300 iterations";
     return fit;
   }
-  if (std::abs(fit.psiInf) < 2.0 * fit.psiInfError) {
+  if (std::abs(fit.psiInf - fit.psi0) < 2.0 * std::hypot(fit.psiInfError, fit.psi0Error)) {
     fit.status = "no-trend";
-    fit.reason = "Psi_inf is within 2 standard errors of 0";
+    fit.reason = "the rise Psi_inf - Psi_0 is within 2 standard errors of 0";
   } else if (fit.tau < 1.0) {
     fit.status = "no-trend";
     fit.reason = "tau < 1 quake: the data are a constant";

@@ -75,6 +75,18 @@ TEST(SegregationFit, StraightLineHasNoSaturation) {
   EXPECT_FALSE(f.ok()) << f.psiInf << " " << f.tau;
 }
 
+TEST(SegregationFit, OffsetFormRecoversTheStartingValue) {
+  Rng rng(8);
+  const auto n = quakes(400);
+  std::vector<double> y;
+  for (double q : n) y.push_back(-0.06 + (0.7 + 0.06) * (1 - std::exp(-q / 120.0)) + 0.01 * gauss(rng));
+  const ExponentialFit f = fitSaturatingExponential(n, y, true);
+  ASSERT_TRUE(f.ok()) << f.reason;
+  EXPECT_NEAR(f.psi0, -0.06, 3 * f.psi0Error);
+  EXPECT_NEAR(f.psiInf, 0.7, 3 * f.psiInfError);
+  EXPECT_NEAR(f.tau, 120.0, 3 * f.tauError);
+}
+
 TEST(SegregationFit, TooFewPoints) {
   EXPECT_EQ(fitSaturatingExponential({0, 1, 2}, {0, 0.1, 0.2}).status, "too-few-points");
 }

@@ -1,0 +1,47 @@
+#include "app/run_data.h"
+
+#include <filesystem>
+#include <set>
+
+#include "app/run_session.h"
+#include "sim/atomic_file.h"
+#include "sim/scene_io.h"
+
+namespace rubble::app {
+
+sim::Result<RunData> loadRun(const std::string& dir) {
+  RunFiles files(dir);
+  if (!std::filesystem::is_directory(dir))
+    return sim::Error{"'" + dir + "' is not a run directory"};
+  auto scene = sim::loadScene(files.scene());
+  if (!scene) return scene.error();
+  auto text = sim::readFile(files.series());
+  if (!text) return text.error();
+  auto series = sim::parseSeriesCsv(*text, files.series());
+  if (!series) return series.error();
+  if (series->empty()) return sim::Error{files.series() + " has no rows yet"};
+  RunData run;
+  run.dir = dir;
+  run.label = scene->name;
+  run.scene = *scene;
+  run.series = std::move(*series);
+  run.analysis = sim::analyzeSeries(run.series);
+  return run;
+}
+
+sim::Result<std::vector<RunData>> loadRuns(const std::vector<std::string>& dirs) {
+  std::vector<RunData> runs;
+  for (const std::string& d : dirs) {
+    auto r = loadRun(d);
+    if (!r) return r.error();
+    runs.push_back(std::move(*r));
+  }
+  std::multiset<std::string> names;
+  for (const RunData& r : runs) names.insert(r.label);
+  for (RunData& r : runs)
+    if (names.count(r.label) > 1)
+      r.label = std::filesystem::path(r.dir).filename().string();
+  return runs;
+}
+
+}  // namespace rubble::app

@@ -1,0 +1,7 @@
+# rubble_plot: PLplot (cairo drivers) behind a small declarative API. Used by app/ for Ψ plots,
+# the paper's sweep figures and backend comparisons.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+add_library(rubble_plot STATIC plot.cpp)
+target_link_libraries(rubble_plot PUBLIC rubble_sim PRIVATE PkgConfig::PLPLOT)
+target_include_directories(rubble_plot PUBLIC "${CMAKE_BINARY_DIR}/include_render")

@@ -1,0 +1,285 @@
+#include "render/plot/plot.h"
+
+#include <plplot.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+
+namespace rubble::render::plot {
+namespace {
+
+// Okabe–Ito palette (distinguishable with colour-vision deficiencies), then greys.
+constexpr int kPalette[8][3] = {{0, 114, 178},  {213, 94, 0},  {0, 158, 115}, {204, 121, 167},
+                                {230, 159, 0},  {86, 180, 233}, {0, 0, 0},     {120, 120, 120}};
+constexpr int kFirstData = 2;  // cmap0 index of palette entry 0 (0 = background, 1 = ink)
+
+std::mutex gPlplotMutex;  // PLplot keeps global state
+
+const char* deviceFor(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".png") return "pngcairo";
+  if (ext == ".svg") return "svgcairo";
+  if (ext == ".pdf") return "pdfcairo";
+  return nullptr;
+}
+
+bool deviceAvailable(const char* name) {
+  const char** menu = nullptr;
+  const char** devs = nullptr;
+  int n = 64;
+  menu = new const char*[static_cast<std::size_t>(n)];
+  devs = new const char*[static_cast<std::size_t>(n)];
+  plgDevs(&menu, &devs, &n);
+  bool found = false;
+  for (int i = 0; i < n; ++i) found = found || std::strcmp(devs[i], name) == 0;
+  delete[] menu;
+  delete[] devs;
+  return found;
+}
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool empty() const { return !(lo <= hi); }
+};
+
+// Axis limits in plot coordinates (log10 for log axes), with a 5 % margin when not fixed.
+void limits(Range r, bool log, std::optional<double> fixedLo, std::optional<double> fixedHi,
+            double& lo, double& hi) {
+  if (log) {
+    r.lo = std::log10(r.lo);
+    r.hi = std::log10(r.hi);
+  }
+  if (r.empty()) {
+    r.lo = 0;
+    r.hi = 1;
+  }
+  if (r.hi - r.lo < 1e-12 * (std::abs(r.hi) + 1.0)) {
+    r.lo -= 0.5;
+    r.hi += 0.5;
+  }
+  const double pad = 0.05 * (r.hi - r.lo);
+  lo = fixedLo ? (log ? std::log10(*fixedLo) : *fixedLo) : r.lo - pad;
+  hi = fixedHi ? (log ? std::log10(*fixedHi) : *fixedHi) : r.hi + pad;
+  if (log) {  // PLplot labels decades only: show at least one whole decade
+    if (!fixedLo) lo = std::floor(lo);
+    if (!fixedHi) hi = std::max(std::ceil(hi), lo + 1.0);
+  }
+}
+
+std::vector<double> transformed(const std::vector<double>& v, bool log) {
+  std::vector<double> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = log ? std::log10(v[i]) : v[i];
+  return out;
+}
+
+// Markers as UTF-8 glyphs, drawn by the cairo driver in the plot's font, so the legend shows
+// exactly the glyph of the data.
+const char* markerGlyph(Marker m) {
+  switch (m) {
+    case Marker::Circle: return "●";
+    case Marker::Square: return "■";
+    case Marker::Triangle: return "▲";
+    case Marker::Diamond: return "◆";
+    case Marker::Cross: return "✕";
+    case Marker::None: return "";
+  }
+  return "";
+}
+
+sim::Status checkPanel(const Panel& p, std::size_t index) {
+  for (const Series& s : p.series) {
+    if (s.x.size() != s.y.size())
+      return sim::Error{"plot panel " + std::to_string(index) + ", series '" + s.label +
+                        "': x and y differ in length"};
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if ((p.xLog && !(s.x[i] > 0)) || (p.yLog && !(s.y[i] > 0)))
+        return sim::Error{"plot panel '" + p.title + "', series '" + s.label +
+                          "': non-positive value on a logarithmic axis"};
+    }
+  }
+  return sim::okStatus();
+}
+
+void drawPanel(const Panel& p) {
+  Range rx, ry;
+  for (const Series& s : p.series) {
+    for (double v : s.x) rx.add(v);
+    for (double v : s.y) ry.add(v);
+    for (double v : s.yLow) ry.add(v);
+    for (double v : s.yHigh) ry.add(v);
+  }
+  for (const ReferenceLine& r : p.references) ry.add(r.y);
+  double x0, x1, y0, y1;
+  limits(rx, p.xLog, p.xMin, p.xMax, x0, x1);
+  limits(ry, p.yLog, p.yMin, p.yMax, y0, y1);
+  plschr(0.0, 1.0 * p.textScale);
+  plvpor(p.left, p.right, p.bottom, p.top);
+  plwind(0.0, 1.0, 0.0, 1.0);  // clear the panel's area (an inset covers its host's grid)
+  {
+    const double bx[4] = {0, 1, 1, 0}, by[4] = {0, 0, 1, 1};
+    plcol0(0);
+    plfill(4, bx, by);
+  }
+  plwind(x0, x1, y0, y1);
+  plcol0(1);
+  plwidth(1.0);
+  // 'f': fixed-point labels (no detached "x10^k" factor that a reader can miss).
+  const std::string xopt = std::string("bcnst") + (p.xLog ? "l" : "f");
+  const std::string yopt = std::string("bcnstv") + (p.yLog ? "l" : "f");
+  plscol0a(15, 225, 225, 225, 1.0);  // grid lines are drawn in the box colour: box first in grey
+  plcol0(15);
+  plbox(p.xLog ? "gl" : "g", 0, 0, p.yLog ? "gl" : "g", 0, 0);
+  plcol0(1);
+  plbox(xopt.c_str(), 0, 0, yopt.c_str(), 0, 0);
+  pllab(p.xLabel.c_str(), p.yLabel.c_str(), p.title.c_str());
+
+  int auto_ = 0;
+  std::vector<int> optArray, lineColours, lineStyles, symbolColours, symbolNumbers;
+  std::vector<double> lineWidths, symbolScales;
+  std::vector<std::string> texts, symbols;
+  for (const Series& s : p.series) {
+    const int colour = kFirstData + (s.colour >= 0 ? s.colour : auto_++) % 8;
+    const std::vector<double> x = transformed(s.x, p.xLog), y = transformed(s.y, p.yLog);
+    const int n = static_cast<int>(x.size());
+    if (!s.yLow.empty() && s.yLow.size() == s.x.size() && s.yHigh.size() == s.x.size()) {
+      const std::vector<double> lo = transformed(s.yLow, p.yLog), hi = transformed(s.yHigh, p.yLog);
+      if (s.band) {
+        std::vector<double> bx(x), by(hi);
+        for (int i = n - 1; i >= 0; --i) {
+          bx.push_back(x[static_cast<std::size_t>(i)]);
+          by.push_back(lo[static_cast<std::size_t>(i)]);
+        }
+        const auto& c = kPalette[(colour - kFirstData) % 8];
+        plscol0a(14, c[0], c[1], c[2], 0.2);
+        plcol0(14);
+        plfill(static_cast<PLINT>(bx.size()), bx.data(), by.data());
+      } else {
+        plcol0(colour);
+        plerry(n, x.data(), lo.data(), hi.data());
+      }
+    }
+    plcol0(colour);
+    plwidth(s.width);
+    pllsty(s.dashed ? 2 : 1);
+    if (s.line && n > 1) plline(n, x.data(), y.data());
+    pllsty(1);
+    if (s.marker != Marker::None) {
+      plschr(0.0, 0.6 * p.textScale);
+      plstring(n, x.data(), y.data(), markerGlyph(s.marker));
+      plschr(0.0, 1.0 * p.textScale);
+    }
+    if (!s.label.empty()) {
+      int opt = 0;
+      if (s.line) opt |= PL_LEGEND_LINE;
+      if (s.marker != Marker::None) opt |= PL_LEGEND_SYMBOL;
+      optArray.push_back(opt ? opt : PL_LEGEND_LINE);
+      lineColours.push_back(colour);
+      lineStyles.push_back(s.dashed ? 2 : 1);
+      lineWidths.push_back(s.width);
+      symbolColours.push_back(colour);
+      symbolScales.push_back(0.6);
+      symbolNumbers.push_back(1);
+      texts.push_back(s.label);
+      symbols.push_back(markerGlyph(s.marker));
+    }
+  }
+  for (const ReferenceLine& r : p.references) {
+    const double yy = p.yLog ? std::log10(r.y) : r.y;
+    const double xs[2] = {x0, x1}, ys[2] = {yy, yy};
+    const int colour = kFirstData + r.colour % 8;
+    plcol0(colour);
+    plwidth(1.5);
+    pllsty(3);
+    plline(2, xs, ys);
+    pllsty(1);
+    if (!r.label.empty()) {
+      optArray.push_back(PL_LEGEND_LINE);
+      lineColours.push_back(colour);
+      lineStyles.push_back(3);
+      lineWidths.push_back(1.5);
+      symbolColours.push_back(colour);
+      symbolScales.push_back(0.6);
+      symbolNumbers.push_back(1);
+      texts.push_back(r.label);
+      symbols.push_back("");
+    }
+  }
+  if (p.legend && !texts.empty()) {
+    std::vector<const char*> textPtrs, symbolPtrs;
+    for (const auto& t : texts) textPtrs.push_back(t.c_str());
+    for (const auto& s : symbols) symbolPtrs.push_back(s.c_str());
+    const PLINT n = static_cast<PLINT>(texts.size());
+    std::vector<int> zeros(texts.size(), 0);
+    std::vector<double> zerosF(texts.size(), 0.0);
+    std::vector<int> ink(texts.size(), 1);
+    PLFLT w, h;
+    plscol0a(13, 255, 255, 255, 0.85);
+    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+             PL_POSITION_INSIDE | PL_POSITION_TOP | (p.legendTopLeft ? PL_POSITION_LEFT : PL_POSITION_RIGHT),
+             0.02, 0.02, 0.08, 13, 1, 1, 0, 0, n, optArray.data(), 0.8, 0.8 * p.textScale, 1.6, 0.0,
+             ink.data(), textPtrs.data(), nullptr, nullptr, nullptr, nullptr, lineColours.data(),
+             lineStyles.data(), lineWidths.data(), symbolColours.data(), symbolScales.data(),
+             symbolNumbers.data(), symbolPtrs.data());
+  }
+}
+
+}  // namespace
+
+void gridLayout(Figure& fig, int rows, int cols) {
+  for (std::size_t k = 0; k < fig.panels.size(); ++k) {
+    const int r = static_cast<int>(k) / cols, c = static_cast<int>(k) % cols;
+    Panel& p = fig.panels[k];
+    const double cw = 1.0 / cols, rh = 1.0 / rows;
+    p.left = c * cw + 0.09 * cw * cols / std::max(1, cols) + 0.03;
+    p.right = (c + 1) * cw - 0.02;
+    p.top = 1.0 - r * rh - 0.06 * rh * rows / std::max(1, rows) - 0.02;
+    p.bottom = 1.0 - (r + 1) * rh + 0.09;
+  }
+}
+
+sim::Status savePlot(const Figure& fig, const std::string& path) {
+  const char* device = deviceFor(path);
+  if (!device)
+    return sim::Error{"plot '" + path + "': unknown extension (use .png, .svg or .pdf)"};
+  if (fig.panels.empty()) return sim::Error{"plot '" + path + "': nothing to draw"};
+  for (std::size_t i = 0; i < fig.panels.size(); ++i)
+    if (sim::Status s = checkPanel(fig.panels[i], i); !s) return s;
+  std::lock_guard<std::mutex> lock(gPlplotMutex);
+  if (!deviceAvailable(device))
+    return sim::Error{std::string("plot: the PLplot driver '") + device +
+                      "' is missing (install plplot-driver-cairo)"};
+  const std::string tmp = path + ".tmp";
+  PLINT stream = 0;
+  plmkstrm(&stream);
+  plsdev(device);
+  plsfnam(tmp.c_str());
+  plspage(0.0, 0.0, fig.width, fig.height, 0, 0);
+  plscmap0n(16);
+  plscol0(0, 255, 255, 255);  // background
+  plscol0(1, 20, 20, 20);     // ink
+  for (int i = 0; i < 8; ++i) plscol0(kFirstData + i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
+  plsetopt("drvopt", "text_clipping=1");
+  plinit();
+  pladv(0);
+  plfontld(1);
+  for (const Panel& p : fig.panels) drawPanel(p);
+  plend1();
+  std::error_code ec;
+  if (!std::filesystem::exists(tmp) || std::filesystem::file_size(tmp, ec) == 0)
+    return sim::Error{"plot: PLplot wrote nothing to '" + tmp + "'"};
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) return sim::Error{"plot: cannot write '" + path + "': " + ec.message()};
+  return sim::okStatus();
+}
+
+}  // namespace rubble::render::plot
