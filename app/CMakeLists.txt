@@ -4,6 +4,7 @@ add_library(rubble_app STATIC
   keys_command.cpp
   plot_command.cpp
   progress.cpp
+  report_command.cpp
   run_command.cpp
   run_data.cpp
   run_session.cpp

@@ -20,11 +20,6 @@ const std::vector<OptionSpec> kPlotOptions = {
     {"help", false, false, "show this help"},
 };
 
-// The paper's fit when it holds, else the one with a free Ψ0 (an initial mixture with Ψ ≠ 0).
-const sim::ExponentialFit& shownFit(const RunData& r) {
-  return r.analysis.fit.ok() || !r.analysis.offsetFit.ok() ? r.analysis.fit : r.analysis.offsetFit;
-}
-
 std::string fitLabel(const RunData& r) {
   const sim::ExponentialFit& f = shownFit(r);
   if (!f.ok()) return r.label + " (fit: " + f.status + ", " + f.reason + ")";
@@ -50,7 +45,7 @@ render::plot::Figure psiFigure(const std::vector<RunData>& runs, bool inset, int
   main.yLabel = "segregation Ψ";
   main.title = runs.size() == 1 ? "Ψ(n) of " + runs[0].label : "Ψ(n)";
   main.legendTopLeft = true;
-  main.left = 0.09;
+  main.left = 0.12;
   main.right = 0.97;
   main.bottom = 0.11;
   main.top = 0.92;
@@ -60,7 +55,7 @@ render::plot::Figure psiFigure(const std::vector<RunData>& runs, bool inset, int
   semilog.yLog = true;
   semilog.legend = false;
   semilog.textScale = 0.7;
-  semilog.left = 0.62;
+  semilog.left = 0.64;
   semilog.right = 0.95;
   semilog.bottom = 0.2;
   semilog.top = 0.5;

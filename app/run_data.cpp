@@ -9,6 +9,10 @@
 
 namespace rubble::app {
 
+const sim::ExponentialFit& shownFit(const RunData& r) {
+  return r.analysis.fit.ok() || !r.analysis.offsetFit.ok() ? r.analysis.fit : r.analysis.offsetFit;
+}
+
 sim::Result<RunData> loadRun(const std::string& dir) {
   RunFiles files(dir);
   if (!std::filesystem::is_directory(dir))

@@ -20,6 +20,10 @@ struct RunData {
   sim::RunAnalysis analysis;          ///< fit, mobility, α_S, lobes
 };
 
+/// The fit a figure shows: the paper's form when it holds, else the one with a free Ψ0 (an
+/// initial mixture with Ψ ≠ 0). Check ok() before using it.
+const sim::ExponentialFit& shownFit(const RunData& run);
+
 /// Reads DIR/scene.toml and DIR/series.csv and analyses the series.
 sim::Result<RunData> loadRun(const std::string& dir);
 /// Reads several; the first error wins. Labels are made unique (name, then directory).

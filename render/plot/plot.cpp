@@ -141,7 +141,10 @@ void drawPanel(const Panel& p) {
   plbox(p.xLog ? "gl" : "g", 0, 0, p.yLog ? "gl" : "g", 0, 0);
   plcol0(1);
   plbox(xopt.c_str(), 0, 0, yopt.c_str(), 0, 0);
-  pllab(p.xLabel.c_str(), p.yLabel.c_str(), p.title.c_str());
+  // Labels placed by hand: pllab's fixed y-label offset collides with wide tick labels.
+  plmtex("b", 3.0, 0.5, 0.5, p.xLabel.c_str());
+  plmtex("l", 6.5, 0.5, 0.5, p.yLabel.c_str());
+  plmtex("t", 1.5, 0.5, 0.5, p.title.c_str());
 
   int auto_ = 0;
   std::vector<int> optArray, lineColours, lineStyles, symbolColours, symbolNumbers;
@@ -236,14 +239,16 @@ void drawPanel(const Panel& p) {
 }  // namespace
 
 void gridLayout(Figure& fig, int rows, int cols) {
+  const double scale = rows > 1 || cols > 1 ? 0.8 : 1.0;
   for (std::size_t k = 0; k < fig.panels.size(); ++k) {
     const int r = static_cast<int>(k) / cols, c = static_cast<int>(k) % cols;
     Panel& p = fig.panels[k];
     const double cw = 1.0 / cols, rh = 1.0 / rows;
-    p.left = c * cw + 0.09 * cw * cols / std::max(1, cols) + 0.03;
-    p.right = (c + 1) * cw - 0.02;
-    p.top = 1.0 - r * rh - 0.06 * rh * rows / std::max(1, rows) - 0.02;
-    p.bottom = 1.0 - (r + 1) * rh + 0.09;
+    p.textScale = scale;
+    p.left = c * cw + 0.15 * cw;
+    p.right = (c + 1) * cw - 0.03 * cw;
+    p.top = 1.0 - r * rh - 0.12 * rh;
+    p.bottom = 1.0 - (r + 1) * rh + 0.2 * rh;
   }
 }
 
