@@ -3,13 +3,16 @@ add_library(rubble_app STATIC
   cli_args.cpp
   frame_recorder.cpp
   keys_command.cpp
+  plot_command.cpp
   progress.cpp
+  report_command.cpp
   run_command.cpp
+  run_data.cpp
   run_session.cpp
   scene_args.cpp
 )
 rubble_expose_headers(rubble_app app)
-target_link_libraries(rubble_app PUBLIC rubble_sim)
+target_link_libraries(rubble_app PUBLIC rubble_sim rubble_plot)
 target_compile_definitions(rubble_app PUBLIC RUBBLE_VERSION="${PROJECT_VERSION}")
 if(TARGET rubble_render)
   target_sources(rubble_app PRIVATE movie_command.cpp picture_options.cpp snap_command.cpp)

@@ -31,6 +31,4 @@ target_compile_definitions(rubble_render PUBLIC
   RUBBLE_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets"
   RUBBLE_FONT_DIR="/usr/share/fonts/truetype/dejavu")
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt")
-  add_subdirectory(plot)
-endif()
+add_subdirectory(plot)
