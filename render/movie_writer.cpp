@@ -9,6 +9,8 @@ extern "C" {
 
 #include <cstdio>
 
+#include "render/png_io.h"
+
 namespace rubble::render {
 namespace {
 
@@ -52,6 +54,7 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
   if (o.width <= 0 || o.height <= 0 || o.width % 2 || o.height % 2)
     return sim::Error{"movie size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                       ": H.264 with 4:2:0 chroma needs positive, even sides"};
+  if (sim::Status s = checkReplaceable(path); !s) return s.error();
   if (o.fps < 1 || o.fps > 240)
     return sim::Error{"movie fps " + std::to_string(o.fps) + " out of range [1, 240]"};
   av_log_set_level(AV_LOG_ERROR);  // x264's per-movie statistics are noise on a terminal

@@ -3,6 +3,7 @@
 #include <png.h>
 
 #include <cstring>
+#include <filesystem>
 
 #include "sim/atomic_file.h"
 
@@ -58,6 +59,17 @@ bool encodeInto(const Image& image, const PngOptions& options, PngSink* sink) {
 
 }  // namespace
 
+sim::Status checkReplaceable(const std::string& path) {
+  // Writes go to NAME.tmp and are renamed over NAME: over /dev/null or a FIFO that would
+  // replace the device itself.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    return sim::Error{"refusing to write '" + path + "': it exists and is not a regular file "
+                      "(rubble writes a temporary and renames it over the target)"};
+  return sim::okStatus();
+}
+
 sim::Result<std::string> encodePng(const Image& image, const PngOptions& options) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4)
@@ -73,6 +85,7 @@ sim::Result<std::string> encodePng(const Image& image, const PngOptions& options
 }
 
 sim::Status writePng(const std::string& path, const Image& image, const PngOptions& options) {
+  if (sim::Status s = checkReplaceable(path); !s) return s;
   auto bytes = encodePng(image, options);
   if (!bytes) return sim::Error{"cannot write '" + path + "': " + bytes.error().message};
   return sim::writeFileAtomic(path, *bytes);

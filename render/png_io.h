@@ -24,6 +24,9 @@ struct PngOptions {
 sim::Result<std::string> encodePng(const Image& image, const PngOptions& options = {});
 /// Writes an image to `path` atomically (write then rename).
 sim::Status writePng(const std::string& path, const Image& image, const PngOptions& options = {});
+/// An error if `path` exists and is not a regular file (a device, a FIFO, a directory), which
+/// a write-then-rename would replace.
+sim::Status checkReplaceable(const std::string& path);
 /// Reads any PNG as 8-bit RGBA, row 0 at the top.
 sim::Result<Image> readPng(const std::string& path);
 

@@ -11,6 +11,7 @@ extern "C" {
 }
 
 #include <filesystem>
+#include <sys/stat.h>
 
 namespace rubble::render {
 namespace {
@@ -140,6 +141,12 @@ TEST_F(Movie, ClearErrors) {
   ASSERT_FALSE(b);
   EXPECT_NE(b.error().message.find("'no_such_encoder' is not in this libavcodec"), std::string::npos);
   EXPECT_NE(b.error().message.find("PNG sequence"), std::string::npos);
+  const fs::path fifo = dir / "fifo.mp4";  // like /dev/null: renaming over it would replace it
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto dev = MovieWriter::open(fifo.string(), MovieOptions{});
+  ASSERT_FALSE(dev);
+  EXPECT_NE(dev.error().message.find("not a regular file"), std::string::npos);
+  EXPECT_TRUE(fs::is_fifo(fifo));
   MovieOptions small;
   small.width = 32;
   small.height = 32;

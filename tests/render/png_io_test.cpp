@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sys/stat.h>
 
 namespace rubble::render {
 namespace {
@@ -64,6 +65,15 @@ TEST(Png, ErrorsNameTheProblem) {
   EXPECT_NE(r.error().message.find(bogus.string()), std::string::npos);
   fs::remove(bogus);
   EXPECT_FALSE(writePng("/nonexistent/dir/x.png", noise(4, 4)));
+  // A write-then-rename over a FIFO (or /dev/null) would replace it: refused, the FIFO intact.
+  const fs::path fifo = fs::temp_directory_path() / ("rubble_png_fifo_" + std::to_string(::getpid()));
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto dev = writePng(fifo.string(), noise(4, 4));
+  ASSERT_FALSE(dev);
+  EXPECT_NE(dev.error().message.find("not a regular file"), std::string::npos);
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  fs::remove(fifo);
+  EXPECT_FALSE(writePng(fs::temp_directory_path().string(), noise(4, 4)));  // a directory
 }
 
 }  // namespace
