@@ -91,6 +91,24 @@ BENCHMARK(BM_RenderFrame)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
 
+// Where a 1000-grain 1024² frame's time goes: the full list, then only its disks, only its
+// segments (colour bar, one rectangle per pixel row), only its texts, nothing but the clear.
+void BM_RenderParts(benchmark::State& st) {
+  const sim::Snapshot s = pile(1000);
+  render::DrawList list = *render::buildFigure({&s}, {""}, colormap(), panelStyle(1024, false));
+  const int part = static_cast<int>(st.range(0));
+  if (part != 0 && part != 1) list.disks.clear();
+  if (part != 0 && part != 2) list.lines.clear();
+  if (part != 0 && part != 3) list.texts.clear();
+  for (auto _ : st)
+    if (!renderer().render(list)) st.SkipWithError("render failed");
+}
+BENCHMARK(BM_RenderParts)
+    ->ArgName("part")  // 0 all, 1 disks, 2 segments, 3 texts, 4 clear only
+    ->DenseRange(0, 4)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
+
 // The GL-free part alone: snapshot to draw list.
 void BM_BuildDrawList(benchmark::State& st) {
   const sim::Snapshot s = pile(static_cast<int>(st.range(0)));

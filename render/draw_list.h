@@ -29,11 +29,16 @@ struct DiskStyle {
   float markShade = 0.25f;     ///< mark colour = fill scaled by this
 };
 
-/// A straight segment with butt ends; coverage is anti-aliased across and along it.
+/// A straight segment with butt ends; coverage is anti-aliased across and along it. A gradient
+/// segment goes linearly from `color` at (x0, y0) to `endColor` at (x1, y1) and, so that
+/// abutting gradients leave no seam, covers exactly the pixels whose centres lie along it
+/// (half-open: from the start up to, not including, the end), without anti-aliasing its ends.
 struct LineItem {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< end points [px]
   float halfWidth = 0.5f;                ///< half the thickness [px]
   Color color;
+  bool gradient = false;                 ///< colour runs from `color` to `endColor`
+  Color endColor;                        ///< colour at (x1, y1) of a gradient
 };
 
 /// Where a text item's (x, y) sits on the string.

@@ -69,17 +69,25 @@ void main() {
 
 // Segments with butt ends: a quad along p0 -> p1, grown by one pixel for the anti-aliased
 // border unless textured (glyphs sit exactly on their pixels and take coverage from the atlas).
+// Gradients (the colour bar) cover the pixel centres in [0, length) along, so abutting ones
+// tile without seams, and interpolate their end colours as the colormap does between stops.
 constexpr const char* kLineVertex = R"(#version 330 core
 layout(location = 0) in vec4 aSeg;    // x0, y0, x1, y1 [px]
-layout(location = 1) in vec3 aParam;  // half width [px], atlas texel u, v
+layout(location = 1) in vec4 aParam;  // half width [px], atlas texel u, v, 1 for a gradient
 layout(location = 2) in vec4 aColor;
+layout(location = 3) in vec4 aEndColor;
 uniform vec2 uSize;
 uniform bool uTextured;
 out vec2 vLocal;   // (along, across) [px]
 flat out float vLength;
 flat out float vHalf;
 flat out vec2 vTexel;
+flat out float vGradient;
 flat out vec4 vColor;
+flat out vec4 vEndColor;
+flat out vec2 vP0;
+flat out vec2 vP1;
+flat out vec2 vDir;
 void main() {
   vec2 delta = aSeg.zw - aSeg.xy;
   float len = length(delta);
@@ -91,7 +99,12 @@ void main() {
   vLength = len;
   vHalf = aParam.x;
   vTexel = aParam.yz;
+  vGradient = aParam.w;
   vColor = aColor;
+  vEndColor = aEndColor;
+  vP0 = aSeg.xy;
+  vP1 = aSeg.zw;
+  vDir = dir;
   vec2 p = aSeg.xy + dir * vLocal.x + normal * vLocal.y;
   gl_Position = vec4(p / uSize * 2.0 - 1.0, 0.0, 1.0);
 }
@@ -102,20 +115,34 @@ in vec2 vLocal;
 flat in float vLength;
 flat in float vHalf;
 flat in vec2 vTexel;
+flat in float vGradient;
 flat in vec4 vColor;
+flat in vec4 vEndColor;
+flat in vec2 vP0;
+flat in vec2 vP1;
+flat in vec2 vDir;
 uniform bool uTextured;
 uniform sampler2D uAtlas;
 out vec4 outColor;
 void main() {
   float cover;
+  vec4 color = vColor;
   if (uTextured) {
     cover = texelFetch(uAtlas, ivec2(floor(vTexel + vec2(vLocal.x, vLocal.y + vHalf))), 0).r;
+  } else if (vGradient > 0.5) {
+    // Measured from the end points themselves, not the interpolated vLocal: two gradients that
+    // share an end point then decide a pixel centre lying on it the same way.
+    float fromStart = dot(gl_FragCoord.xy - vP0, vDir);
+    float fromEnd = dot(gl_FragCoord.xy - vP1, vDir);
+    cover = clamp(vHalf - abs(vLocal.y) + 0.5, 0.0, 1.0) *
+            float(fromStart >= 0.0 && fromEnd < 0.0);
+    color = mix(vColor, vEndColor, clamp(fromStart / vLength, 0.0, 1.0));
   } else {
     cover = clamp(vHalf - abs(vLocal.y) + 0.5, 0.0, 1.0) *
             clamp(min(vLocal.x, vLength - vLocal.x) + 0.5, 0.0, 1.0);
   }
   if (cover <= 0.0) discard;
-  outColor = vec4(vColor.rgb, vColor.a * cover);
+  outColor = vec4(color.rgb, color.a * cover);
 }
 )";
 
@@ -126,10 +153,10 @@ struct DiskInstance {
 static_assert(sizeof(DiskInstance) == 24);
 
 struct LineInstance {
-  float x0, y0, x1, y1, halfWidth, u, v;
-  Rgba8 color;
+  float x0, y0, x1, y1, halfWidth, u, v, gradient;
+  Rgba8 color, endColor;
 };
-static_assert(sizeof(LineInstance) == 32);
+static_assert(sizeof(LineInstance) == 40);
 
 sim::Result<GLuint> compile(GLenum type, const char* source, const char* name) {
   const GLuint s = glCreateShader(type);
@@ -245,7 +272,8 @@ sim::Status Renderer::render(const DrawList& list) {
   std::vector<LineInstance> lines;
   lines.reserve(list.lines.size());
   for (const LineItem& l : list.lines)
-    lines.push_back({l.x0, l.y0, l.x1, l.y1, l.halfWidth, 0, 0, toRgba8(l.color)});
+    lines.push_back({l.x0, l.y0, l.x1, l.y1, l.halfWidth, 0, 0, l.gradient ? 1.0f : 0.0f,
+                     toRgba8(l.color), toRgba8(l.gradient ? l.endColor : l.color)});
   drawLines(lines.data(), lines.size(), false);
   drawTexts(list);
   glFinish();
@@ -292,8 +320,9 @@ void Renderer::drawLines(const void* instances, std::size_t count, bool textured
                GL_STREAM_DRAW);
   bindInstances(lineBuffer_, sizeof(LineInstance),
                 {{0, 4, GL_FLOAT, GL_FALSE, offsetof(LineInstance, x0)},
-                 {1, 3, GL_FLOAT, GL_FALSE, offsetof(LineInstance, halfWidth)},
-                 {2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(LineInstance, color)}});
+                 {1, 4, GL_FLOAT, GL_FALSE, offsetof(LineInstance, halfWidth)},
+                 {2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(LineInstance, color)},
+                 {3, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(LineInstance, endColor)}});
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
 }
 
@@ -331,7 +360,7 @@ void Renderer::drawTexts(const DrawList& list) {
     for (const GlyphQuad& q : layoutText(atlas, t.text, x, baseline)) {
       const float mid = 0.5f * (q.y0 + q.y1);
       batch.push_back({q.x0, mid, q.x1, mid, 0.5f * (q.y1 - q.y0), static_cast<float>(q.u),
-                       static_cast<float>(q.v), color});
+                       static_cast<float>(q.v), 0.0f, color, color});
     }
   }
   glActiveTexture(GL_TEXTURE0);

@@ -169,10 +169,20 @@ void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
   const float barX1 = barX0 + std::max(8.0f, std::round(0.2f * strip.w));
   const float top = std::round(strip.y + 0.15f * strip.h);
   const float bottom = std::round(strip.y + 0.85f * strip.h);
-  // One row of pixels per rectangle, coloured at the row's centre.
-  for (float y = top; y < bottom; y += 1.0f) {
-    const double t = (bottom - (y + 0.5f)) / (bottom - top);
-    list.addRect(barX0, y, barX1, y + 1.0f, colormap.sample(t));
+  // One gradient per interval between stops, upwards from t = 0 at the bottom: the colormap's
+  // own linear interpolation, drawn in 64 quads rather than one rectangle per pixel row.
+  const float xMid = 0.5f * (barX0 + barX1), half = 0.5f * (barX1 - barX0);
+  const auto& stops = colormap.stops();
+  for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+    LineItem g;
+    g.x0 = g.x1 = xMid;
+    g.y0 = bottom - static_cast<float>(stops[k].t) * (bottom - top);
+    g.y1 = bottom - static_cast<float>(stops[k + 1].t) * (bottom - top);
+    g.halfWidth = half;
+    g.color = stops[k].color;
+    g.gradient = true;
+    g.endColor = stops[k + 1].color;
+    list.lines.push_back(g);
   }
   const Color frame = style.text;
   list.addRect(barX0 - 1, top - 1, barX1 + 1, top, frame);

@@ -157,7 +157,13 @@ TEST_F(RendererTest, RectanglesChainsAndTextLandWhereAsked) {
   list.width = 120;
   list.height = 60;
   list.addRect(10, 10, 30, 20, {1, 0, 0, 1});
-  list.lines.push_back({40, 40, 100, 40, 2.0f, {0, 0, 1, 1}});
+  LineItem segment;
+  segment.x0 = 40;
+  segment.y0 = segment.y1 = 40;
+  segment.x1 = 100;
+  segment.halfWidth = 2.0f;
+  segment.color = {0, 0, 1, 1};
+  list.lines.push_back(segment);
   list.texts.push_back({"Ψ", 60, 5, 20, false, {0, 0, 0, 1}, TextAnchor::TopLeft});
   const Image& im = draw(list);
   EXPECT_EQ(im.at(10, 10), (Rgba8{255, 0, 0, 255}));  // rectangle edges are exact
@@ -177,6 +183,25 @@ TEST_F(RendererTest, RectanglesChainsAndTextLandWhereAsked) {
     }
   EXPECT_GT(dark, 20);
   EXPECT_EQ(stray, 0);
+}
+
+TEST_F(RendererTest, TheColourBarShowsTheColormapRowByRowWithoutSeams) {
+  auto cm = Colormap::load(kDefaultColormap, kAssets);
+  ASSERT_TRUE(cm);
+  DrawList list;
+  list.width = 120;
+  list.height = 400;
+  list.background = {0, 0, 0, 1};  // a seam would show the background
+  addColorBar(list, {0, 0, 120, 400}, *cm, {0.2, 1.2}, PanelStyle{});
+  const Image& im = draw(list);
+  // The bar spans rows 60 … 339 (t = 1 at the top) and columns 14 … 37.
+  int checked = 0;
+  for (int y = 60; y < 340; ++y) {
+    const double t = (340.0 - (y + 0.5)) / 280.0;
+    ASSERT_TRUE(near(im.at(26, y), toRgba8(cm->sample(t)), 1)) << "row " << y;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 280);
 }
 
 TEST_F(RendererTest, SizesChangeBetweenFrames) {

@@ -128,18 +128,27 @@ TEST(SceneBuilder, OverlaysSayQuakeTimePsiSceneAndBackend) {
   EXPECT_EQ(bare.texts[0].text, "(a)");
 }
 
-TEST(SceneBuilder, ColourBarRowsFollowTheColormapUpwards) {
+TEST(SceneBuilder, ColourBarIsTheColormapUpwards) {
   const Colormap cm = defaultMap();
   DrawList list;
   addColorBar(list, {600, 0, 100, 400}, cm, {0.2, 1.2}, PanelStyle{});
-  // One rectangle per pixel row between 15 % and 85 % of the strip height (rows 60 … 339),
-  // sampled at the row centre, t rising upwards: large (blue) at the top.
-  const LineItem& top = list.lines.front();
-  EXPECT_FLOAT_EQ(top.y0, 60.5f);
-  EXPECT_EQ(toRgba8(top.color), toRgba8(cm.sample((340.0 - 60.5) / 280.0)));
-  const LineItem& bottom = list.lines[279];
-  EXPECT_FLOAT_EQ(bottom.y0, 339.5f);
-  EXPECT_EQ(toRgba8(bottom.color), toRgba8(cm.sample(0.5 / 280.0)));
+  // One gradient per interval between stops, from 15 % to 85 % of the strip height (y = 340
+  // at t = 0 up to y = 60 at t = 1), each starting where the previous one ends.
+  const auto& stops = cm.stops();
+  ASSERT_GT(list.lines.size(), stops.size() - 1);
+  for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+    const LineItem& g = list.lines[k];
+    EXPECT_TRUE(g.gradient);
+    EXPECT_FLOAT_EQ(g.y0, 340.0f - 280.0f * static_cast<float>(stops[k].t));
+    EXPECT_FLOAT_EQ(g.y1, 340.0f - 280.0f * static_cast<float>(stops[k + 1].t));
+    EXPECT_EQ(toRgba8(g.color), toRgba8(stops[k].color));
+    EXPECT_EQ(toRgba8(g.endColor), toRgba8(stops[k + 1].color));
+    if (k > 0) {
+      EXPECT_EQ(g.y0, list.lines[k - 1].y1);
+    }
+  }
+  EXPECT_FLOAT_EQ(list.lines[0].y0, 340.0f);
+  EXPECT_FLOAT_EQ(list.lines[stops.size() - 2].y1, 60.0f);
   std::vector<std::string> ticks;
   for (const auto& t : list.texts) ticks.push_back(t.text);
   EXPECT_EQ(ticks, (std::vector<std::string>{"0.2", "0.4", "0.6", "0.8", "1.0", "1.2", "radius"}));
