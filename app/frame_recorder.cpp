@@ -30,7 +30,8 @@ sim::Result<FramePlan> FramePlan::parse(const std::string& text) {
   std::string word;
   while (in >> word) {
     const auto eq = word.find('=');
-    const std::string key = word.substr(0, eq), value = eq == std::string::npos ? "" : word.substr(eq + 1);
+    const std::string key = word.substr(0, eq),
+                      value = eq == std::string::npos ? "" : word.substr(eq + 1);
     if (key == "every") {
       char* end = nullptr;
       plan.everySeconds = std::strtod(value.c_str(), &end);
@@ -120,18 +121,18 @@ sim::Status FrameRecorder::open(const sim::World& world, bool resume) {
     note_ = "trajectory: off (--no-frames)";
     return sim::okStatus();
   } else {
-    auto writer = sim::TrajectoryWriter::create(path_, sim::trajectoryHeaderFor(world, plan_.format()));
+    auto writer =
+        sim::TrajectoryWriter::create(path_, sim::trajectoryHeaderFor(world, plan_.format()));
     if (!writer) return writer.error();
     writer_.emplace(std::move(*writer));
   }
   stride_ = plan_.everySeconds > 0.0 && !plan_.quakes.empty()
                 ? std::max<std::int64_t>(1, std::llround(plan_.everySeconds / world.dt()))
                 : 0;
-  const std::uint64_t perFrame =
-      sim::trajectoryFrameBytes(world.model().size(), 0);
+  const std::uint64_t perFrame = sim::trajectoryFrameBytes(world.model().size(), 0);
   std::ostringstream os;
-  os << "trajectory: " << path_ << " (" << plan_.format() << "; " << perFrame
-     << " bytes per frame" << (plan_.contacts ? " + 12 per contact" : "") << ")";
+  os << "trajectory: " << path_ << " (" << plan_.format() << "; " << perFrame << " bytes per frame"
+     << (plan_.contacts ? " + 12 per contact" : "") << ")";
   if (resume) os << ", " << writer_->frames() << " frames kept up to the checkpoint";
   if (stride_ > 0) os << ", slow-motion frames every " << stride_ << " steps";
   note_ = os.str();
@@ -144,7 +145,8 @@ bool FrameRecorder::slowMotion(std::int64_t quake) const {
 
 sim::Status FrameRecorder::afterStep(const sim::World& world, bool periodEnd) {
   if (!writer_) return sim::okStatus();
-  const bool extra = !periodEnd && slowMotion(world.period()) && world.stepInPeriod() % stride_ == 0;
+  const bool extra =
+      !periodEnd && slowMotion(world.period()) && world.stepInPeriod() % stride_ == 0;
   if (!periodEnd && !extra) return sim::okStatus();
   return writer_->append(sim::takeSnapshot(world, plan_.contacts));
 }

@@ -52,10 +52,11 @@ int movieCommand(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   if (args->has("help")) {
-    std::printf("usage: rubble movie RUN --out lobes.mp4 [--fps 30] [--from Q --to Q] [options]\n"
-                "       rubble movie RUN --frames-dir DIR [options]\n"
-                "RUN is a run directory (or its trajectory.bin).\n\n%s",
-                optionsHelp(specs).c_str());
+    std::printf(
+        "usage: rubble movie RUN --out lobes.mp4 [--fps 30] [--from Q --to Q] [options]\n"
+        "       rubble movie RUN --frames-dir DIR [options]\n"
+        "RUN is a run directory (or its trajectory.bin).\n\n%s",
+        optionsHelp(specs).c_str());
     return kExitOk;
   }
   auto usage = [](const std::string& message) {
@@ -106,8 +107,10 @@ int movieCommand(const std::vector<std::string>& argv) {
   if (setup->style.panel.chains) {
     bool any = false;
     for (std::size_t i : picks) any = any || frames[i].hasContacts;
-    if (!any) return usage("--chains: these frames hold no contacts; record them with "
-                           "rubble run --frames-contacts");
+    if (!any)
+      return usage(
+          "--chains: these frames hold no contacts; record them with "
+          "rubble run --frames-contacts");
   }
 
   // One view and one colour scale for the whole movie: fitted over every frame shown, so
@@ -144,10 +147,13 @@ int movieCommand(const std::vector<std::string>& argv) {
   for (std::size_t k = 0; k < picks.size(); ++k) {
     auto s = trajectory->read(picks[k]);
     if (!s) return failure(s.error().message);
-    if (sim::Status st = render::renderFigure(**renderer, {&*s}, {""}, setup->colormap, setup->style); !st)
+    if (sim::Status st =
+            render::renderFigure(**renderer, {&*s}, {""}, setup->colormap, setup->style);
+        !st)
       return failure(st.error().message);
     if (movie) {
-      if (sim::Status st = movie->addFrame((*renderer)->image()); !st) return failure(st.error().message);
+      if (sim::Status st = movie->addFrame((*renderer)->image()); !st)
+        return failure(st.error().message);
     } else {
       char name[32];
       std::snprintf(name, sizeof name, "/frame_%06zu.png", k);

@@ -66,7 +66,8 @@ sim::Result<sim::TrajectoryReader> openTrajectory(const std::string& run) {
   const std::string path = isDir ? run + "/trajectory.bin" : run;
   if (!fs::exists(path)) {
     if (isDir && fs::exists(run + "/series.csv"))
-      return sim::Error{"run '" + run + "' has no trajectory.bin: it was run with --no-frames or "
+      return sim::Error{"run '" + run +
+                        "' has no trajectory.bin: it was run with --no-frames or "
                         "by an older rubble; run it again (frames are recorded by default)"};
     return sim::Error{"'" + run + "' is neither a run directory nor a trajectory file"};
   }

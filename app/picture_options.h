@@ -17,10 +17,10 @@ namespace rubble::app {
 
 /// The look of the pictures, from the command line.
 struct PictureSetup {
-  render::FigureStyle style;        ///< layout and look
-  render::Colormap colormap;        ///< from --colormap
-  render::RendererOptions fonts;    ///< from --font
-  render::PngOptions png;           ///< from --png-level
+  render::FigureStyle style;      ///< layout and look
+  render::Colormap colormap;      ///< from --colormap
+  render::RendererOptions fonts;  ///< from --font
+  render::PngOptions png;         ///< from --png-level
 };
 
 /// The options behind PictureSetup, for a command's option table.

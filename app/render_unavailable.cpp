@@ -9,9 +9,11 @@ namespace rubble::app {
 namespace {
 
 int unavailable(const char* command) {
-  std::fprintf(stderr, "rubble %s: this rubble was built without the renderer (configure with "
-                       "-DRUBBLE_WITH_RENDER=ON after scripts/setup.sh installs OSMesa, libpng, "
-                       "FreeType and the ffmpeg libraries)\n", command);
+  std::fprintf(stderr,
+               "rubble %s: this rubble was built without the renderer (configure with "
+               "-DRUBBLE_WITH_RENDER=ON after scripts/setup.sh installs OSMesa, libpng, "
+               "FreeType and the ffmpeg libraries)\n",
+               command);
   return kExitFailure;
 }
 

@@ -40,7 +40,8 @@ sim::Result<std::size_t> frameForQuake(const sim::TrajectoryReader& tr, std::int
     const std::int64_t q = frames[i].quake;
     if (first < 0) first = q;
     last = q;
-    if (best < 0 || std::llabs(q - quake) < std::llabs(frames[static_cast<std::size_t>(best)].quake - quake))
+    if (best < 0 ||
+        std::llabs(q - quake) < std::llabs(frames[static_cast<std::size_t>(best)].quake - quake))
       best = static_cast<std::int64_t>(i);
   }
   if (best < 0) return sim::Error{"trajectory '" + tr.path() + "' holds no period-end frame"};
@@ -55,14 +56,15 @@ sim::Result<std::size_t> frameForQuake(const sim::TrajectoryReader& tr, std::int
   return static_cast<std::size_t>(best);
 }
 
-sim::Result<std::size_t> frameForTime(const sim::TrajectoryReader& tr, double t, std::string& note) {
+sim::Result<std::size_t> frameForTime(const sim::TrajectoryReader& tr, double t,
+                                      std::string& note) {
   const auto& frames = tr.frames();
   std::size_t best = 0;
   for (std::size_t i = 1; i < frames.size(); ++i)
     if (std::abs(frames[i].time - t) < std::abs(frames[best].time - t)) best = i;
   if (std::abs(frames[best].time - t) > 1e-6)
-    note += "t = " + std::to_string(t) + " s: using the nearest frame, t = " +
-            std::to_string(frames[best].time) + " s\n";
+    note += "t = " + std::to_string(t) +
+            " s: using the nearest frame, t = " + std::to_string(frames[best].time) + " s\n";
   return best;
 }
 
@@ -84,9 +86,10 @@ int snapCommand(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   if (args->has("help")) {
-    std::printf("usage: rubble snap RUN --quakes 0,500,1000,2000 [--out fig2.png] [options]\n"
-                "RUN is a run directory (or its trajectory.bin).\n\n%s",
-                optionsHelp(specs).c_str());
+    std::printf(
+        "usage: rubble snap RUN --quakes 0,500,1000,2000 [--out fig2.png] [options]\n"
+        "RUN is a run directory (or its trajectory.bin).\n\n%s",
+        optionsHelp(specs).c_str());
     return kExitOk;
   }
   auto usage = [](const std::string& message) {
@@ -123,8 +126,8 @@ int snapCommand(const std::vector<std::string>& argv) {
     for (const std::string& t : split(args->get("times"), ',')) {
       char* end = nullptr;
       const double v = std::strtod(t.c_str(), &end);
-      if (t.empty() || *end != '\0') return usage("--times " + args->get("times") + ": '" + t +
-                                                  "' is not a time in seconds");
+      if (t.empty() || *end != '\0')
+        return usage("--times " + args->get("times") + ": '" + t + "' is not a time in seconds");
       auto i = frameForTime(*trajectory, v, note);
       if (!i) return usage(i.error().message);
       picks.push_back(*i);
@@ -153,7 +156,8 @@ int snapCommand(const std::vector<std::string>& argv) {
       return usage("--labels has " + std::to_string(labels.size()) + " labels for " +
                    std::to_string(panels.size()) + " panels");
   } else if (panels.size() > 1) {
-    for (std::size_t k = 0; k < labels.size(); ++k) labels[k] = render::panelLetter(static_cast<int>(k));
+    for (std::size_t k = 0; k < labels.size(); ++k)
+      labels[k] = render::panelLetter(static_cast<int>(k));
   }
 
   auto renderer = render::Renderer::create(setup->fonts);
@@ -161,7 +165,9 @@ int snapCommand(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "rubble snap: %s\n", renderer.error().message.c_str());
     return kExitFailure;
   }
-  if (sim::Status s = render::renderFigure(**renderer, panels, labels, setup->colormap, setup->style); !s)
+  if (sim::Status s =
+          render::renderFigure(**renderer, panels, labels, setup->colormap, setup->style);
+      !s)
     return usage(s.error().message);
   if (sim::Status s = render::writePng(out, (*renderer)->image(), setup->png); !s) {
     std::fprintf(stderr, "rubble snap: %s\n", s.error().message.c_str());

@@ -25,9 +25,12 @@ sim::Result<Colormap> Colormap::parse(const std::string& text, const std::string
     if (first == "kind") {
       std::string kind;
       words >> kind;
-      if (kind == "diverging") map.kind_ = ColormapKind::Diverging;
-      else if (kind == "sequential") map.kind_ = ColormapKind::Sequential;
-      else return bad("kind '" + kind + "': expected diverging or sequential");
+      if (kind == "diverging")
+        map.kind_ = ColormapKind::Diverging;
+      else if (kind == "sequential")
+        map.kind_ = ColormapKind::Sequential;
+      else
+        return bad("kind '" + kind + "': expected diverging or sequential");
       haveKind = true;
       continue;
     }
@@ -37,17 +40,17 @@ sim::Result<Colormap> Colormap::parse(const std::string& text, const std::string
     if (!(all >> stop.t >> stop.color.r >> stop.color.g >> stop.color.b) || (all >> extra))
       return bad("expected 'kind ...' or four numbers 't r g b', got '" + line + "'");
     for (float c : {stop.color.r, stop.color.g, stop.color.b})
-      if (!(c >= 0.0f && c <= 1.0f)) return bad("colour component " + std::to_string(c) +
-                                                " out of range [0, 1]");
-    if (!(stop.t >= 0.0 && stop.t <= 1.0) ||
-        (!map.stops_.empty() && stop.t <= map.stops_.back().t))
+      if (!(c >= 0.0f && c <= 1.0f))
+        return bad("colour component " + std::to_string(c) + " out of range [0, 1]");
+    if (!(stop.t >= 0.0 && stop.t <= 1.0) || (!map.stops_.empty() && stop.t <= map.stops_.back().t))
       return bad("position t = " + std::to_string(stop.t) +
                  " must lie in [0, 1] and increase from line to line");
     map.stops_.push_back(stop);
   }
   if (!haveKind) return sim::Error{"colormap " + source + ": no 'kind diverging|sequential' line"};
   if (map.stops_.size() < 2 || map.stops_.front().t != 0.0 || map.stops_.back().t != 1.0)
-    return sim::Error{"colormap " + source + ": needs at least two stops, the first at t = 0 "
+    return sim::Error{"colormap " + source +
+                      ": needs at least two stops, the first at t = 0 "
                       "and the last at t = 1"};
   return map;
 }
@@ -67,9 +70,9 @@ sim::Result<Colormap> Colormap::load(const std::string& nameOrPath, const std::s
   if (!std::filesystem::exists(path)) {
     std::string known;
     for (const auto& n : available(assetDir)) known += (known.empty() ? "" : ", ") + n;
-    return sim::Error{"colormap '" + nameOrPath + "' not found (looked for " + path + "); " +
-                      (known.empty() ? "no colormaps in " + assetDir + "/colormaps"
-                                     : "available: " + known)};
+    return sim::Error{
+        "colormap '" + nameOrPath + "' not found (looked for " + path + "); " +
+        (known.empty() ? "no colormaps in " + assetDir + "/colormaps" : "available: " + known)};
   }
   auto text = sim::readFile(path);
   if (!text) return text.error();

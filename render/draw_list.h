@@ -13,11 +13,11 @@ namespace rubble::render {
 /// One grain. A pixel whose centre lies at distance d from (x, y) gets coverage
 /// clamp(r - d + 0.5, 0, 1): a one-pixel anti-aliased edge.
 struct DiskItem {
-  float x = 0, y = 0;      ///< centre [px]
-  float r = 0;             ///< radius [px]; e.g. 12 for a small grain in a 1024 px panel
-  Color fill;              ///< interior colour (from the colormap)
-  float markAngle = 0;     ///< orientation mark direction [rad], on screen: 0 = +x, π/2 = down
-  bool mark = false;       ///< draw the orientation mark
+  float x = 0, y = 0;   ///< centre [px]
+  float r = 0;          ///< radius [px]; e.g. 12 for a small grain in a 1024 px panel
+  Color fill;           ///< interior colour (from the colormap)
+  float markAngle = 0;  ///< orientation mark direction [rad], on screen: 0 = +x, π/2 = down
+  bool mark = false;    ///< draw the orientation mark
 };
 
 /// How every disk of a list is drawn.
@@ -37,8 +37,8 @@ struct LineItem {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< end points [px]
   float halfWidth = 0.5f;                ///< half the thickness [px]
   Color color;
-  bool gradient = false;                 ///< colour runs from `color` to `endColor`
-  Color endColor;                        ///< colour at (x1, y1) of a gradient
+  bool gradient = false;  ///< colour runs from `color` to `endColor`
+  Color endColor;         ///< colour at (x1, y1) of a gradient
 };
 
 /// Where a text item's (x, y) sits on the string.
@@ -53,9 +53,9 @@ enum class TextAnchor {
 
 /// A line of text.
 struct TextItem {
-  std::string text;      ///< UTF-8
-  float x = 0, y = 0;    ///< anchor point [px]
-  int size = 16;         ///< font size [px]
+  std::string text;    ///< UTF-8
+  float x = 0, y = 0;  ///< anchor point [px]
+  int size = 16;       ///< font size [px]
   bool bold = false;
   Color color;
   TextAnchor anchor = TextAnchor::TopLeft;
@@ -63,11 +63,11 @@ struct TextItem {
 
 /// Everything drawn in one image, in drawing order: background, disks, lines, texts.
 struct DrawList {
-  int width = 0, height = 0;      ///< image size [px]
-  Color background{1, 1, 1, 1};   ///< cleared to this first
+  int width = 0, height = 0;     ///< image size [px]
+  Color background{1, 1, 1, 1};  ///< cleared to this first
   DiskStyle diskStyle;
   std::vector<DiskItem> disks;
-  std::vector<LineItem> lines;    ///< force chains, colour bar, ticks (drawn over the disks)
+  std::vector<LineItem> lines;  ///< force chains, colour bar, ticks (drawn over the disks)
   std::vector<TextItem> texts;
 
   /// Adds an axis-aligned filled rectangle as one thick segment.

@@ -20,8 +20,8 @@ DiskStyle defaultDiskStyle(double smallGrainRadiusPx) {
 }
 
 sim::Result<DrawList> buildFigure(const std::vector<const sim::Snapshot*>& panels,
-                                  const std::vector<std::string>& labels,
-                                  const Colormap& colormap, const FigureStyle& style) {
+                                  const std::vector<std::string>& labels, const Colormap& colormap,
+                                  const FigureStyle& style) {
   if (panels.empty()) return sim::Error{"a figure needs at least one snapshot"};
   if (labels.size() != panels.size())
     return sim::Error{"a figure of " + std::to_string(panels.size()) + " panels got " +

@@ -24,14 +24,14 @@ class Renderer;
 
 /// How a figure looks.
 struct FigureStyle {
-  PanelStyle panel;               ///< marks, chains, overlays, colours
+  PanelStyle panel;                 ///< marks, chains, overlays, colours
   std::optional<DiskStyle> disks;   ///< outline and mark geometry; else defaultDiskStyle
-  bool colorBar = true;           ///< the colour-bar strip on the right
-  int columns = 0;                ///< grid columns; 0 = defaultColumns(N)
-  int panelSize = 768;            ///< panel side [px] when width/height are 0
-  int width = 0, height = 0;      ///< fixed image size [px] (movies); 0 = from panelSize
-  Color background{1, 1, 1, 1};   ///< image background
-  std::optional<View> view;       ///< fixed window (movies: no jitter); else fitted to the panels
+  bool colorBar = true;             ///< the colour-bar strip on the right
+  int columns = 0;                  ///< grid columns; 0 = defaultColumns(N)
+  int panelSize = 768;              ///< panel side [px] when width/height are 0
+  int width = 0, height = 0;        ///< fixed image size [px] (movies); 0 = from panelSize
+  Color background{1, 1, 1, 1};     ///< image background
+  std::optional<View> view;         ///< fixed window (movies: no jitter); else fitted to the panels
   std::optional<ColorScale> scale;  ///< fixed radius range; else radiusScale(kind, panels)
 };
 
@@ -41,8 +41,8 @@ DiskStyle defaultDiskStyle(double smallGrainRadiusPx);
 /// The draw list of the figure: panels[k] labelled labels[k] ("" for none). Errors: no panels,
 /// labels of the wrong count, an image too large (more than 16384 px a side).
 sim::Result<DrawList> buildFigure(const std::vector<const sim::Snapshot*>& panels,
-                                  const std::vector<std::string>& labels,
-                                  const Colormap& colormap, const FigureStyle& style);
+                                  const std::vector<std::string>& labels, const Colormap& colormap,
+                                  const FigureStyle& style);
 
 /// Builds and renders the figure; the pixels are then in renderer.image().
 sim::Status renderFigure(Renderer& renderer, const std::vector<const sim::Snapshot*>& panels,

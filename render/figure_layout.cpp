@@ -6,7 +6,9 @@
 namespace rubble::render {
 namespace {
 
-int gutterFor(int panelSize) { return std::max(2, static_cast<int>(std::lround(0.015 * panelSize))); }
+int gutterFor(int panelSize) {
+  return std::max(2, static_cast<int>(std::lround(0.015 * panelSize)));
+}
 
 FigureLayout place(int panels, int columns, int panelSize, bool colorBar, int width, int height) {
   FigureLayout l;

@@ -11,7 +11,7 @@ namespace rubble::render {
 namespace {
 
 // Symbols the overlays and labels use beyond printable ASCII.
-constexpr char32_t kExtraGlyphs[] = {U'Ψ', U'ψ', U'τ', U'μ', U'α', U'Δ', U'·', U'×', U'−',
+constexpr char32_t kExtraGlyphs[] = {U'Ψ', U'ψ', U'τ', U'μ', U'α', U'Δ', U'·', U'×',  U'−',
                                      U'±', U'°', U'≈', U'∞', U'²', U'…', U'→', 0xFFFD};
 
 }  // namespace
@@ -37,7 +37,11 @@ std::u32string decodeUtf8(const std::string& text) {
   std::u32string out;
   for (std::size_t i = 0; i < text.size();) {
     const auto b = static_cast<unsigned char>(text[i]);
-    const int extra = b < 0x80 ? 0 : (b >> 5) == 6 ? 1 : (b >> 4) == 14 ? 2 : (b >> 3) == 30 ? 3 : -1;
+    const int extra = b < 0x80         ? 0
+                      : (b >> 5) == 6  ? 1
+                      : (b >> 4) == 14 ? 2
+                      : (b >> 3) == 30 ? 3
+                                       : -1;
     if (extra < 0 || text.size() - i <= static_cast<std::size_t>(extra)) {
       out.push_back(0xFFFD);
       ++i;
@@ -94,7 +98,8 @@ sim::Result<std::unique_ptr<FontLibrary>> FontLibrary::open(const std::string& r
   if (FT_Init_FreeType(&f.library) != 0) return sim::Error{"FreeType failed to initialise"};
   for (auto [path, face] : {std::pair{regularPath, &f.regular}, std::pair{boldPath, &f.bold}}) {
     if (!std::filesystem::exists(path))
-      return sim::Error{"font '" + path + "' not found (Debian: apt-get install "
+      return sim::Error{"font '" + path +
+                        "' not found (Debian: apt-get install "
                         "fonts-dejavu-core, see scripts/setup.sh; or pass --font)"};
     if (FT_New_Face(f.library, path.c_str(), 0, face) != 0)
       return sim::Error{"font '" + path + "' could not be read by FreeType"};

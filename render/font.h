@@ -20,23 +20,23 @@ inline constexpr const char* kDefaultBoldFontFile = "DejaVuSans-Bold.ttf";
 
 /// One glyph's place in an atlas and its metrics.
 struct Glyph {
-  int x = 0, y = 0;          ///< top-left texel in the atlas
-  int w = 0, h = 0;          ///< bitmap size [px]
-  int bearingX = 0;          ///< pen to bitmap left edge [px]
-  int bearingY = 0;          ///< baseline to bitmap top edge, up positive [px]
-  float advance = 0.0f;      ///< pen advance [px]
+  int x = 0, y = 0;      ///< top-left texel in the atlas
+  int w = 0, h = 0;      ///< bitmap size [px]
+  int bearingX = 0;      ///< pen to bitmap left edge [px]
+  int bearingY = 0;      ///< baseline to bitmap top edge, up positive [px]
+  float advance = 0.0f;  ///< pen advance [px]
 };
 
 /// A font rasterised at one pixel size.
 struct GlyphAtlas {
-  int pixelSize = 0;                  ///< em size [px]; e.g. 24
-  bool bold = false;                  ///< from the bold face
-  int width = 0, height = 0;          ///< atlas size [texels]
-  std::vector<std::uint8_t> pixels;   ///< coverage 0..255, width * height, row 0 at the top
-  std::map<char32_t, Glyph> glyphs;   ///< every code point the atlas holds
-  float ascender = 0.0f;              ///< baseline to the top of tall glyphs [px]
-  float descender = 0.0f;             ///< baseline to the bottom of descenders, negative [px]
-  float capHeight = 0.0f;             ///< baseline to the top of 'H' [px]; ~0.73 em
+  int pixelSize = 0;                 ///< em size [px]; e.g. 24
+  bool bold = false;                 ///< from the bold face
+  int width = 0, height = 0;         ///< atlas size [texels]
+  std::vector<std::uint8_t> pixels;  ///< coverage 0..255, width * height, row 0 at the top
+  std::map<char32_t, Glyph> glyphs;  ///< every code point the atlas holds
+  float ascender = 0.0f;             ///< baseline to the top of tall glyphs [px]
+  float descender = 0.0f;            ///< baseline to the bottom of descenders, negative [px]
+  float capHeight = 0.0f;            ///< baseline to the top of 'H' [px]; ~0.73 em
   /// The glyph for c, or '?' when the atlas lacks it.
   const Glyph& find(char32_t c) const;
 };

@@ -21,6 +21,8 @@ sim::Result<std::unique_ptr<GlContext>> GlContext::create() {
   gl->handle_ = std::make_unique<Handle>();
   for (int minor : {5, 3}) {
     const int major = minor == 5 ? 4 : 3;
+    // Key, value pairs.
+    // clang-format off
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
                            OSMESA_DEPTH_BITS, 0,
                            OSMESA_STENCIL_BITS, 0,
@@ -29,14 +31,16 @@ sim::Result<std::unique_ptr<GlContext>> GlContext::create() {
                            OSMESA_CONTEXT_MAJOR_VERSION, major,
                            OSMESA_CONTEXT_MINOR_VERSION, minor,
                            0};
+    // clang-format on
     gl->handle_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
     if (gl->handle_->ctx) break;
   }
   if (!gl->handle_->ctx)
-    return sim::Error{"OSMesa refused a 4.5 and a 3.3 core-profile context "
-                      "(OSMesaCreateContextAttribs returned NULL); check that libosmesa6 is "
-                      "installed (scripts/setup.sh) and that the program does not also link "
-                      "libGL, whose gl* entry points would shadow OSMesa's"};
+    return sim::Error{
+        "OSMesa refused a 4.5 and a 3.3 core-profile context "
+        "(OSMesaCreateContextAttribs returned NULL); check that libosmesa6 is "
+        "installed (scripts/setup.sh) and that the program does not also link "
+        "libGL, whose gl* entry points would shadow OSMesa's"};
   return gl;
 }
 

@@ -9,9 +9,9 @@
 namespace rubble::render {
 
 struct Image {
-  int width = 0;                    ///< pixels; e.g. 1024
-  int height = 0;                   ///< pixels; e.g. 1024
-  std::vector<std::uint8_t> rgba;   ///< width * height * 4 bytes, row 0 at the top
+  int width = 0;                   ///< pixels; e.g. 1024
+  int height = 0;                  ///< pixels; e.g. 1024
+  std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes, row 0 at the top
 
   /// Resizes to w x h (contents undefined after a size change).
   void resize(int w, int h);

@@ -108,8 +108,8 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
   if ((err = av_frame_get_buffer(av.frame, 0)) < 0)
     return sim::Error{"cannot allocate a video frame: " + avError(err)};
   av.packet = av_packet_alloc();
-  av.sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height,
-                          AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  av.sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height, AV_PIX_FMT_YUV420P,
+                          SWS_BILINEAR, nullptr, nullptr, nullptr);
   if (!av.sws) return sim::Error{"libswscale cannot convert RGBA to YUV 4:2:0"};
   const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
   sws_setColorspaceDetails(av.sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);

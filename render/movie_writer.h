@@ -15,12 +15,12 @@ namespace rubble::render {
 
 /// Encoder settings.
 struct MovieOptions {
-  int width = 1920;                  ///< frame width [px], even; 1920 for 1080p
-  int height = 1080;                 ///< frame height [px], even
-  int fps = 30;                      ///< frames per second, 1..240
-  int crf = 20;                      ///< x264 constant rate factor: 0 lossless .. 51; 18–23 good
-  std::string preset = "veryfast";   ///< x264 speed preset (ultrafast … veryslow)
-  std::string encoder = "libx264";   ///< libavcodec encoder name
+  int width = 1920;                 ///< frame width [px], even; 1920 for 1080p
+  int height = 1080;                ///< frame height [px], even
+  int fps = 30;                     ///< frames per second, 1..240
+  int crf = 20;                     ///< x264 constant rate factor: 0 lossless .. 51; 18–23 good
+  std::string preset = "veryfast";  ///< x264 speed preset (ultrafast … veryslow)
+  std::string encoder = "libx264";  ///< libavcodec encoder name
 };
 
 class MovieWriter {

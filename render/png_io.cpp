@@ -65,7 +65,8 @@ sim::Status checkReplaceable(const std::string& path) {
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
   if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
-    return sim::Error{"refusing to write '" + path + "': it exists and is not a regular file "
+    return sim::Error{"refusing to write '" + path +
+                      "': it exists and is not a regular file "
                       "(rubble writes a temporary and renames it over the target)"};
   return sim::okStatus();
 }
@@ -76,8 +77,7 @@ sim::Result<std::string> encodePng(const Image& image, const PngOptions& options
     return sim::Error{"PNG: image of " + std::to_string(image.width) + "x" +
                       std::to_string(image.height) + " pixels has no matching pixel data"};
   if (options.level < 0 || options.level > 9)
-    return sim::Error{"PNG: zlib level " + std::to_string(options.level) +
-                      " out of range [0, 9]"};
+    return sim::Error{"PNG: zlib level " + std::to_string(options.level) + " out of range [0, 9]"};
   PngSink sink;
   sink.bytes.reserve(image.rgba.size() / 8);
   if (!encodeInto(image, options, &sink)) return sim::Error{"PNG: libpng: " + sink.error};

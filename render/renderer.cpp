@@ -348,12 +348,27 @@ void Renderer::drawTexts(const DrawList& list) {
     const float cap = atlas.capHeight;
     float x = t.x, baseline = t.y;
     switch (t.anchor) {
-      case TextAnchor::TopLeft: baseline = t.y + cap; break;
-      case TextAnchor::TopRight: x = t.x - width; baseline = t.y + cap; break;
-      case TextAnchor::BottomLeft: baseline = t.y + atlas.descender; break;
-      case TextAnchor::BottomRight: x = t.x - width; baseline = t.y + atlas.descender; break;
-      case TextAnchor::Centre: x = t.x - 0.5f * width; baseline = t.y + 0.5f * cap; break;
-      case TextAnchor::MiddleLeft: baseline = t.y + 0.5f * cap; break;
+      case TextAnchor::TopLeft:
+        baseline = t.y + cap;
+        break;
+      case TextAnchor::TopRight:
+        x = t.x - width;
+        baseline = t.y + cap;
+        break;
+      case TextAnchor::BottomLeft:
+        baseline = t.y + atlas.descender;
+        break;
+      case TextAnchor::BottomRight:
+        x = t.x - width;
+        baseline = t.y + atlas.descender;
+        break;
+      case TextAnchor::Centre:
+        x = t.x - 0.5f * width;
+        baseline = t.y + 0.5f * cap;
+        break;
+      case TextAnchor::MiddleLeft:
+        baseline = t.y + 0.5f * cap;
+        break;
     }
     std::vector<LineInstance>& batch = batches[&atlas];
     const Rgba8 color = toRgba8(t.color);

@@ -46,8 +46,10 @@ ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::Snapshot*
       const double r = s->radius[i];
       lo = std::min(lo, r);
       hi = std::max(hi, r);
-      if (s->large[i]) minLarge = std::min(minLarge, r);
-      else maxSmall = std::max(maxSmall, r);
+      if (s->large[i])
+        minLarge = std::min(minLarge, r);
+      else
+        maxSmall = std::max(maxSmall, r);
     }
   if (!(hi >= lo)) return {};
   if (hi == lo) return {lo * 0.5, hi * 1.5};
@@ -133,15 +135,15 @@ void addOverlays(DrawList& list, const sim::Snapshot& s, const Rect& panel,
   if (!style.overlays) return;
   const float line = 1.25f * static_cast<float>(size);
   list.texts.push_back({quakeLabel(s), right, top, size, false, style.text, TextAnchor::TopRight});
-  list.texts.push_back({timeLabel(s), right, top + line, size, false, style.text,
-                        TextAnchor::TopRight});
+  list.texts.push_back(
+      {timeLabel(s), right, top + line, size, false, style.text, TextAnchor::TopRight});
   if (s.shaking())
     list.texts.push_back({"shaking", right, top + 2 * line, size, true,
                           Color{0.7f, 0.1f, 0.1f, 1.0f}, TextAnchor::TopRight});
-  list.texts.push_back({sourceLabel(s), left, bottom, size, false, style.text,
-                        TextAnchor::BottomLeft});
-  list.texts.push_back({psiLabel(s), right, bottom, size, false, style.text,
-                        TextAnchor::BottomRight});
+  list.texts.push_back(
+      {sourceLabel(s), left, bottom, size, false, style.text, TextAnchor::BottomLeft});
+  list.texts.push_back(
+      {psiLabel(s), right, bottom, size, false, style.text, TextAnchor::BottomRight});
 }
 
 std::vector<double> colorBarTicks(double lo, double hi) {
@@ -198,8 +200,8 @@ void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
     list.texts.push_back({formatNumber(format, v), barX1 + 0.4f * (barX1 - barX0), y, size, false,
                           frame, TextAnchor::MiddleLeft});
   }
-  list.texts.push_back({"radius", barX0, top - 0.8f * static_cast<float>(size), size, false,
-                        frame, TextAnchor::BottomLeft});
+  list.texts.push_back({"radius", barX0, top - 0.8f * static_cast<float>(size), size, false, frame,
+                        TextAnchor::BottomLeft});
 }
 
 }  // namespace rubble::render

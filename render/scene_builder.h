@@ -20,19 +20,19 @@ struct View {
 
 /// What a panel shows and how.
 struct PanelStyle {
-  bool marks = false;          ///< orientation mark on every grain
-  bool chains = false;         ///< contact-force chains (when the snapshot has contacts)
-  bool overlays = true;        ///< quake, time, Ψ, scene and backend in the corners
-  Color text{0.12f, 0.12f, 0.12f, 1.0f};        ///< overlay text colour
+  bool marks = false;                     ///< orientation mark on every grain
+  bool chains = false;                    ///< contact-force chains (when the snapshot has contacts)
+  bool overlays = true;                   ///< quake, time, Ψ, scene and backend in the corners
+  Color text{0.12f, 0.12f, 0.12f, 1.0f};  ///< overlay text colour
   Color chainColor{0.06f, 0.06f, 0.06f, 0.9f};  ///< force-chain colour
-  float chainFade = 0.55f;     ///< with chains, grains are mixed this far towards the background
-  float chainWidth = 0.22f;    ///< chain half-width at the mean normal force, in small-grain radii
+  float chainFade = 0.55f;   ///< with chains, grains are mixed this far towards the background
+  float chainWidth = 0.22f;  ///< chain half-width at the mean normal force, in small-grain radii
 };
 
 /// World-to-pixel mapping of one panel (world y up, image y down).
 struct PanelMapping {
-  Rect rect;          ///< the panel [px]
-  View view;          ///< the window on the world
+  Rect rect;  ///< the panel [px]
+  View view;  ///< the window on the world
   /// Pixels per metre.
   double scale() const { return rect.w / (2.0 * view.halfWidth); }
   /// Image x of world x [px].

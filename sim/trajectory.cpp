@@ -1,13 +1,14 @@
 #include "sim/trajectory.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <utility>
 
 #include "sim/atomic_file.h"
@@ -122,9 +123,7 @@ std::string encodeHeader(const TrajectoryHeader& h) {
 
 // Reads and checks the header; returns the offset of the first frame record.
 Result<std::uint64_t> decodeHeader(int fd, const std::string& path, TrajectoryHeader& h) {
-  auto bad = [&](const std::string& why) {
-    return Error{"trajectory '" + path + "' " + why};
-  };
+  auto bad = [&](const std::string& why) { return Error{"trajectory '" + path + "' " + why}; };
   char head[16];
   if (!preadAll(fd, head, sizeof head, 0) || std::memcmp(head, kMagic, sizeof kMagic) != 0)
     return bad("is not a rubble trajectory (bad magic)");
@@ -204,8 +203,8 @@ Status readRecord(int fd, const FrameInfo& f, std::string& bytes, const std::str
 }
 
 std::string frameName(const std::string& path, std::size_t index, const FrameInfo& f) {
-  return "frame " + std::to_string(index) + " (quake " + std::to_string(f.quake) + ", t = " +
-         std::to_string(f.time) + " s) of trajectory '" + path + "'";
+  return "frame " + std::to_string(index) + " (quake " + std::to_string(f.quake) +
+         ", t = " + std::to_string(f.time) + " s) of trajectory '" + path + "'";
 }
 
 std::uint64_t fileSizeOf(int fd) {
@@ -286,8 +285,8 @@ Result<TrajectoryWriter> TrajectoryWriter::resume(const std::string& path, std::
   for (std::size_t i = 0; i < keep; ++i)
     if (Status s = reader->verify(i); !s)
       return Error{s.error().message + "; cannot resume its recording"};
-  const std::uint64_t end = keep == 0 ? reader->headerBytes()
-                                      : frames[keep - 1].offset + frames[keep - 1].recordBytes;
+  const std::uint64_t end =
+      keep == 0 ? reader->headerBytes() : frames[keep - 1].offset + frames[keep - 1].recordBytes;
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) return Error{sysError("append to", path)};
   if (::ftruncate(fd, static_cast<off_t>(end)) != 0) {

@@ -44,15 +44,15 @@ TrajectoryHeader trajectoryHeaderFor(const World& world, const std::string& plan
 
 /// One frame as listed by a reader (from its record head, without decoding the grains).
 struct FrameInfo {
-  std::int64_t quake = 0;          ///< period index (Snapshot::quake)
-  std::int64_t stepInPeriod = 0;   ///< steps into the period
-  double time = 0.0;               ///< t [s]
-  double bigPsi = 0.0;             ///< Ψ
-  bool periodEnd = true;           ///< recorded at a period end
-  std::uint32_t contacts = 0;      ///< contacts stored with the frame
-  bool hasContacts = false;        ///< whether the frame stores a contact list
-  std::uint64_t offset = 0;        ///< byte offset of the record in the file
-  std::uint32_t recordBytes = 0;   ///< record length, framing included
+  std::int64_t quake = 0;         ///< period index (Snapshot::quake)
+  std::int64_t stepInPeriod = 0;  ///< steps into the period
+  double time = 0.0;              ///< t [s]
+  double bigPsi = 0.0;            ///< Ψ
+  bool periodEnd = true;          ///< recorded at a period end
+  std::uint32_t contacts = 0;     ///< contacts stored with the frame
+  bool hasContacts = false;       ///< whether the frame stores a contact list
+  std::uint64_t offset = 0;       ///< byte offset of the record in the file
+  std::uint32_t recordBytes = 0;  ///< record length, framing included
 };
 
 /// Bytes one frame record takes for n grains and c contacts: 80 + 6 n + 12 c.

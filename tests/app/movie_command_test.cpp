@@ -72,7 +72,8 @@ TEST_F(PictureRun, MovieErrorsSayWhatToDo) {
   const std::string out = (dir / "bad.mp4").string();
   auto r = rubble("movie " + run + " --out " + out + " --encoder no_such_encoder");
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("'no_such_encoder' is not in this libavcodec"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'no_such_encoder' is not in this libavcodec"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("--frames-dir"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out));
   r = rubble("movie " + run + " --out " + out + " --size 321x240");

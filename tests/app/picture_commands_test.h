@@ -2,13 +2,13 @@
 // Shared fixture of the snap and movie command tests: a tiny run made once per suite.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace rubble::app::testing {
 

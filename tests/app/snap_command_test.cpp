@@ -29,19 +29,22 @@ TEST_F(PictureRun, SnapWritesAFig2StyleGrid) {
   for (const render::Rect& p : l.panels) {
     int covered = 0, total = 0;
     for (int y = static_cast<int>(p.y + 0.4f * p.h); y < static_cast<int>(p.y + 0.6f * p.h); ++y)
-      for (int x = static_cast<int>(p.x + 0.4f * p.w); x < static_cast<int>(p.x + 0.6f * p.w); ++x) {
+      for (int x = static_cast<int>(p.x + 0.4f * p.w); x < static_cast<int>(p.x + 0.6f * p.w);
+           ++x) {
         covered += png->at(x, y) != white;
         ++total;
       }
     EXPECT_GT(covered, total / 2);
   }
-  EXPECT_EQ(png->at(static_cast<int>(l.panels[0].x + l.panels[0].w) + 1, static_cast<int>(l.height / 2)),
-            white);
+  EXPECT_EQ(
+      png->at(static_cast<int>(l.panels[0].x + l.panels[0].w) + 1, static_cast<int>(l.height / 2)),
+      white);
 }
 
 TEST_F(PictureRun, OneQuakeIsOnePanel) {
   const std::string out = (dir / "one.png").string();
-  const auto r = rubble("snap " + run + " --quakes 2 --size 128 --no-colorbar --marks --out " + out);
+  const auto r =
+      rubble("snap " + run + " --quakes 2 --size 128 --no-colorbar --marks --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   auto png = render::readPng(out);
   ASSERT_TRUE(png);
@@ -54,7 +57,8 @@ TEST_F(PictureRun, TimesPickTheNearestFramesAndChainsNeedContacts) {
   auto r = rubble("snap " + run + " --times 2.5,2.6 --chains --size 128 --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("t = 2.600000 s: using the nearest frame, t = 2.500000 s"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   EXPECT_TRUE(render::readPng(out));
 }
 
@@ -76,12 +80,14 @@ TEST_F(PictureRun, SnapErrorsSayWhatToDo) {
 
 TEST_F(PictureRun, ARunWithoutFramesSaysSo) {
   const std::string bare = (dir / "bare").string();
-  ASSERT_EQ(rubble("run " + (dir / "tiny.toml").string() + " --quakes 1 --no-frames --out " + bare).code, 0);
+  ASSERT_EQ(
+      rubble("run " + (dir / "tiny.toml").string() + " --quakes 1 --no-frames --out " + bare).code,
+      0);
   const auto r = rubble("snap " + bare + " --quakes 0");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--no-frames"), std::string::npos) << r.output;
-  const auto chains = rubble("run " + (dir / "tiny.toml").string() + " --quakes 1 --out " + bare +
-                             " --force");
+  const auto chains =
+      rubble("run " + (dir / "tiny.toml").string() + " --quakes 1 --out " + bare + " --force");
   ASSERT_EQ(chains.code, 0);
   const auto noContacts = rubble("snap " + bare + " --quakes 1 --chains");
   EXPECT_EQ(noContacts.code, 2);

@@ -10,7 +10,8 @@ namespace {
 const std::string kAssets = RUBBLE_SOURCE_DIR "/assets";
 
 TEST(Colormap, SamplesLinearlyBetweenStops) {
-  auto map = Colormap::parse("kind sequential\n0 0 0 0\n0.5 1 0 0.5  # comment\n1 1 1 1\n", "t.txt");
+  auto map =
+      Colormap::parse("kind sequential\n0 0 0 0\n0.5 1 0 0.5  # comment\n1 1 1 1\n", "t.txt");
   ASSERT_TRUE(map) << map.error().message;
   EXPECT_EQ(map->name(), "t");
   EXPECT_EQ(map->kind(), ColormapKind::Sequential);

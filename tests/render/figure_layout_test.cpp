@@ -46,8 +46,8 @@ TEST(FigureLayout, PanelsOfAGivenSize) {
   EXPECT_EQ(l.columns, 2);
   EXPECT_EQ(l.rows, 2);
   EXPECT_EQ(l.panels[0].w, 500);
-  EXPECT_EQ(l.panels[1].y, l.panels[0].y);   // (a) (b) on the first row
-  EXPECT_GT(l.panels[2].y, l.panels[0].y);   // (c) (d) below
+  EXPECT_EQ(l.panels[1].y, l.panels[0].y);  // (a) (b) on the first row
+  EXPECT_GT(l.panels[2].y, l.panels[0].y);  // (c) (d) below
   EXPECT_EQ(l.height, 2 * 500 + static_cast<int>(l.panels[2].y - l.panels[0].y - 500));
   EXPECT_EQ(l.width, static_cast<int>(l.colorBar.x + l.colorBar.w));
   const FigureLayout single = layoutForPanelSize(1, 0, 400, false);

@@ -15,8 +15,10 @@ const std::string kBold = std::string(RUBBLE_FONT_DIR) + "/" + kDefaultBoldFontF
 TEST(Font, DecodesUtf8) {
   EXPECT_EQ(decodeUtf8("a Ψ"), (std::u32string{U'a', U' ', U'Ψ'}));
   EXPECT_EQ(decodeUtf8("·"), std::u32string{U'·'});
-  EXPECT_EQ(decodeUtf8("\xce"), std::u32string{0xFFFD});          // truncated sequence
-  EXPECT_EQ(decodeUtf8("\xff" "a"), (std::u32string{0xFFFD, U'a'}));  // invalid lead byte
+  EXPECT_EQ(decodeUtf8("\xce"), std::u32string{0xFFFD});  // truncated sequence
+  EXPECT_EQ(decodeUtf8("\xff"
+                       "a"),
+            (std::u32string{0xFFFD, U'a'}));  // invalid lead byte
 }
 
 TEST(Font, AtlasHoldsTheOverlaySymbols) {

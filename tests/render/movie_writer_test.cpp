@@ -10,8 +10,9 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
-#include <filesystem>
 #include <sys/stat.h>
+
+#include <filesystem>
 
 namespace rubble::render {
 namespace {
@@ -139,7 +140,8 @@ TEST_F(Movie, ClearErrors) {
   missing.encoder = "no_such_encoder";
   auto b = MovieWriter::open((dir / "b.mp4").string(), missing);
   ASSERT_FALSE(b);
-  EXPECT_NE(b.error().message.find("'no_such_encoder' is not in this libavcodec"), std::string::npos);
+  EXPECT_NE(b.error().message.find("'no_such_encoder' is not in this libavcodec"),
+            std::string::npos);
   EXPECT_NE(b.error().message.find("PNG sequence"), std::string::npos);
   const fs::path fifo = dir / "fifo.mp4";  // like /dev/null: renaming over it would replace it
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);

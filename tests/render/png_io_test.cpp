@@ -3,11 +3,11 @@
 #include "render/png_io.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sys/stat.h>
 
 namespace rubble::render {
 namespace {
@@ -24,11 +24,12 @@ Image noise(int w, int h) {
 }
 
 TEST(Png, RoundTripKeepsEveryPixel) {
-  const fs::path dir = fs::temp_directory_path() / ("rubble_png_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("rubble_png_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const Image in = noise(37, 23);  // odd sizes: no row padding assumptions
-  for (PngOptions o : {PngOptions{0, false}, PngOptions{1, false}, PngOptions{3, true},
-                       PngOptions{9, true}}) {
+  for (PngOptions o :
+       {PngOptions{0, false}, PngOptions{1, false}, PngOptions{3, true}, PngOptions{9, true}}) {
     const std::string path = (dir / ("t" + std::to_string(o.level) + ".png")).string();
     ASSERT_TRUE(writePng(path, in, o));
     EXPECT_FALSE(fs::exists(path + ".tmp"));
@@ -66,7 +67,8 @@ TEST(Png, ErrorsNameTheProblem) {
   fs::remove(bogus);
   EXPECT_FALSE(writePng("/nonexistent/dir/x.png", noise(4, 4)));
   // A write-then-rename over a FIFO (or /dev/null) would replace it: refused, the FIFO intact.
-  const fs::path fifo = fs::temp_directory_path() / ("rubble_png_fifo_" + std::to_string(::getpid()));
+  const fs::path fifo =
+      fs::temp_directory_path() / ("rubble_png_fifo_" + std::to_string(::getpid()));
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   auto dev = writePng(fifo.string(), noise(4, 4));
   ASSERT_FALSE(dev);

@@ -40,13 +40,15 @@ Renderer* RendererTest::renderer = nullptr;
 ::testing::AssertionResult near(Rgba8 a, Rgba8 b, int tol) {
   if (std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol)
     return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "(" << int(a.r) << "," << int(a.g) << "," << int(a.b)
-                                       << ") vs (" << int(b.r) << "," << int(b.g) << ","
-                                       << int(b.b) << ")";
+  return ::testing::AssertionFailure()
+         << "(" << int(a.r) << "," << int(a.g) << "," << int(a.b) << ") vs (" << int(b.r) << ","
+         << int(b.g) << "," << int(b.b) << ")";
 }
 
 Rgba8 blend(Rgba8 fg, Rgba8 bg, double a) {
-  auto c = [&](int f, int b) { return static_cast<std::uint8_t>(std::lround(a * f + (1 - a) * b)); };
+  auto c = [&](int f, int b) {
+    return static_cast<std::uint8_t>(std::lround(a * f + (1 - a) * b));
+  };
   return {c(fg.r, bg.r), c(fg.g, bg.g), c(fg.b, bg.b), 255};
 }
 
@@ -72,8 +74,8 @@ TEST_F(RendererTest, DiskCentreHasItsColormapColourAndTheBackgroundIsTheBackgrou
   list.background = {0.1f, 0.2f, 0.3f, 1.0f};
   addGrains(list, s, map, *cm, scale, PanelStyle{});
   const Image& im = draw(list);
-  EXPECT_EQ(im.at(32, 32), toRgba8(cm->sample(scale.unit(0.5))));   // small: red side
-  EXPECT_EQ(im.at(48, 15), toRgba8(cm->sample(scale.unit(1.1))));   // large, up and right
+  EXPECT_EQ(im.at(32, 32), toRgba8(cm->sample(scale.unit(0.5))));  // small: red side
+  EXPECT_EQ(im.at(48, 15), toRgba8(cm->sample(scale.unit(1.1))));  // large, up and right
   for (auto [x, y] : {std::pair{0, 0}, {63, 0}, {0, 63}, {63, 63}, {10, 50}})
     EXPECT_EQ(im.at(x, y), toRgba8(list.background)) << x << "," << y;
 }

@@ -23,7 +23,7 @@ Colormap defaultMap() {
 TEST(SceneBuilder, MapsTheWorldIntoThePanelWithYUp) {
   const PanelMapping map{{100, 50, 400, 400}, {0.0, 0.0, 20.0}};
   EXPECT_DOUBLE_EQ(map.scale(), 10.0);
-  EXPECT_FLOAT_EQ(map.px(0.0), 300.0f);   // O at the panel centre
+  EXPECT_FLOAT_EQ(map.px(0.0), 300.0f);  // O at the panel centre
   EXPECT_FLOAT_EQ(map.py(0.0), 250.0f);
   EXPECT_FLOAT_EQ(map.px(20.0), 500.0f);  // the window's right edge
   EXPECT_FLOAT_EQ(map.py(5.0), 200.0f);   // world up is image up
@@ -41,8 +41,8 @@ TEST(SceneBuilder, RadiusScaleCentresDivergingMapsOnThePopulationGap) {
   const ColorScale d = radiusScale(ColormapKind::Diverging, {&s});
   EXPECT_DOUBLE_EQ(d.lo, 0.2);  // centre (0.6 + 0.8) / 2 = 0.7, half-width 1.2 - 0.7
   EXPECT_DOUBLE_EQ(d.hi, 1.2);
-  EXPECT_LT(d.unit(0.6), 0.5);   // every small grain on the red side
-  EXPECT_GT(d.unit(0.8), 0.5);   // every large grain on the blue side
+  EXPECT_LT(d.unit(0.6), 0.5);  // every small grain on the red side
+  EXPECT_GT(d.unit(0.8), 0.5);  // every large grain on the blue side
   const ColorScale q = radiusScale(ColormapKind::Sequential, {&s});
   EXPECT_DOUBLE_EQ(q.lo, 0.4);
   EXPECT_DOUBLE_EQ(q.hi, 1.2);
@@ -109,8 +109,8 @@ TEST(SceneBuilder, OverlaysSayQuakeTimePsiSceneAndBackend) {
   addOverlays(list, s, {0, 0, 600, 600}, "(b)", PanelStyle{});
   std::vector<std::string> texts;
   for (const auto& t : list.texts) texts.push_back(t.text);
-  EXPECT_EQ(texts, (std::vector<std::string>{"(b)", "quake 500", "t = 6262.5 s",
-                                             "reference · soft", "Ψ = 0.418"}));
+  EXPECT_EQ(texts, (std::vector<std::string>{"(b)", "quake 500", "t = 6262.5 s", "reference · soft",
+                                             "Ψ = 0.418"}));
   EXPECT_TRUE(list.texts[0].bold);
   // During a quake the frame says so; without overlays only the label remains.
   s.periodEnd = false;
@@ -159,7 +159,7 @@ TEST(SceneBuilder, TicksAndLetters) {
   ASSERT_EQ(t.size(), 6u);
   EXPECT_NEAR(t.front(), 0.2, 1e-12);
   EXPECT_NEAR(t.back(), 1.2, 1e-12);
-  EXPECT_EQ(colorBarTicks(0.0, 100.0).size(), 6u);  // 0, 20, …, 100
+  EXPECT_EQ(colorBarTicks(0.0, 100.0).size(), 6u);    // 0, 20, …, 100
   const auto nearly = colorBarTicks(0.2003, 1.1998);  // float32 radii of the paper's range
   ASSERT_EQ(nearly.size(), 6u);
   EXPECT_NEAR(nearly.front(), 0.2, 1e-12);

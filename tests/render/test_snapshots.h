@@ -36,8 +36,8 @@ inline sim::Snapshot makeSnapshot(const std::vector<Grain>& grains) {
 
 /// The paper's radius populations at their extremes: small 0.4 and 0.6, large 0.8 and 1.2.
 inline sim::Snapshot paperExtremes() {
-  return makeSnapshot({{-3, 0, 0.4, false}, {-1.5, 0, 0.6, false}, {0.5, 0, 0.8, true},
-                       {3, 0, 1.2, true}});
+  return makeSnapshot(
+      {{-3, 0, 0.4, false}, {-1.5, 0, 0.6, false}, {0.5, 0, 0.8, true}, {3, 0, 1.2, true}});
 }
 
 }  // namespace rubble::render::testing

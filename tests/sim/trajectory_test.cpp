@@ -65,7 +65,8 @@ class Trajectory : public ::testing::Test {
     }
     s.hasContacts = contacts;
     if (contacts)
-      for (std::uint32_t i = 0; i + 1 < h.size(); i += 3) s.contacts.push_back({i, i + 1, 0.25 * i});
+      for (std::uint32_t i = 0; i + 1 < h.size(); i += 3)
+        s.contacts.push_back({i, i + 1, 0.25 * i});
     return s;
   }
 
@@ -119,7 +120,8 @@ TEST_F(Trajectory, RoundTripWithinTheQuantisation) {
     for (std::size_t c = 0; c < in.contacts.size(); ++c) {
       EXPECT_EQ(out->contacts[c].i, in.contacts[c].i);
       EXPECT_EQ(out->contacts[c].j, in.contacts[c].j);
-      EXPECT_FLOAT_EQ(static_cast<float>(out->contacts[c].fn), static_cast<float>(in.contacts[c].fn));
+      EXPECT_FLOAT_EQ(static_cast<float>(out->contacts[c].fn),
+                      static_cast<float>(in.contacts[c].fn));
     }
   }
   EXPECT_EQ(r->findPeriodEnd(1), 2);
@@ -149,7 +151,8 @@ TEST_F(Trajectory, AKilledWriterLeavesAReadablePrefix) {
   const auto full = fs::file_size(path);
   const auto record = trajectoryFrameBytes(50, 0);
   // Cut inside the last record's head, payload and checksum, and one byte short.
-  for (std::uintmax_t cut : {record - 4, record - 80, record / 2, std::uintmax_t{9}, std::uintmax_t{1}}) {
+  for (std::uintmax_t cut :
+       {record - 4, record - 80, record / 2, std::uintmax_t{9}, std::uintmax_t{1}}) {
     fs::resize_file(path, full - cut);
     auto r = TrajectoryReader::open(path);
     ASSERT_TRUE(r) << r.error().message;
@@ -215,7 +218,8 @@ TEST_F(Trajectory, ResumeCutsBackToTheClockAndAppendsAfterIt) {
   const TrajectoryHeader h = header(30);
   {
     auto w = TrajectoryWriter::create(path, h);
-    for (auto [q, step] : {std::pair{0, 25000}, {1, 100}, {1, 200}, {1, 25000}, {2, 300}, {2, 25000}})
+    for (auto [q, step] :
+         {std::pair{0, 25000}, {1, 100}, {1, 200}, {1, 25000}, {2, 300}, {2, 25000}})
       ASSERT_TRUE(w->append(frame(h, q, step)));
   }
   auto w = TrajectoryWriter::resume(path, 1, 25000);
