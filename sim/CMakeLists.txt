@@ -22,6 +22,10 @@ add_library(rubble_sim STATIC
   backends/soft/soft_backend.cpp
 )
 rubble_expose_headers(rubble_sim sim)
+# The stepping hot path at -O3 so its O(n) sweeps vectorise (GCC 12's -O2 cost model refuses
+# loops that need an epilogue). Element-wise IEEE operations only: the bits do not change.
+set_source_files_properties(backends/soft/soft_backend.cpp backends/soft/neighbor_list.cpp
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(rubble_sim PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen)
 

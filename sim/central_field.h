@@ -7,6 +7,10 @@
 
 namespace rubble::sim {
 
+/// The field force component c m x on one grain (paper eq. 1); every kernel below and every
+/// backend's fused loop goes through this one expression.
+inline double centralFieldForce(double c, double mass, double coordinate) { return c * mass * coordinate; }
+
 /// Adds c m_i r_i to the force of every grain (c [1/s^2]: -g/R_ast at rest, +g/R_ast in a quake).
 inline void addCentralField(const GrainModel& model, GrainState& state, double c) {
   const std::size_t n = model.size();
@@ -16,8 +20,8 @@ inline void addCentralField(const GrainModel& model, GrainState& state, double c
   double* fx = state.fx.data();
   double* fy = state.fy.data();
   for (std::size_t i = 0; i < n; ++i) {
-    fx[i] += c * m[i] * x[i];
-    fy[i] += c * m[i] * y[i];
+    fx[i] += centralFieldForce(c, m[i], x[i]);
+    fy[i] += centralFieldForce(c, m[i], y[i]);
   }
 }
 

@@ -20,8 +20,11 @@ void NeighborList::configure(double skin, double maxRadius, std::size_t grainCou
   cell_ = 2.0 * maxRadius + skin;
   builds_ = 0;
   std::uint64_t buckets = 16;
-  while (buckets < 2 * grainCount) buckets *= 2;
-  mask_ = buckets - 1;
+  shift_ = 60;
+  while (buckets < 2 * grainCount) {
+    buckets *= 2;
+    --shift_;
+  }
   bucketStart_.assign(buckets + 1, 0);
   bucketGrains_.assign(grainCount, 0);
   cellX_.assign(grainCount, 0);
@@ -45,18 +48,10 @@ void NeighborList::configure(double skin, double maxRadius, std::size_t grainCou
 }
 
 std::uint64_t NeighborList::bucketOf(std::int64_t cx, std::int64_t cy) const {
+  // Fibonacci hashing: the top bits of a multiplicative hash are well mixed (the low and middle
+  // bits of a product depend only on the low bits of its factors).
   const auto ux = static_cast<std::uint64_t>(cx), uy = static_cast<std::uint64_t>(cy);
-  return ((ux * 0x9E3779B97F4A7C15ULL) ^ (uy * 0xC2B2AE3D27D4EB4FULL)) >> 20 & mask_;
-}
-
-bool NeighborList::stale(const GrainState& state) const {
-  const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
-  const std::size_t n = state.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = state.x[i] - xBuild_[i], dy = state.y[i] - yBuild_[i];
-    if (dx * dx + dy * dy > limit) return true;
-  }
-  return false;
+  return ((ux * 0x9E3779B97F4A7C15ULL) ^ uy) * 0xC2B2AE3D27D4EB4FULL >> shift_;
 }
 
 void NeighborList::build(const GrainModel& model, const GrainState& state) {

@@ -16,8 +16,12 @@ class NeighborList {
  public:
   /// skin [m] (typ. 0.3); maxRadius = largest R_i [m], fixes the cell size 2 maxRadius + skin.
   void configure(double skin, double maxRadius, std::size_t grainCount);
-  /// True when a grain has moved more than skin/2 since the last build (a pair could be missed).
-  bool stale(const GrainState& state) const;
+  /// Squared displacement beyond which a grain may miss a pair: (skin/2)² [m²]. The backend
+  /// tracks max |r - r_build|² while it drifts the grains and rebuilds past this.
+  double staleLimit2() const { return 0.25 * skin_ * skin_; }
+  /// Positions at the last build [m], length n.
+  const double* xBuild() const { return xBuild_.data(); }
+  const double* yBuild() const { return yBuild_.data(); }
   /// Rebuilds the pairs with |r_j - r_i| < R_i + R_j + skin, carrying each surviving pair's
   /// tangential history and touching flag over. Allocation-free once the buffers have grown to the pile's needs.
   void build(const GrainModel& model, const GrainState& state);
@@ -50,7 +54,7 @@ class NeighborList {
   std::vector<std::uint32_t> bucketStart_;     // CSR over hash buckets; length buckets + 1
   std::vector<std::uint32_t> bucketGrains_;    // grains sorted by bucket, ascending index; n
   std::vector<std::uint32_t> candidates_;      // scratch for one row
-  std::uint64_t mask_ = 0;
+  unsigned shift_ = 60;                        // 64 - log2(bucket count)
 };
 
 }  // namespace rubble::sim::soft

@@ -152,32 +152,72 @@ void SoftBackend::computeForces(const GrainModel& model, GrainState& state, doub
   kernel_(*this, model, state, dt);
 }
 
+namespace {
+
+// The O(n) sweeps of one velocity Verlet step, as functions of restrict-qualified arrays so the
+// compiler vectorises them (GCC honours restrict reliably on parameters, not on locals).
+
+// Kick by dt/2, drift by dt, predicted velocity v + a dt for the dashpot, and the field force
+// c m r at the new positions that starts the new force sum. Returns whether a grain has moved
+// more than the list's skin/2 (an OR reduction vectorises; a max over doubles would not).
+int kickDriftField(std::size_t n, double dt, double c, double limit2, const double* __restrict im,
+                   const double* __restrict ij, const double* __restrict mass,
+                   const double* __restrict xb, const double* __restrict yb, double* __restrict x,
+                   double* __restrict y, double* __restrict th, double* __restrict vx,
+                   double* __restrict vy, double* __restrict w, double* __restrict fx,
+                   double* __restrict fy, double* __restrict tq, double* __restrict vpx,
+                   double* __restrict vpy, double* __restrict vpw) {
+  const double h = 0.5 * dt;
+  int stale = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ax = fx[i] * im[i], ay = fy[i] * im[i], al = tq[i] * ij[i];
+    vpx[i] = vx[i] + dt * ax;
+    vpy[i] = vy[i] + dt * ay;
+    vpw[i] = w[i] + dt * al;
+    const double ux = vx[i] + h * ax, uy = vy[i] + h * ay, uw = w[i] + h * al;
+    vx[i] = ux;
+    vy[i] = uy;
+    w[i] = uw;
+    const double nx = x[i] + dt * ux, ny = y[i] + dt * uy;
+    x[i] = nx;
+    y[i] = ny;
+    th[i] += dt * uw;
+    const double ex = nx - xb[i], ey = ny - yb[i];
+    stale |= ex * ex + ey * ey > limit2;
+    fx[i] = centralFieldForce(c, mass[i], nx);
+    fy[i] = centralFieldForce(c, mass[i], ny);
+    tq[i] = 0.0;
+  }
+  return stale;
+}
+
+// Closing kick by dt/2 with the new forces.
+void closingKick(std::size_t n, double h, const double* __restrict im, const double* __restrict ij,
+                 const double* __restrict fx, const double* __restrict fy,
+                 const double* __restrict tq, double* __restrict vx, double* __restrict vy,
+                 double* __restrict w) {
+  for (std::size_t i = 0; i < n; ++i) {
+    vx[i] += h * fx[i] * im[i];
+    vy[i] += h * fy[i] * im[i];
+    w[i] += h * tq[i] * ij[i];
+  }
+}
+
+}  // namespace
+
 // Velocity Verlet (paper §II): v(t+dt/2) = v + a dt/2; r(t+dt) = r + v(t+dt/2) dt; forces at
 // r(t+dt); v(t+dt) = v(t+dt/2) + a(t+dt) dt/2. Rotation likewise with α = τ/J.
 void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState& s) {
   const std::size_t n = model.size();
-  const double dt = in.dt, h = 0.5 * in.dt;
-  const double* im = model.invMass.data();
-  const double* ij = model.invInertia.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double ax = s.fx[i] * im[i], ay = s.fy[i] * im[i], al = s.torque[i] * ij[i];
-    vpx_[i] = s.vx[i] + dt * ax;
-    vpy_[i] = s.vy[i] + dt * ay;
-    vpw_[i] = s.omega[i] + dt * al;
-    s.vx[i] += h * ax;
-    s.vy[i] += h * ay;
-    s.omega[i] += h * al;
-    s.x[i] += dt * s.vx[i];
-    s.y[i] += dt * s.vy[i];
-    s.angle[i] += dt * s.omega[i];
-  }
-  if (list_.stale(s)) list_.build(model, s);
-  computeForces(model, s, in.fieldEnd, dt);
-  for (std::size_t i = 0; i < n; ++i) {
-    s.vx[i] += h * s.fx[i] * im[i];
-    s.vy[i] += h * s.fy[i] * im[i];
-    s.omega[i] += h * s.torque[i] * ij[i];
-  }
+  const int stale = kickDriftField(
+      n, in.dt, in.fieldEnd, list_.staleLimit2(), model.invMass.data(), model.invInertia.data(),
+      model.mass.data(), list_.xBuild(), list_.yBuild(), s.x.data(), s.y.data(), s.angle.data(),
+      s.vx.data(), s.vy.data(), s.omega.data(), s.fx.data(), s.fy.data(), s.torque.data(),
+      vpx_.data(), vpy_.data(), vpw_.data());
+  if (stale) list_.build(model, s);
+  kernel_(*this, model, s, in.dt);
+  closingKick(n, 0.5 * in.dt, model.invMass.data(), model.invInertia.data(), s.fx.data(),
+              s.fy.data(), s.torque.data(), s.vx.data(), s.vy.data(), s.omega.data());
 }
 
 void SoftBackend::resetCounters() {
