@@ -1,5 +1,6 @@
 # rubble_app: the `rubble` command. Depends on sim (and render when built).
 add_library(rubble_app STATIC
+  check_command.cpp
   cli_args.cpp
   keys_command.cpp
   plot_command.cpp

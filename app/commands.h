@@ -14,6 +14,7 @@ int keysCommand(const std::vector<std::string>& args);
 int columnsCommand(const std::vector<std::string>& args);
 int plotCommand(const std::vector<std::string>& args);
 int reportCommand(const std::vector<std::string>& args);
+int checkCommand(const std::vector<std::string>& args);
 
 /// Exit codes shared by all commands.
 inline constexpr int kExitOk = 0;

@@ -17,6 +17,7 @@ struct Command {
 
 const Command kCommands[] = {
     {"run", &rubble::app::runCommand, "simulate a scene into a run directory"},
+    {"check", &rubble::app::checkCommand, "time-step limits of a scene and the margin of its dt"},
     {"plot", &rubble::app::plotCommand, "plot Psi against quakes with its fit (paper Fig. 3)"},
     {"report", &rubble::app::reportCommand, "the paper's cross-run figures (Figs. 4-10) and a table"},
     {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},

@@ -15,6 +15,7 @@
 #include "sim/observables.h"
 #include "sim/run_analysis.h"
 #include "sim/scene_io.h"
+#include "sim/stability.h"
 #include "sim/world.h"
 
 namespace rubble::app {
@@ -112,6 +113,7 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
   RunFiles files(req.outDir);
   RunOutcome out;
   std::unique_ptr<sim::World> world;
+  sim::RelaxReport relaxed;
   std::error_code ec;
 
   if (req.resume) {
@@ -134,17 +136,32 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
     if (fs::exists(files.series()) && !req.force)
       return sim::Error{"'" + req.outDir + "' already holds a run (series.csv); use --resume to "
                         "continue it, --force to replace it, or another --out"};
-    fs::create_directories(req.outDir, ec);
-    if (ec) return sim::Error{"cannot create run directory '" + req.outDir + "': " + ec.message()};
     auto created = sim::World::create(req.scene);
     if (!created) return created.error();
     world = std::move(*created);
+    relaxed = world->relaxInitialOverlaps();
+  }
+  // Every run checks its time step before it steps (docs/STABILITY.md).
+  const sim::StabilityReport stability =
+      sim::analyzeStability(world->scene(), world->model(), world->rAst());
+  if (stability.pastLimit && !world->scene().allowUnstableDt)
+    return sim::Error{"refusing to run: " + stability.verdict()};
+  if (stability.pastLimit || stability.closeToLimit)
+    std::fprintf(stderr, "rubble run: warning: %s\n", stability.verdict().c_str());
+  if (!req.resume) {
+    fs::create_directories(req.outDir, ec);
+    if (ec) return sim::Error{"cannot create run directory '" + req.outDir + "': " + ec.message()};
     fs::remove(files.checkpoint(), ec);
     if (sim::Status s = sim::writeFileAtomic(files.scene(), sim::formatScene(req.scene)); !s)
       return s.error();
   }
 
   Log log(files.log());
+  log.line("stability: " + stability.verdict());
+  if (relaxed.iterations > 0)
+    log.line("relaxed initial overlaps from " + std::to_string(relaxed.initialOverlap) + " to " +
+             std::to_string(relaxed.finalOverlap) + " of the smaller radius in " +
+             std::to_string(relaxed.iterations) + " iterations");
   log.line(std::string(req.resume ? "resume" : "start") + " scene '" + world->scene().name +
            "' from " + (req.resume ? files.checkpoint() : req.sceneSource) + ", backend " +
            world->scene().backend + ", dt " + std::to_string(world->dt()) + " s, R_ast " +

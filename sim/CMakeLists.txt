@@ -12,11 +12,13 @@ add_library(rubble_sim STATIC
   observables.cpp
   placement.cpp
   quake_schedule.cpp
+  relax.cpp
   run_analysis.cpp
   scene_io.cpp
   scene_params.cpp
   segregation_fit.cpp
   series.cpp
+  stability.cpp
   world.cpp
   backends/soft/neighbor_list.cpp
   backends/soft/soft_backend.cpp

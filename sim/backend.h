@@ -37,6 +37,7 @@ struct ContactTotals {
   std::int64_t contactSteps = 0;    ///< Σ over steps of touching pairs (since reset)
   std::int64_t slidingSteps = 0;    ///< Σ over steps of sliding pairs (since reset)
   double maxOverlapRatio = 0.0;     ///< max over steps of δ / min(R_i, R_j) (since reset)
+  std::uint32_t worstI = 0, worstJ = 0;  ///< the pair that reached maxOverlapRatio
 };
 
 class Backend {

@@ -47,6 +47,8 @@ struct QuakeDef {
 struct InitDef {
   std::uint64_t seed = 1;   ///< seed of the radii and the shuffle (mt19937_64)
   double gap = 0.05;        ///< clearance between neighbours on and across rings [m]
+  double relaxOverlap = 0.01;  ///< before stepping, relax overlaps above this fraction of the
+                               ///< smaller radius by steepest descent (0 = never)
 };
 
 /// Soft-sphere backend tuning (sim/backends/soft).

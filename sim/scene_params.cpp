@@ -66,6 +66,9 @@ const Param kParams[] = {
      "seed of radii and shuffle (mt19937_64)", RUBBLE_REF(init.seed)},
     {"init.gap", ParamKind::Double, 0, 100, "m", "clearance between neighbours on the rings",
      RUBBLE_REF(init.gap)},
+    {"init.relax_overlap", ParamKind::Double, 0, 1, "",
+     "relax initial overlaps above this fraction of the smaller radius before stepping (0 = off)",
+     RUBBLE_REF(init.relaxOverlap)},
 
     {"soft.skin", ParamKind::Double, 1e-3, 100, "m",
      "Verlet-list skin; rebuilt when a grain moves skin/2", RUBBLE_REF(soft.skin)},

@@ -88,6 +88,12 @@ void World::stateChanged() {
   energyCheckArmed_ = false;
 }
 
+RelaxReport World::relaxInitialOverlaps() {
+  const RelaxReport r = relaxOverlaps(scene_, model_, state_, scene_.init.relaxOverlap);
+  if (r.iterations > 0) stateChanged();
+  return r;
+}
+
 void World::setClock(std::int64_t period, std::int64_t stepInPeriod, std::int64_t stepsTaken) {
   period_ = period;
   stepInPeriod_ = stepInPeriod;
@@ -153,9 +159,13 @@ bool World::checkHealth() {
   const ContactTotals totals = backend_->totals();
   if (totals.maxOverlapRatio > scene_.health.maxOverlap) {
     std::ostringstream os;
-    os << describeStep(*this) << ": an overlap reached " << totals.maxOverlapRatio
-       << " of the smaller radius (limit health.max_overlap = " << scene_.health.maxOverlap
-       << "); likely cause: grains collide too fast for k_n (raise contact.kn) or dt too large";
+    const std::uint32_t i = totals.worstI, j = totals.worstJ;
+    const double closing = std::hypot(state_.vx[i] - state_.vx[j], state_.vy[i] - state_.vy[j]);
+    os << describeStep(*this) << ": grains " << i << " and " << j << " overlap by "
+       << totals.maxOverlapRatio << " of the smaller radius (limit health.max_overlap = "
+       << scene_.health.maxOverlap << "), relative speed " << closing
+       << " m/s; likely cause: an impact too fast for k_n (the overlap of a collision at speed v"
+       << " is v sqrt(m_eff/k_n)), or dt past its limit (rubble check SCENE)";
     failure_ = os.str();
     return false;
   }

@@ -9,6 +9,7 @@
 #include "sim/backend.h"
 #include "sim/grains.h"
 #include "sim/quake_schedule.h"
+#include "sim/relax.h"
 #include "sim/result.h"
 #include "sim/scene.h"
 
@@ -73,6 +74,9 @@ class World {
   GrainState& mutableState() { return state_; }
   /// Re-attaches the backend after the state was edited (recomputes forces).
   void stateChanged();
+  /// Relaxes overlaps above init.relax_overlap (sim/relax.h) and re-attaches; a no-op for the
+  /// ring placement, which never overlaps. Returns the worst overlap before and after.
+  RelaxReport relaxInitialOverlaps();
   Backend& backend() { return *backend_; }
   const Backend& backend() const { return *backend_; }
   const QuakeSchedule& schedule() const { return schedule_; }

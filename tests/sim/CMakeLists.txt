@@ -23,3 +23,9 @@ rubble_test(sim_physics_tests
     checkpoint_test.cpp
   LIBS rubble_sim
   LABELS physics)
+
+# Hard cases: stability limits, extreme parameters, pathological initial states.
+rubble_test(sim_hard_tests
+  SOURCES hard_cases_test.cpp
+  LIBS rubble_sim
+  LABELS hard)

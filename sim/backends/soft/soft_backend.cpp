@@ -93,7 +93,12 @@ void contactForces(SoftBackend& b, const GrainModel& model, GrainState& s, doubl
     }
     ++touching;
     if constexpr (kSliding) sliding += t.sliding;
-    maxRatio = std::max(maxRatio, delta * std::max(invR[i], invR[j]));
+    const double ratio = delta * std::max(invR[i], invR[j]);
+    if (ratio > maxRatio) {  // rarely taken: the running maximum only grows
+      maxRatio = ratio;
+      b.totals_.worstI = i;
+      b.totals_.worstJ = j;
+    }
   }
   b.totals_.contacts = touching;
   b.totals_.contactSteps += touching;

@@ -1,0 +1,49 @@
+#pragma once
+// Time-step limits of a scene, computed before it runs (issue 6, DESIGN.md §2 "Stability").
+// Derivations in docs/STABILITY.md. Velocity Verlet with the dashpot taken from the predicted
+// velocity is a central-difference scheme; for ẍ = -ω² x - 2ζω ẋ it is stable for
+// dt < (2/ω)(√(1+ζ²) - ζ) (Belytschko, Liu & Moran, Nonlinear Finite Elements, §6.3).
+
+#include <string>
+#include <vector>
+
+#include "sim/grains.h"
+#include "sim/scene.h"
+
+namespace rubble::sim {
+
+/// One oscillation mode of the scene and the largest dt velocity Verlet integrates stably.
+struct StabilityMode {
+  std::string name;    ///< "normal contact, pair", ...
+  std::string detail;  ///< which grains and what formula
+  double omega = 0.0;  ///< undamped angular frequency [rad/s]
+  double zeta = 0.0;   ///< damping ratio
+  double dtLimit = 0.0;  ///< largest stable dt [s]
+};
+
+struct StabilityReport {
+  std::vector<StabilityMode> modes;
+  double dt = 0.0;                 ///< the scene's dt [s]
+  std::size_t limiting = 0;        ///< index of the mode with the smallest dtLimit
+  double margin = 0.0;             ///< dtLimit(limiting) / dt (> 1 is stable)
+  double contactSteps = 0.0;       ///< steps per force duration of the stiffest pair
+  bool pastLimit = false;          ///< dt > dtLimit of some mode: refuse unless allowed
+  bool closeToLimit = false;       ///< dt > kWarnFraction × the limit
+  /// A one-paragraph verdict naming the mode and the largest stable dt.
+  std::string verdict() const;
+  /// The table of modes as text lines.
+  std::string table() const;
+};
+
+/// Fraction of a limit beyond which a dt is "close" and warned about.
+inline constexpr double kWarnFraction = 0.8;
+/// Contacts per grain assumed for the dense-packing bounds (hexagonal packing).
+inline constexpr int kDenseContacts = 6;
+
+/// Limits for the soft backend (rigid backends have no stiffness limit: empty modes).
+StabilityReport analyzeStability(const SceneDef& scene, const GrainModel& model, double rAst);
+
+/// (2/ω)(√(1+ζ²) - ζ): the central-difference limit of a damped oscillator.
+double dampedCentralDifferenceLimit(double omega, double zeta);
+
+}  // namespace rubble::sim
