@@ -12,3 +12,6 @@ endfunction()
 
 rubble_bench(bench_soft_step SOURCES bench_soft_step.cpp LIBS rubble_sim)
 rubble_bench(quake_energy SOURCES quake_energy.cpp LIBS rubble_sim)
+rubble_bench(speed_vs_error SOURCES speed_vs_error.cpp LIBS rubble_sim rubble_plot)
+find_package(Threads REQUIRED)
+target_link_libraries(speed_vs_error PRIVATE Threads::Threads)

@@ -38,6 +38,26 @@ void BM_SoftStepAtRest(benchmark::State& st) {
 }
 BENCHMARK(BM_SoftStepAtRest)->Unit(benchmark::kMicrosecond)->Iterations(8000);
 
+// Linear scaling of the neighbour search and the kernels (issue 6): n grains on touching rings
+// (gap 0), 1 s into their collapse, so every pile is equally dense and contacts are forming;
+// time per grain-step should not grow with n.
+void BM_SoftGrainStep(benchmark::State& st) {
+  auto scene = rubble::sim::loadScene(RUBBLE_SOURCE_DIR "/assets/scenes/reference.toml");
+  const int n = static_cast<int>(st.range(0));
+  scene->grains.nLarge = n / 5;
+  scene->grains.nSmall = n - n / 5;
+  scene->init.gap = 0.0;
+  auto world = std::move(*World::create(*scene));
+  for (int i = 0; i < 2000; ++i) world->step();
+  for (auto _ : st) world->step();
+  st.counters["ns_per_grain_step"] = benchmark::Counter(
+      static_cast<double>(st.iterations()) * n * 1e-9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["contacts_per_grain"] =
+      static_cast<double>(world->backend().totals().contacts) / n;
+}
+BENCHMARK(BM_SoftGrainStep)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond)->Iterations(300);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -181,6 +181,13 @@ void drawPanel(const Panel& p) {
       plstring(n, x.data(), y.data(), markerGlyph(s.marker));
       plschr(0.0, 1.0 * p.textScale);
     }
+    if (s.pointLabels.size() == x.size()) {
+      plschr(0.0, 0.55 * p.textScale);
+      for (int i = 0; i < n; ++i)
+        plptex(x[static_cast<std::size_t>(i)], y[static_cast<std::size_t>(i)], 1.0, 0.0, -0.08,
+               s.pointLabels[static_cast<std::size_t>(i)].c_str());
+      plschr(0.0, 1.0 * p.textScale);
+    }
     if (!s.label.empty()) {
       int opt = 0;
       if (s.line) opt |= PL_LEGEND_LINE;

@@ -25,6 +25,7 @@ struct Series {
   Marker marker = Marker::None;  ///< marker at each point
   int colour = -1;               ///< palette index 0..7 (-1 = by series order)
   double width = 2.0;            ///< line width [pt]
+  std::vector<std::string> pointLabels;  ///< optional text beside each point (same length)
 };
 
 /// A horizontal reference line (e.g. the J* = ∞ value of Figs. 9-10).

@@ -1,0 +1,408 @@
+// Speed against error (issue 6): for each configuration, its cost and four errors against a
+// reference (the soft backend at dt = 5e-5 s), measured side by side in one run, written to
+// docs/SPEED_VS_ERROR.md with a Pareto plot docs/img/speed_vs_error.png.
+//
+// Run: build/bench/speed_vs_error [--quick] [--docs DIR] [--threads N]
+//   --quick: 6 quakes instead of 50 and 2 seeds (a smoke test of the pipeline, not a result).
+//
+// Errors: (a) restitution of two R = 0.4 grains against the exact solution; (b) position RMS
+// after one full quake from the same settled state, in units of the mean small radius (0.5 m);
+// (c) |Ψ - Ψ_ref| after Q quakes, mean over seeds, beside the seed-to-seed spread of Ψ_ref;
+// (d) energy injected by one quake into the settled pile against Σ m (g/R) r² sinh²(T_S√(g/R)).
+// Cost: wall seconds per quake and µs per simulated second, from the (c) runs.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "render/plot/plot.h"
+#include "sim/atomic_file.h"
+#include "sim/backend.h"
+#include "sim/contact_restitution.h"
+#include "sim/observables.h"
+#include "sim/scene_io.h"
+#include "sim/world.h"
+
+namespace {
+
+using namespace rubble::sim;
+
+struct Config {
+  std::string name;
+  std::string note;
+  std::vector<std::string> sets;  // scene overrides
+};
+
+struct ConfigResult {
+  double restitutionError = NAN;  // (a) relative
+  double positionRms = NAN;       // (b) / 0.5 m
+  double psiError = NAN;          // (c) mean |Ψ - Ψ_ref|
+  double psiMean = NAN;           // mean Ψ over seeds at the end
+  double energyError = NAN;       // (d) relative
+  double wallPerQuake = NAN;      // s
+  double usPerSimSecond = NAN;    // µs of wall per simulated second
+  std::vector<double> psiBySeed;
+  bool failed = false;
+  std::string failure;
+};
+
+SceneDef configured(const SceneDef& base, const Config& c) {
+  SceneDef s = base;
+  s.allowUnstableDt = true;
+  for (const std::string& set : c.sets) {
+    Status st = applyOverride(s, set);
+    if (!st) {
+      std::fprintf(stderr, "%s: %s\n", c.name.c_str(), st.error().message.c_str());
+      std::exit(2);
+    }
+  }
+  return s;
+}
+
+double wallSeconds(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// (a) Mean relative error of e for two R = 0.4 grains over 8 phases of the contact start.
+double restitutionError(const SceneDef& cfg) {
+  SceneDef s = cfg;
+  s.field.g = 0.0;
+  s.field.rAst = 1.0;
+  s.quake.duration = 0.0;
+  const double exact =
+      linearContact(s.contact.kn, s.contact.gamma, effectiveMass(0.16, 0.16), s.contact.attractiveDashpot)
+          .restitution;
+  double sum = 0.0;
+  const int phases = 8;
+  for (int p = 0; p < phases; ++p) {
+    GrainModel m;
+    m.add(0.4, false, 1.0, INFINITY);
+    m.add(0.4, false, 1.0, INFINITY);
+    GrainState st;
+    st.resize(2);
+    const double dtUsed = findBackend(s.backend)->timeStep(s);
+    st.x = {-0.4 - 0.01 - 0.5 * dtUsed * p / phases, 0.4};
+    st.vx = {0.5, 0.0};
+    auto w = World::create(s, m, st);
+    if (!w) return NAN;
+    for (int k = 0; k < 200000 && (*w)->state().x[1] - (*w)->state().x[0] < 0.8 + 0.02; ++k) (*w)->step();
+    const double e = ((*w)->state().vx[1] - (*w)->state().vx[0]) / 0.5;
+    sum += std::abs(e / exact - 1.0);
+  }
+  return sum / phases;
+}
+
+// The settled state of seed 1 after the collapse period, at the reference dt.
+struct Settled {
+  GrainModel model;
+  GrainState state;
+};
+
+Settled settle(const SceneDef& ref) {
+  auto w = std::move(*World::create(ref));
+  while (w->step() != StepOutcome::PeriodEnd) {
+  }
+  return {w->model(), w->state()};
+}
+
+// Runs one full period starting at quake 1 from the settled state; returns positions, and the
+// energy gained by the end of the quake (in the normal field) for (d).
+struct QuakeOutcome {
+  GrainState end;
+  double injected = NAN;
+  double predicted = NAN;
+  bool failed = false;
+};
+
+QuakeOutcome oneQuake(const SceneDef& s, const Settled& st) {
+  QuakeOutcome q;
+  auto created = World::create(s, st.model, st.state);
+  if (!created) {
+    q.failed = true;
+    return q;
+  }
+  World& w = **created;
+  w.setClock(1, 0, 0);
+  w.stateChanged();
+  const double g = s.field.g, om = std::sqrt(g / w.rAst());
+  double sumMr2 = 0.0;
+  for (std::size_t i = 0; i < st.model.size(); ++i)
+    sumMr2 += st.model.mass[i] * (st.state.x[i] * st.state.x[i] + st.state.y[i] * st.state.y[i]);
+  q.predicted = sumMr2 * om * om * std::pow(std::sinh(s.quake.duration * om), 2);
+  const double before = w.energies().total();
+  while (w.time() < s.quake.period + s.quake.duration - 1e-9) {
+    if (w.step() == StepOutcome::Failed) {
+      q.failed = true;
+      return q;
+    }
+  }
+  const Energies e = w.energies();
+  double fieldNormal = 0.0;
+  for (std::size_t i = 0; i < w.model().size(); ++i)
+    fieldNormal += 0.5 * om * om * w.model().mass[i] *
+                   (w.state().x[i] * w.state().x[i] + w.state().y[i] * w.state().y[i]);
+  q.injected = e.kinetic + e.rotational + e.contact + fieldNormal - before;
+  for (;;) {
+    const StepOutcome r = w.step();
+    if (r == StepOutcome::Failed) {
+      q.failed = true;
+      return q;
+    }
+    if (r == StepOutcome::PeriodEnd) break;
+  }
+  q.end = w.state();
+  return q;
+}
+
+// (c) Ψ after `quakes` quakes for one seed, with the wall time.
+struct PsiRun {
+  double psi = NAN;
+  double wall = 0.0;
+  double simSeconds = 0.0;
+  bool failed = false;
+  std::string failure;
+};
+
+PsiRun psiAfter(SceneDef s, std::uint64_t seed, int quakes) {
+  s.init.seed = seed;
+  PsiRun r;
+  auto created = World::create(s);
+  if (!created) {
+    r.failed = true;
+    r.failure = created.error().message;
+    return r;
+  }
+  World& w = **created;
+  r.wall = wallSeconds([&] {
+    for (;;) {
+      const StepOutcome o = w.step();
+      if (o == StepOutcome::Failed) {
+        r.failed = true;
+        r.failure = w.failure();
+        return;
+      }
+      if (o == StepOutcome::PeriodEnd && w.period() >= quakes) return;
+    }
+  });
+  r.psi = normalizedPsi(w.model(), w.state());
+  r.simSeconds = w.time();
+  return r;
+}
+
+double rms(const GrainState& a, const GrainState& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    s += (a.x[i] - b.x[i]) * (a.x[i] - b.x[i]) + (a.y[i] - b.y[i]) * (a.y[i] - b.y[i]);
+  return std::sqrt(s / static_cast<double>(a.size()));
+}
+
+std::string fmt(double v, const char* f = "%.3g") {
+  if (std::isnan(v)) return "—";
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::string docs = RUBBLE_SOURCE_DIR "/docs";
+  unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--docs") && i + 1 < argc) docs = argv[++i];
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::max(1, std::atoi(argv[++i]));
+    else {
+      std::fprintf(stderr, "usage: speed_vs_error [--quick] [--docs DIR] [--threads N]\n");
+      return 2;
+    }
+  }
+  const int quakes = quick ? 6 : 50;
+  const std::vector<std::uint64_t> seeds = quick ? std::vector<std::uint64_t>{1, 2}
+                                                 : std::vector<std::uint64_t>{1, 2, 3};
+  auto base = loadScene(RUBBLE_SOURCE_DIR "/assets/scenes/reference.toml");
+  if (!base) {
+    std::fprintf(stderr, "%s\n", base.error().message.c_str());
+    return 2;
+  }
+  std::vector<Config> configs = {
+      {"soft dt=2e-3", "4x the paper's step", {"dt=2e-3"}},
+      {"soft dt=1e-3", "", {"dt=1e-3"}},
+      {"soft dt=5e-4", "the paper's step", {"dt=5e-4"}},
+      {"soft dt=2.5e-4", "", {"dt=2.5e-4"}},
+      {"soft dt=1e-4", "", {"dt=1e-4"}},
+      {"soft dt=5e-4 rest-skip", "rest detection on", {"dt=5e-4", "rest.detect=true"}},
+      {"soft dt=5e-4 no-sliding", "sliding bookkeeping off", {"dt=5e-4", "soft.track_sliding=false"}},
+      {"soft dt=1e-3 rest-skip", "", {"dt=1e-3", "rest.detect=true"}},
+  };
+  if (const BackendInfo* b2 = findBackend("box2d"); b2 && b2->create) {
+    configs.push_back({"box2d dt=1/60 8/3", "", {"backend=box2d", "box2d.dt=0.016666666666666666"}});
+    configs.push_back({"box2d dt=1/120 8/3", "default", {"backend=box2d"}});
+    configs.push_back({"box2d dt=1/240 8/3", "", {"backend=box2d", "box2d.dt=0.004166666666666667"}});
+    configs.push_back({"box2d dt=1/120 20/8", "more iterations",
+                       {"backend=box2d", "box2d.velocity_iterations=20", "box2d.position_iterations=8"}});
+  }
+  const Config refConfig{"reference soft dt=5e-5", "", {"dt=5e-5"}};
+  const SceneDef ref = configured(*base, refConfig);
+
+  std::printf("settling the reference pile (dt = 5e-5 s)...\n");
+  const Settled settled = settle(ref);
+  const QuakeOutcome refQuake = oneQuake(ref, settled);
+
+  // Every (configuration or reference) × seed run of (c) is one task; tasks run on `threads`.
+  std::vector<Config> all = configs;
+  all.push_back(refConfig);
+  std::vector<std::vector<PsiRun>> psi(all.size(), std::vector<PsiRun>(seeds.size()));
+  std::vector<std::pair<std::size_t, std::size_t>> tasks;
+  for (std::size_t c = 0; c < all.size(); ++c)
+    for (std::size_t s = 0; s < seeds.size(); ++s) tasks.emplace_back(c, s);
+  std::sort(tasks.begin(), tasks.end(), [&](auto a, auto b) {  // longest first
+    return findBackend(configured(*base, all[a.first]).backend)->timeStep(configured(*base, all[a.first])) <
+           findBackend(configured(*base, all[b.first]).backend)->timeStep(configured(*base, all[b.first]));
+  });
+  std::mutex mu;
+  std::size_t next = 0;
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (;;) {
+        std::size_t k;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          if (next == tasks.size()) return;
+          k = next++;
+        }
+        const auto [c, s] = tasks[k];
+        PsiRun r = psiAfter(configured(*base, all[c]), seeds[s], quakes);
+        std::lock_guard<std::mutex> lock(mu);
+        psi[c][s] = r;
+        std::printf("  %-26s seed %llu: Psi(%d) = %.4f, %.1f s wall%s\n", all[c].name.c_str(),
+                    static_cast<unsigned long long>(seeds[s]), quakes, r.psi, r.wall,
+                    r.failed ? (" FAILED: " + r.failure).c_str() : "");
+        std::fflush(stdout);
+      }
+    });
+  for (auto& t : pool) t.join();
+
+  const std::vector<PsiRun>& refPsi = psi.back();
+  double refMean = 0.0, refSpread = 0.0;
+  for (const PsiRun& r : refPsi) refMean += r.psi / static_cast<double>(seeds.size());
+  for (const PsiRun& r : refPsi) refSpread += std::pow(r.psi - refMean, 2);
+  refSpread = std::sqrt(refSpread / static_cast<double>(seeds.size() - 1));
+
+  std::vector<ConfigResult> results(configs.size());
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    const SceneDef s = configured(*base, configs[c]);
+    ConfigResult& r = results[c];
+    r.restitutionError = restitutionError(s);
+    const QuakeOutcome q = oneQuake(s, settled);
+    if (!q.failed) {
+      r.positionRms = rms(q.end, refQuake.end) / 0.5;
+      r.energyError = q.injected / q.predicted - 1.0;
+    }
+    double wall = 0.0, sim = 0.0, err = 0.0, mean = 0.0;
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      const PsiRun& p = psi[c][k];
+      if (p.failed) {
+        r.failed = true;
+        r.failure = p.failure;
+      }
+      wall += p.wall;
+      sim += p.simSeconds;
+      err += std::abs(p.psi - refPsi[k].psi) / static_cast<double>(seeds.size());
+      mean += p.psi / static_cast<double>(seeds.size());
+      r.psiBySeed.push_back(p.psi);
+    }
+    r.psiError = err;
+    r.psiMean = mean;
+    r.wallPerQuake = wall / static_cast<double>(seeds.size() * (quakes + 1));
+    r.usPerSimSecond = 1e6 * wall / sim;
+    std::printf("%-26s (a) %.4f (b) %.4f (c) %.4f (d) %+.4f  %.3f s/quake\n", configs[c].name.c_str(),
+                r.restitutionError, r.positionRms, r.psiError, r.energyError, r.wallPerQuake);
+  }
+  double refWall = 0.0;
+  for (const PsiRun& p : refPsi) refWall += p.wall;
+  refWall /= static_cast<double>(seeds.size() * (quakes + 1));
+  const double paperWall = results[2].wallPerQuake;
+
+  std::string md;
+  md += "# Speed against error\n\n";
+  md += quick ? "**Quick mode (smoke test): not a result.**\n\n" : "";
+  md += "Generated by `build/bench/speed_vs_error` (bench/speed_vs_error.cpp) on a 2-core AMD EPYC "
+        "VM (Debian 12, g++ 12 -O2, x86-64 baseline ISA), " + std::to_string(threads) +
+        " runs at a time. Scene: assets/scenes/reference.toml (1000 grains, μ = 0.8, T_S = 1.25 s, "
+        "J* = 1e4). Reference: the soft backend at dt = 5e-5 s. " + std::to_string(quakes) +
+        " quakes × " + std::to_string(seeds.size()) + " seeds per configuration.\n\n";
+  md += "| configuration | note | cost: wall s / quake | speed-up vs paper dt | µs / simulated s | (a) e error, R=0.4 pair | (b) position RMS after 1 quake [R_small] | (c) mean abs(ΔΨ) after " +
+        std::to_string(quakes) + " quakes | (d) quake energy vs formula |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    const ConfigResult& r = results[c];
+    md += "| " + configs[c].name + " | " + configs[c].note + (r.failed ? " (FAILED: " + r.failure + ")" : "") +
+          " | " + fmt(r.wallPerQuake) + " | " + fmt(paperWall / r.wallPerQuake, "%.2f") + "× | " +
+          fmt(r.usPerSimSecond, "%.0f") + " | " + fmt(100 * r.restitutionError, "%.2f %%") + " | " +
+          fmt(r.positionRms) + " | " + fmt(r.psiError, "%.4f") + " | " + fmt(100 * r.energyError, "%+.2f %%") + " |\n";
+  }
+  md += "| reference soft dt=5e-5 | | " + fmt(refWall) + " | " + fmt(paperWall / refWall, "%.2f") +
+        "× | | | | 0 | " + fmt(100 * (refQuake.injected / refQuake.predicted - 1.0), "%+.2f %%") + " |\n\n";
+  md += "Seed-to-seed spread of the reference Ψ after " + std::to_string(quakes) + " quakes (standard deviation over " +
+        std::to_string(seeds.size()) + " seeds): **" + fmt(refSpread, "%.4f") + "** (mean Ψ " + fmt(refMean, "%.4f") +
+        "). A configuration whose (c) is below this spread is, for the segregation statistics, as good as the "
+        "reference: chaos makes single trajectories diverge within a quake (see (b)), so (c) is the error that "
+        "matters.\n";
+
+  // The Pareto plot: cost against (c), and against (b).
+  using namespace rubble::render::plot;
+  Figure fig;
+  fig.height = 1000;
+  Panel a;
+  a.title = "cost against statistical error (c)";
+  a.xLabel = "wall seconds per quake";
+  a.yLabel = "mean |ΔΨ| after " + std::to_string(quakes) + " quakes";
+  a.xLog = true;
+  a.yLog = true;
+  Panel b = a;
+  b.title = "cost against trajectory error (b)";
+  b.yLabel = "position RMS after 1 quake [R_small]";
+  Series sa, sb;
+  sa.line = sb.line = false;
+  sa.marker = sb.marker = Marker::Circle;
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    const ConfigResult& r = results[c];
+    if (r.psiError > 0 && r.wallPerQuake > 0) {
+      sa.x.push_back(r.wallPerQuake);
+      sa.y.push_back(r.psiError);
+      sa.pointLabels.push_back(configs[c].name);
+    }
+    if (r.positionRms > 0 && r.wallPerQuake > 0) {
+      sb.x.push_back(r.wallPerQuake);
+      sb.y.push_back(r.positionRms);
+      sb.pointLabels.push_back(configs[c].name);
+    }
+  }
+  a.series = {sa};
+  if (refSpread > 0) a.references.push_back({refSpread, "seed-to-seed spread of Ψ_ref", 1});
+  b.series = {sb};
+  fig.panels = {a, b};
+  gridLayout(fig, 2, 1);
+  const std::string png = docs + "/img/speed_vs_error" + (quick ? "_quick" : "") + ".png";
+  if (Status st = savePlot(fig, png); !st) std::fprintf(stderr, "%s\n", st.error().message.c_str());
+  md += "\n![speed against error](img/speed_vs_error" + std::string(quick ? "_quick" : "") + ".png)\n";
+  const std::string mdPath = docs + (quick ? "/SPEED_VS_ERROR_quick.md" : "/SPEED_VS_ERROR_table.md");
+  if (Status st = writeFileAtomic(mdPath, md); !st) {
+    std::fprintf(stderr, "%s\n", st.error().message.c_str());
+    return 1;
+  }
+  std::printf("wrote %s and %s\n", mdPath.c_str(), png.c_str());
+  return 0;
+}
