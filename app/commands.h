@@ -15,6 +15,7 @@ int columnsCommand(const std::vector<std::string>& args);
 int plotCommand(const std::vector<std::string>& args);
 int reportCommand(const std::vector<std::string>& args);
 int checkCommand(const std::vector<std::string>& args);
+int shellCommand(const std::vector<std::string>& args);
 
 /// Exit codes shared by all commands.
 inline constexpr int kExitOk = 0;

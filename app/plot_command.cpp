@@ -6,6 +6,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/psi_figure.h"
 #include "app/run_data.h"
 #include "render/plot/plot.h"
 

@@ -43,7 +43,8 @@ struct Config {
 
 struct ConfigResult {
   double restitutionError = NAN;  // (a) relative
-  double positionRms = NAN;       // (b) / 0.5 m
+  double positionRms = NAN;       // (b) / 0.5 m, after the whole period
+  double quakeRms = NAN;          // (b') / 0.5 m, at the end of the quake (t = T + T_S)
   double psiError = NAN;          // (c) mean |Ψ - Ψ_ref|
   double psiMean = NAN;           // mean Ψ over seeds at the end
   double energyError = NAN;       // (d) relative
@@ -106,19 +107,21 @@ double restitutionError(const SceneDef& cfg) {
 struct Settled {
   GrainModel model;
   GrainState state;
+  std::vector<std::uint8_t> history;  // soft contact history, so restarts keep the springs
 };
 
 Settled settle(const SceneDef& ref) {
   auto w = std::move(*World::create(ref));
   while (w->step() != StepOutcome::PeriodEnd) {
   }
-  return {w->model(), w->state()};
+  return {w->model(), w->state(), w->backend().saveHistory()};
 }
 
 // Runs one full period starting at quake 1 from the settled state; returns positions, and the
 // energy gained by the end of the quake (in the normal field) for (d).
 struct QuakeOutcome {
-  GrainState end;
+  GrainState afterQuake;  // at t = T + T_S
+  GrainState end;         // at the period end
   double injected = NAN;
   double predicted = NAN;
   bool failed = false;
@@ -134,6 +137,7 @@ QuakeOutcome oneQuake(const SceneDef& s, const Settled& st) {
   World& w = **created;
   w.setClock(1, 0, 0);
   w.stateChanged();
+  if (s.backend == "soft") (void)w.backend().restoreHistory(st.history);
   const double g = s.field.g, om = std::sqrt(g / w.rAst());
   double sumMr2 = 0.0;
   for (std::size_t i = 0; i < st.model.size(); ++i)
@@ -152,6 +156,7 @@ QuakeOutcome oneQuake(const SceneDef& s, const Settled& st) {
     fieldNormal += 0.5 * om * om * w.model().mass[i] *
                    (w.state().x[i] * w.state().x[i] + w.state().y[i] * w.state().y[i]);
   q.injected = e.kinetic + e.rotational + e.contact + fieldNormal - before;
+  q.afterQuake = w.state();
   for (;;) {
     const StepOutcome r = w.step();
     if (r == StepOutcome::Failed) {
@@ -166,6 +171,7 @@ QuakeOutcome oneQuake(const SceneDef& s, const Settled& st) {
 
 // (c) Ψ after `quakes` quakes for one seed, with the wall time.
 struct PsiRun {
+  int skipped = 0;  // periods that rest detection ended early
   double psi = NAN;
   double wall = 0.0;
   double simSeconds = 0.0;
@@ -191,7 +197,10 @@ PsiRun psiAfter(SceneDef s, std::uint64_t seed, int quakes) {
         r.failure = w.failure();
         return;
       }
-      if (o == StepOutcome::PeriodEnd && w.period() >= quakes) return;
+      if (o == StepOutcome::PeriodEnd) {
+        r.skipped += w.skippedRest() ? 1 : 0;
+        if (w.period() >= quakes) return;
+      }
     }
   });
   r.psi = normalizedPsi(w.model(), w.state());
@@ -309,6 +318,7 @@ int main(int argc, char** argv) {
     const QuakeOutcome q = oneQuake(s, settled);
     if (!q.failed) {
       r.positionRms = rms(q.end, refQuake.end) / 0.5;
+      r.quakeRms = rms(q.afterQuake, refQuake.afterQuake) / 0.5;
       r.energyError = q.injected / q.predicted - 1.0;
     }
     double wall = 0.0, sim = 0.0, err = 0.0, mean = 0.0;
@@ -331,6 +341,44 @@ int main(int argc, char** argv) {
     std::printf("%-26s (a) %.4f (b) %.4f (c) %.4f (d) %+.4f  %.3f s/quake\n", configs[c].name.c_str(),
                 r.restitutionError, r.positionRms, r.psiError, r.energyError, r.wallPerQuake);
   }
+  // The "only what it needs" switches on a scene where the pile does come to rest (J* = 1):
+  // each switch against the same scene without it, Ψ after the same quakes and seeds.
+  auto rot = loadScene(RUBBLE_SOURCE_DIR "/assets/scenes/realistic_rotation.toml");
+  if (!rot) {
+    std::fprintf(stderr, "%s\n", rot.error().message.c_str());
+    return 2;
+  }
+  const std::vector<Config> switches = {
+      {"J*=1: dt=5e-4", "baseline", {}},
+      {"J*=1: dt=5e-4 rest-skip", "rest detection on", {"rest.detect=true"}},
+      {"J*=1: dt=5e-4 no-sliding", "sliding bookkeeping off", {"soft.track_sliding=false"}},
+      {"J*=1: dt=5e-4 rest-skip no-sliding", "both", {"rest.detect=true", "soft.track_sliding=false"}},
+  };
+  std::vector<std::vector<PsiRun>> switchPsi(switches.size(), std::vector<PsiRun>(seeds.size()));
+  {
+    std::vector<std::thread> workers;
+    std::size_t nextSwitch = 0;
+    for (unsigned t = 0; t < threads; ++t)
+      workers.emplace_back([&] {
+        for (;;) {
+          std::size_t k;
+          {
+            std::lock_guard<std::mutex> lock(mu);
+            if (nextSwitch == switches.size() * seeds.size()) return;
+            k = nextSwitch++;
+          }
+          const std::size_t c = k / seeds.size(), sd = k % seeds.size();
+          PsiRun r = psiAfter(configured(*rot, switches[c]), seeds[sd], quakes);
+          std::lock_guard<std::mutex> lock(mu);
+          switchPsi[c][sd] = r;
+          std::printf("  %-34s seed %llu: Psi(%d) = %.4f, %.1f s wall\n", switches[c].name.c_str(),
+                      static_cast<unsigned long long>(seeds[sd]), quakes, r.psi, r.wall);
+          std::fflush(stdout);
+        }
+      });
+    for (auto& t : workers) t.join();
+  }
+
   double refWall = 0.0;
   for (const PsiRun& p : refPsi) refWall += p.wall;
   refWall /= static_cast<double>(seeds.size() * (quakes + 1));
@@ -344,24 +392,51 @@ int main(int argc, char** argv) {
         " runs at a time. Scene: assets/scenes/reference.toml (1000 grains, μ = 0.8, T_S = 1.25 s, "
         "J* = 1e4). Reference: the soft backend at dt = 5e-5 s. " + std::to_string(quakes) +
         " quakes × " + std::to_string(seeds.size()) + " seeds per configuration.\n\n";
-  md += "| configuration | note | cost: wall s / quake | speed-up vs paper dt | µs / simulated s | (a) e error, R=0.4 pair | (b) position RMS after 1 quake [R_small] | (c) mean abs(ΔΨ) after " +
-        std::to_string(quakes) + " quakes | (d) quake energy vs formula |\n|---|---|---|---|---|---|---|---|---|\n";
+  md += "| configuration | note | cost: wall s / quake | speed-up vs paper dt | µs / simulated s | (a) e error, R=0.4 pair | (b') position RMS at the quake's end [R_small] | (b) position RMS after the full quake period [R_small] | (c) mean abs(ΔΨ) after " +
+        std::to_string(quakes) + " quakes | (d) quake energy vs formula |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < configs.size(); ++c) {
     const ConfigResult& r = results[c];
     md += "| " + configs[c].name + " | " + configs[c].note + (r.failed ? " (FAILED: " + r.failure + ")" : "") +
           " | " + fmt(r.wallPerQuake) + " | " + fmt(paperWall / r.wallPerQuake, "%.2f") + "× | " +
           fmt(r.usPerSimSecond, "%.0f") + " | " + fmt(100 * r.restitutionError, "%.2f %%") + " | " +
-          fmt(r.positionRms) + " | " + fmt(r.psiError, "%.4f") + " | " + fmt(100 * r.energyError, "%+.2f %%") + " |\n";
+          fmt(r.quakeRms) + " | " + fmt(r.positionRms) + " | " + fmt(r.psiError, "%.4f") + " | " + fmt(100 * r.energyError, "%+.2f %%") + " |\n";
   }
   md += "| reference soft dt=5e-5 | | " + fmt(refWall) + " | " + fmt(paperWall / refWall, "%.2f") +
-        "× | | | | 0 | " + fmt(100 * (refQuake.injected / refQuake.predicted - 1.0), "%+.2f %%") + " |\n\n";
+        "× | | | | | 0 | " + fmt(100 * (refQuake.injected / refQuake.predicted - 1.0), "%+.2f %%") + " |\n\n";
   md += "Seed-to-seed spread of the reference Ψ after " + std::to_string(quakes) + " quakes (standard deviation over " +
         std::to_string(seeds.size()) + " seeds): **" + fmt(refSpread, "%.4f") + "** (mean Ψ " + fmt(refMean, "%.4f") +
         "). A configuration whose (c) is below this spread is, for the segregation statistics, as good as the "
         "reference: chaos makes single trajectories diverge within a quake (see (b)), so (c) is the error that "
         "matters.\n";
 
-  // The Pareto plot: cost against (c), and against (b).
+  {
+    double base = 0.0, baseMean = 0.0, baseSpread = 0.0;
+    for (const PsiRun& p : switchPsi[0]) {
+      base += p.wall;
+      baseMean += p.psi / static_cast<double>(seeds.size());
+    }
+    for (const PsiRun& p : switchPsi[0]) baseSpread += std::pow(p.psi - baseMean, 2);
+    baseSpread = std::sqrt(baseSpread / static_cast<double>(seeds.size() - 1));
+    md += "\n## The \"only what it needs\" switches (assets/scenes/realistic_rotation.toml, J* = 1)\n\n"
+          "Each switch against the same scene without it, same seeds and quakes. The reference scene "
+          "(J* = 1e4) never comes to rest before the period ends (grains with a huge moment of inertia "
+          "keep rolling: the largest speed at a period end is 0.05-0.5 m/s), so rest detection cannot act "
+          "there; at J* = 1 it can.\n\n| configuration | wall s / quake | speed-up | mean abs(ΔΨ) vs baseline | "
+          "quakes ended early |\n|---|---|---|---|---|\n";
+    for (std::size_t c = 0; c < switches.size(); ++c) {
+      double wall = 0.0, err = 0.0;
+      for (std::size_t k = 0; k < seeds.size(); ++k) {
+        wall += switchPsi[c][k].wall;
+        err += std::abs(switchPsi[c][k].psi - switchPsi[0][k].psi) / static_cast<double>(seeds.size());
+      }
+      md += "| " + switches[c].name + " | " + fmt(wall / static_cast<double>(seeds.size() * (quakes + 1))) + " | " +
+            fmt(base / wall, "%.2f") + "× | " + fmt(err, "%.4f") + " | " + std::to_string(switchPsi[c][0].skipped) +
+            " of " + std::to_string(quakes + 1) + " (seed 1) |\n";
+    }
+    md += "\nSeed-to-seed spread of the baseline Ψ: " + fmt(baseSpread, "%.4f") + ".\n";
+  }
+
+  // The Pareto plot: cost against (c), and against (b').
   using namespace rubble::render::plot;
   Figure fig;
   fig.height = 1000;
@@ -372,8 +447,8 @@ int main(int argc, char** argv) {
   a.xLog = true;
   a.yLog = true;
   Panel b = a;
-  b.title = "cost against trajectory error (b)";
-  b.yLabel = "position RMS after 1 quake [R_small]";
+  b.title = "cost against trajectory error (b')";
+  b.yLabel = "position RMS at the quake's end [R_small]";
   Series sa, sb;
   sa.line = sb.line = false;
   sa.marker = sb.marker = Marker::Circle;
@@ -384,9 +459,9 @@ int main(int argc, char** argv) {
       sa.y.push_back(r.psiError);
       sa.pointLabels.push_back(configs[c].name);
     }
-    if (r.positionRms > 0 && r.wallPerQuake > 0) {
+    if (r.quakeRms > 0 && r.wallPerQuake > 0) {
       sb.x.push_back(r.wallPerQuake);
-      sb.y.push_back(r.positionRms);
+      sb.y.push_back(r.quakeRms);
       sb.pointLabels.push_back(configs[c].name);
     }
   }

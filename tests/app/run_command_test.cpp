@@ -122,3 +122,22 @@ TEST_F(RunCommand, DamagedCheckpointIsRefusedAndKept) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(RunCommand, ShellRunsAScriptAndReportsErrors) {
+  const fs::path script = dir / "script.txt";
+  std::ofstream(script) << "load " << scene << "\nrun 2\nset contact.mu=0.2\nrun 1\nstatus\n"
+                        << "plot " << (dir / "shell.png").string() << "\n";
+  Ran ok = rubble("shell < " + script.string());
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("quake 2"), std::string::npos) << ok.output;
+  EXPECT_TRUE(fs::exists(dir / "shell.png"));
+  std::ofstream(script) << "load " << scene << "\nset contact.mu=-1\nrun many\n";
+  Ran bad = rubble("shell < " + script.string());
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.output.find("contact.mu"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("non-negative count"), std::string::npos) << bad.output;
+}
+
+}  // namespace
