@@ -1,5 +1,6 @@
 # rubble_app: the `rubble` command. Depends on sim (and render when built).
 add_library(rubble_app STATIC
+  check_command.cpp
   cli_args.cpp
   frame_recorder.cpp
   keys_command.cpp
@@ -10,6 +11,7 @@ add_library(rubble_app STATIC
   run_data.cpp
   run_session.cpp
   scene_args.cpp
+  shell_command.cpp
 )
 rubble_expose_headers(rubble_app app)
 target_link_libraries(rubble_app PUBLIC rubble_sim rubble_plot)

@@ -14,6 +14,8 @@ int keysCommand(const std::vector<std::string>& args);
 int columnsCommand(const std::vector<std::string>& args);
 int plotCommand(const std::vector<std::string>& args);
 int reportCommand(const std::vector<std::string>& args);
+int checkCommand(const std::vector<std::string>& args);
+int shellCommand(const std::vector<std::string>& args);
 int snapCommand(const std::vector<std::string>& args);
 int movieCommand(const std::vector<std::string>& args);
 
