@@ -1,5 +1,6 @@
 #include "app/run_data.h"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -10,7 +11,12 @@
 namespace rubble::app {
 
 const sim::ExponentialFit& shownFit(const RunData& r) {
-  return r.analysis.fit.ok() || !r.analysis.offsetFit.ok() ? r.analysis.fit : r.analysis.offsetFit;
+  const sim::ExponentialFit& paper = r.analysis.fit;
+  const sim::ExponentialFit& offset = r.analysis.offsetFit;
+  // The free-Ψ0 form when the initial mixture is measurably not at Ψ = 0 (the paper's form then
+  // bends its curve to pass through 0 and misplaces Ψ∞), or when the paper's form fails.
+  if (offset.ok() && (!paper.ok() || std::abs(offset.psi0) > 3.0 * offset.psi0Error)) return offset;
+  return paper;
 }
 
 sim::Result<RunData> loadRun(const std::string& dir) {

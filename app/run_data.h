@@ -20,8 +20,9 @@ struct RunData {
   sim::RunAnalysis analysis;          ///< fit, mobility, α_S, lobes
 };
 
-/// The fit a figure shows: the paper's form when it holds, else the one with a free Ψ0 (an
-/// initial mixture with Ψ ≠ 0). Check ok() before using it.
+/// The fit a figure shows: the form with a free Ψ0 when it holds and Ψ0 differs from 0 by more
+/// than 3 standard errors (the initial mixture is not at Ψ = 0), else the paper's form. Check
+/// ok() before using it.
 const sim::ExponentialFit& shownFit(const RunData& run);
 
 /// Reads DIR/scene.toml and DIR/series.csv and analyses the series.
