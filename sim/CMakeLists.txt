@@ -22,10 +22,12 @@ rubble_expose_headers(rubble_sim sim)
 target_link_libraries(rubble_sim PRIVATE tomlplusplus::tomlplusplus)
 
 if(RUBBLE_WITH_BOX2D)
-  find_package(box2d QUIET)
-  if(box2d_FOUND AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/backends/box2d/CMakeLists.txt")
+  find_package(box2d 2.4.1...<3.0 QUIET)  # 2.4.1: per-fixture restitution threshold; 3.x is another API
+  if(box2d_FOUND)
+    message(STATUS "Box2D ${box2d_VERSION} found: building the box2d backend")
     add_subdirectory(backends/box2d)
   else()
-    message(WARNING "Box2D not found: the box2d backend will report itself as not built")
+    message(WARNING "Box2D not found (install libbox2d-dev): the box2d backend will report "
+                    "itself as not built")
   endif()
 endif()

@@ -60,6 +60,8 @@ struct Box2dDef {
   double dt = 1.0 / 120.0;     ///< Box2D time step [s]; rigid contacts need no 5e-4 s
   int velocityIterations = 8;  ///< b2World::Step velocity iterations; Box2D default 8
   int positionIterations = 3;  ///< b2World::Step position iterations; Box2D default 3
+  double restitutionThreshold = 0.01;  ///< approach speed below which Box2D does not bounce
+                                       ///< [m/s]; Box2D's default 1 m/s kills every bounce here
 };
 
 /// Rest detection: skip the rest of a period once the pile is still (DESIGN.md, issue 6).

@@ -78,6 +78,9 @@ const Param kParams[] = {
      RUBBLE_REF(box2d.velocityIterations)},
     {"box2d.position_iterations", ParamKind::Int, 1, 1000, "", "Box2D position iterations",
      RUBBLE_REF(box2d.positionIterations)},
+    {"box2d.restitution_threshold", ParamKind::Double, 0, 100, "m/s",
+     "approach speed below which Box2D contacts do not bounce (its default 1 m/s is too high)",
+     RUBBLE_REF(box2d.restitutionThreshold)},
 
     {"rest.detect", ParamKind::Bool, 0, 1, "", "skip to the period end once the pile is at rest",
      RUBBLE_REF(rest.detect)},
