@@ -1,6 +1,8 @@
 # rubble_app: the `rubble` command. Depends on sim (and render when built).
 add_library(rubble_app STATIC
   cli_args.cpp
+  compare_command.cpp
+  compare_table.cpp
   keys_command.cpp
   progress.cpp
   run_command.cpp

@@ -12,6 +12,7 @@ using CommandFn = int (*)(const std::vector<std::string>& args);
 int runCommand(const std::vector<std::string>& args);
 int keysCommand(const std::vector<std::string>& args);
 int columnsCommand(const std::vector<std::string>& args);
+int compareCommand(const std::vector<std::string>& args);
 
 /// Exit codes shared by all commands.
 inline constexpr int kExitOk = 0;

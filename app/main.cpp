@@ -19,6 +19,7 @@ const Command kCommands[] = {
     {"run", &rubble::app::runCommand, "simulate a scene into a run directory"},
     {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},
     {"columns", &rubble::app::columnsCommand, "list the series.csv columns (markdown)"},
+    {"compare", &rubble::app::compareCommand, "run backends from the same grains and compare them"},
 };
 
 void usage(std::FILE* out) {
