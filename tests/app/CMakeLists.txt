@@ -5,3 +5,13 @@ rubble_test(app_tests
     run_command_test.cpp
   LIBS rubble_app)
 add_dependencies(app_tests rubble)
+
+# --- `rubble compare` and `rubble run --backend box2d` (issue 4)
+rubble_test(app_compare_tests
+  SOURCES
+    compare_table_test.cpp
+    compare_command_test.cpp
+    run_command_box2d_test.cpp
+  LIBS rubble_app)
+add_dependencies(app_compare_tests rubble)
+# --- end of compare

@@ -1,0 +1,91 @@
+// `rubble run --backend box2d` gives the same run directory as the soft backend (issue 4), or a
+// clear error when rubble was built without Box2D.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "sim/backend.h"
+#include "sim/series.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Ran {
+  int code;
+  std::string output;
+};
+
+Ran rubble(const std::string& args) {
+  const std::string cmd = std::string(RUBBLE_BINARY_DIR) + "/rubble " + args + " 2>&1";
+  Ran r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class RunBox2d : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("rubble_run_box2d_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    scene = (dir / "small.toml").string();
+    std::ofstream(scene) << "name = \"small\"\n[grains]\nn_large = 20\nn_small = 80\n"
+                            "[quake]\nperiod = 2.0\nduration = 0.2\n";
+    built = rubble::sim::findBackend("box2d")->create != nullptr;
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path dir;
+  std::string scene;
+  bool built = false;
+};
+
+TEST_F(RunBox2d, WritesTheSameRunDirectoryAsSoftAndResumes) {
+  if (!built) GTEST_SKIP() << "box2d not built";
+  const fs::path out = dir / "run";
+  Ran r = rubble("run " + scene + " --backend box2d --quakes 2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"scene.toml", "series.csv", "summary.json", "checkpoint.bin", "log.txt"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"backend\": \"box2d\""), std::string::npos) << summary;
+  // box2d.dt = 1/120 s: 240 steps per 2 s period.
+  EXPECT_NE(summary.find("\"steps_per_period\": 240"), std::string::npos) << summary;
+  const std::string series = slurp(out / "series.csv");
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 1 + 3);
+  EXPECT_EQ(series.substr(0, series.find('\n') + 1), rubble::sim::seriesHeader());  // same columns
+  Ran more = rubble("run --resume --out " + out.string() + " --quakes 3");
+  ASSERT_EQ(more.code, 0) << more.output;
+  const std::string longer = slurp(out / "series.csv");
+  EXPECT_EQ(std::count(longer.begin(), longer.end(), '\n'), 1 + 4);
+  EXPECT_EQ(longer.substr(0, series.size()), series);  // the first rows are kept as they were
+}
+
+TEST_F(RunBox2d, NotBuiltSaysHowToGetIt) {
+  if (built) GTEST_SKIP() << "box2d is built here";
+  Ran r = rubble("run " + scene + " --backend box2d --quakes 1 --out " + (dir / "x").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("backend 'box2d' is not available"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("-DRUBBLE_WITH_BOX2D=ON"), std::string::npos) << r.output;
+}
+
+}  // namespace
