@@ -21,11 +21,17 @@ rubble_test(sim_physics_tests
   LIBS rubble_sim
   LABELS physics)
 
-# --- Backend cross-checks (issue 4): the same test bodies over every backend, and Box2D's own.
+# --- Backend cross-checks (issue 4): the same test bodies over every backend (a backend that is
+# not built is skipped), and Box2D's own mapping and traps when it is built.
 rubble_test(sim_backend_tests
-  SOURCES
-    backend_invariants_test.cpp
-    backends/box2d/box2d_backend_test.cpp
+  SOURCES backend_invariants_test.cpp
   LIBS rubble_sim
   LABELS physics)
+get_property(rubble_have_box2d GLOBAL PROPERTY RUBBLE_HAVE_BOX2D)
+if(rubble_have_box2d)
+  rubble_test(sim_box2d_tests
+    SOURCES backends/box2d/box2d_backend_test.cpp
+    LIBS rubble_sim
+    LABELS physics)
+endif()
 # --- end of backend cross-checks

@@ -3,3 +3,5 @@
 target_sources(rubble_sim PRIVATE box2d_backend.cpp)
 target_link_libraries(rubble_sim PUBLIC box2d::box2d)
 target_compile_definitions(rubble_sim PRIVATE RUBBLE_HAVE_BOX2D=1)
+# Lets tests/ add the Box2D-only suites (imported targets are not visible outside sim/).
+set_property(GLOBAL PROPERTY RUBBLE_HAVE_BOX2D ON)

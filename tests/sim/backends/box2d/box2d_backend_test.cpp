@@ -1,6 +1,6 @@
 // The Box2D backend's own mapping and its Box2D 2.4 traps (docs/BACKENDS.md): restitution per
 // pair, touching-only contacts, sliding rule, overlap sign, angle precision, sleeping off.
-// Skipped when rubble was built without Box2D.
+// Built only when the box2d backend is (tests/sim/CMakeLists.txt).
 
 #include "sim/backends/box2d/box2d_backend.h"
 
