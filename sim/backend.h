@@ -56,6 +56,14 @@ class Backend {
   virtual ContactTotals totals() const = 0;
   /// Restarts the accumulating counters (the World does this at every period end).
   virtual void resetCounters() = 0;
+  /// Called by the World when a period opens (right after resetCounters()). A backend whose
+  /// own state is more than the GrainState (Box2D's contacts and warm-start impulses) rebuilds
+  /// it from the GrainState here, so a run resumed from a period-end checkpoint continues
+  /// exactly as the uninterrupted run. Default: nothing.
+  virtual void beginPeriod(const GrainModel& model, GrainState& state) {
+    (void)model;
+    (void)state;
+  }
   /// Elastic energy stored in the contacts now [J] (0 for rigid backends).
   virtual double contactEnergy(const GrainModel& model, const GrainState& state) const = 0;
   /// Contact history, for checkpoints; restoreHistory() after attach() brings it back.

@@ -103,6 +103,7 @@ StepOutcome World::step() {
     skippedRest_ = false;
     integratedInPeriod_ = 0;
     backend_->resetCounters();
+    backend_->beginPeriod(model_, state_);
     energyCheckArmed_ = false;
   }
   const double t = time();

@@ -58,11 +58,13 @@ class Box2dBackend final : public Backend {
   }
   ContactTotals totals() const override { return totals_; }
   void resetCounters() override;
+  void beginPeriod(const GrainModel& model, GrainState& state) override { build(model, state); }
   double contactEnergy(const GrainModel&, const GrainState&) const override { return 0.0; }
   std::vector<std::uint8_t> saveHistory() const override { return {}; }
   Status restoreHistory(const std::vector<std::uint8_t>& bytes) override;
 
  private:
+  void build(const GrainModel& model, const GrainState& state);
   void readContacts(const GrainModel& model, GrainState& state, double dt);
 
   SceneDef scene_;
@@ -75,14 +77,29 @@ class Box2dBackend final : public Backend {
   ContactTotals totals_;
 };
 
-// A fresh b2World from the canonical state: called at creation and whenever the state was edited.
-// Warm-starting impulses do not survive (they live in Box2D's contacts, rebuilt by the next step).
+// At creation and whenever the state was edited: a fresh b2World, forces and counters.
 void Box2dBackend::attach(const GrainModel& model, GrainState& state, double c) {
+  build(model, state);
+  samples_.clear();
+  std::fill(state.fx.begin(), state.fx.end(), 0.0);
+  std::fill(state.fy.begin(), state.fy.end(), 0.0);
+  std::fill(state.torque.begin(), state.torque.end(), 0.0);
+  addCentralField(model, state, c);  // no contact impulses before the first step
+  totals_ = ContactTotals{};
+}
+
+// A fresh b2World from the canonical state alone. Box2D's own state (contacts, warm-starting
+// impulses, broad-phase tree) is then a function of the GrainState, so rebuilding at every
+// period start (beginPeriod) makes a run resumed from a period-end checkpoint bit-identical to
+// the uninterrupted one. The cost: each period's first step starts without warm starting, as
+// the quake begins (a rebuild in the 1000-grain reference pile at t = 11.7 s left its largest
+// overlap at 0.0119 R and its kinetic-energy trend unchanged over the next steps).
+// The contact samples and counts of the last step are kept: they describe this configuration.
+void Box2dBackend::build(const GrainModel& model, const GrainState& state) {
   const std::size_t n = model.size();
   mass_ = model.mass;
   bodies_.assign(n, nullptr);
   lastAngle_.assign(n, 0.0f);
-  samples_.clear();
   world_.reset();  // bodies and contacts of the old world go before the new one is built
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));  // the field comes from the World
   world_->SetAllowSleeping(false);       // a sleeping body drops applied forces (ApplyForce)
@@ -123,11 +140,6 @@ void Box2dBackend::attach(const GrainModel& model, GrainState& state, double c) 
     bodies_[i] = body;
     lastAngle_[i] = body->GetAngle();
   }
-  std::fill(state.fx.begin(), state.fx.end(), 0.0);
-  std::fill(state.fy.begin(), state.fy.end(), 0.0);
-  std::fill(state.torque.begin(), state.torque.end(), 0.0);
-  addCentralField(model, state, c);  // no contact impulses before the first step
-  totals_ = ContactTotals{};
 }
 
 // One b2World::Step (semi-implicit Euler: v += h F/m, contact impulses, x += h v, position

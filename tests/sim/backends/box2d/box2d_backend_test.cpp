@@ -11,6 +11,7 @@
 #include <numbers>
 #include <vector>
 
+#include "sim/checkpoint.h"
 #include "sim/world.h"
 
 namespace rubble::sim::box2d {
@@ -237,6 +238,35 @@ TEST_F(Box2dBackendTest, SleepingIsOffSoAWeakFieldKeepsActing) {
   // x = x0 [cos ωt - (ωh/2) sin ωt] to O(h²): the 1e-4 m lag is the scheme, not the field.
   const double om = std::sqrt(0.1), t = w->time(), h = w->dt();
   EXPECT_NEAR(w->state().x[0], 0.1 * (std::cos(om * t) - 0.5 * om * h * std::sin(om * t)), 1e-5);
+}
+
+TEST_F(Box2dBackendTest, RestartFromAPeriodEndIsBitIdentical) {
+  // Box2D keeps contacts and warm-start impulses a checkpoint does not hold; rebuilding its
+  // world from the grains at every period start makes the resumed run the same run.
+  SceneDef s;
+  s.backend = "box2d";
+  s.grains.nLarge = 20;
+  s.grains.nSmall = 80;
+  s.quake.period = 2.0;
+  s.quake.duration = 0.2;
+  auto runPeriods = [](World& w, int periods) {
+    for (int p = 0; p < periods;) {
+      const StepOutcome r = w.step();
+      ASSERT_NE(r, StepOutcome::Failed) << w.failure();
+      p += r == StepOutcome::PeriodEnd;
+    }
+  };
+  auto straight = World::create(s);
+  ASSERT_TRUE(straight);
+  runPeriods(**straight, 4);
+  auto first = World::create(s);
+  ASSERT_TRUE(first);
+  runPeriods(**first, 2);
+  auto cp = decodeCheckpoint(encodeCheckpoint(**first, 2), "<memory>");
+  ASSERT_TRUE(cp) << cp.error().message;
+  runPeriods(*cp->world, 2);
+  EXPECT_EQ(cp->world->time(), (*straight)->time());
+  EXPECT_EQ(stateHash(cp->world->state()), stateHash((*straight)->state()));
 }
 
 }  // namespace
