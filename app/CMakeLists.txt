@@ -2,6 +2,7 @@
 add_library(rubble_app STATIC
   cli_args.cpp
   compare_command.cpp
+  compare_figures.cpp
   compare_table.cpp
   keys_command.cpp
   plot_command.cpp

@@ -3,7 +3,8 @@
 //
 // Runs every backend from the same initial grains of each seed (one ordinary run directory per
 // backend × seed, through executeRun), then writes the comparison table (compare.md,
-// compare.json) and the Ψ series (psi.csv, psi_stats.csv). Formats: docs/FORMATS.md.
+// compare.json), the Ψ series (psi.csv, psi_stats.csv) and their plot (psi.png).
+// Formats: docs/FORMATS.md.
 
 #include <algorithm>
 #include <cstdio>
@@ -14,6 +15,7 @@
 
 #include "app/cli_args.h"
 #include "app/commands.h"
+#include "app/compare_figures.h"
 #include "app/compare_table.h"
 #include "app/run_session.h"
 #include "app/scene_args.h"
@@ -211,8 +213,17 @@ int compareCommand(const std::vector<std::string>& argv) {
       return kExitFailure;
     }
   }
+  std::string title = "Ψ(n), " + scene->name + ":";
+  for (std::size_t k = 0; k < backends.size(); ++k) title += (k ? " vs " : " ") + backends[k];
+  title += ", " + std::to_string(seeds.size()) + " seeds";
+  if (sim::Status s = render::plot::savePlot(comparePsiFigure(runs, backends, *quakes, title),
+                                             outDir + "/psi.png");
+      !s) {
+    std::fprintf(stderr, "rubble compare: %s\n", s.error().message.c_str());
+    return kExitFailure;
+  }
   std::fputs(md.c_str(), stdout);
-  std::printf("\nfiles in %s: compare.md, compare.json, psi.csv, psi_stats.csv, runs/\n",
+  std::printf("\nfiles in %s: compare.md, compare.json, psi.csv, psi_stats.csv, psi.png, runs/\n",
               outDir.c_str());
   if (interrupted) {
     std::fprintf(stderr, "rubble compare: interrupted; continue with --resume\n");

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "sim/json_writer.h"
+#include "sim/segregation_fit.h"
 
 namespace rubble::app {
 namespace {
@@ -60,6 +61,17 @@ const CompareRun* findRun(const std::vector<CompareRun>& runs, const std::string
   return nullptr;
 }
 
+// Ψ(n) = Ψ0 + (Ψ∞ - Ψ0)(1 - e^{-n/τ}) over all rows (sim/segregation_fit.h): the free Ψ0
+// form for every run, since a collapsed pile's Ψ is not 0 and the backends must be fitted alike.
+sim::ExponentialFit fitOf(const CompareRun& run) {
+  std::vector<double> n, psi;
+  for (const auto& r : run.series) {
+    n.push_back(static_cast<double>(r.quake));
+    psi.push_back(r.bigPsi);
+  }
+  return sim::fitSaturatingExponential(n, psi, true);
+}
+
 struct MetricDef {
   std::string key, label, unit;
   std::function<double(const CompareRun&)> value;
@@ -79,6 +91,15 @@ std::vector<MetricDef> metricDefs(std::int64_t quakes, const std::vector<std::in
                  for (const auto& row : r.series)
                    if (row.quake >= first) s += row.bigPsi, ++n;
                  return n ? s / n : kNaN;
+               }});
+  d.push_back({"psi_inf", "Ψ∞ of the fit Ψ0 + (Ψ∞ − Ψ0)(1 − e^(−n/τ)) (— when no fit)", "",
+               [](const CompareRun& r) {
+                 const sim::ExponentialFit f = fitOf(r);
+                 return f.ok() ? f.psiInf : kNaN;
+               }});
+  d.push_back({"tau", "τ of that fit", "quakes", [](const CompareRun& r) {
+                 const sim::ExponentialFit f = fitOf(r);
+                 return f.ok() ? f.tau : kNaN;
                }});
   d.push_back({"seconds_per_quake", "wall time per quake (one core shared)", "s",
                [](const CompareRun& r) {

@@ -68,7 +68,7 @@ TEST_F(CompareCommand, RunsEveryBackendAndSeedAndWritesTheTables) {
   Ran r = rubble("compare " + scene + " --backends " + backends + " --seeds 2 --quakes 2 --out " +
                  out.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* f : {"compare.md", "compare.json", "psi.csv", "psi_stats.csv"})
+  for (const char* f : {"compare.md", "compare.json", "psi.csv", "psi_stats.csv", "psi.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   for (const char* run : {"soft-seed1", "soft-seed2"})
     EXPECT_TRUE(fs::exists(out / "runs" / run / "series.csv")) << run;
