@@ -1,4 +1,4 @@
-// rubble compare SCENE [--backends soft,box2d] [--seeds 3] [--quakes N] [--at 1,10,50,100]
+// rubble compare SCENE [--backends soft,box2d] [--seeds 3] [--quakes N] [--at 0,1,10,50,100]
 //                      [--out DIR] [--set key=value ...] [--force | --resume]
 //
 // Runs every backend from the same initial grains of each seed (one ordinary run directory per
@@ -31,7 +31,7 @@ const std::vector<OptionSpec> kCompareOptions = {
     {"backends", true, false, "comma-separated backends (default soft,box2d; first = reference)"},
     {"seeds", true, false, "seeds per backend: init.seed, init.seed + 1, ... (default 3)"},
     {"quakes", true, false, "quakes per run after the initial collapse (default 100)"},
-    {"at", true, false, "quakes at which the table lists Psi (default 1,10,N/2,N)"},
+    {"at", true, false, "quakes at which the table lists Psi (default 0,1,10,N/2,N)"},
     {"out", true, false, "comparison directory (default runs/compare-<scene name>)"},
     {"set", true, true, "override a scene key for every run: --set contact.mu=0.5"},
     {"force", false, false, "replace the runs and tables in --out"},
@@ -131,8 +131,8 @@ int compareCommand(const std::vector<std::string>& argv) {
       at.push_back(q);
     }
   } else {
-    for (long long q : {1LL, 10LL, *quakes / 2, *quakes})
-      if (q >= 1 && q <= *quakes) at.push_back(q);
+    for (long long q : {0LL, 1LL, 10LL, *quakes / 2, *quakes})
+      if (q <= *quakes) at.push_back(q);
   }
   std::sort(at.begin(), at.end());
   at.erase(std::unique(at.begin(), at.end()), at.end());

@@ -1,5 +1,6 @@
 #include "app/compare_figures.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rubble::app {
@@ -20,15 +21,23 @@ render::plot::Figure comparePsiFigure(const std::vector<CompareRun>& runs,
   diff.xLabel = "quakes n";
   diff.yLabel = "Δ mean Ψ";
   diff.legendTopLeft = true;
-  // Per-quake statistics over the seeds of each backend.
+  // Per-quake statistics over the seeds of each backend, one slot per seed (NaN where a run is
+  // missing or ended early) so that the backends pair seed by seed.
+  std::vector<std::uint64_t> seeds;
+  for (const CompareRun& r : runs)
+    if (std::find(seeds.begin(), seeds.end(), r.seed) == seeds.end()) seeds.push_back(r.seed);
+  std::sort(seeds.begin(), seeds.end());
   std::vector<std::vector<SeedStats>> stats(backends.size());
   for (std::size_t b = 0; b < backends.size(); ++b)
     for (std::int64_t q = 0; q <= quakes; ++q) {
-      std::vector<double> v;
-      for (const CompareRun& r : runs)
-        if (r.backend == backends[b])
-          for (const auto& row : r.series)
-            if (row.quake == q) v.push_back(row.bigPsi);
+      std::vector<double> v(seeds.size(), std::nan(""));
+      for (const CompareRun& r : runs) {
+        if (r.backend != backends[b]) continue;
+        const std::size_t k = static_cast<std::size_t>(
+            std::find(seeds.begin(), seeds.end(), r.seed) - seeds.begin());
+        for (const auto& row : r.series)
+          if (row.quake == q) v[k] = row.bigPsi;
+      }
       stats[b].push_back(seedStats(v));
     }
   for (std::size_t b = 0; b < backends.size(); ++b) {
@@ -65,13 +74,12 @@ render::plot::Figure comparePsiFigure(const std::vector<CompareRun>& runs,
     d.colour = colour;
     d.width = 2.0;
     d.band = true;
-    d.label = backends[b] + " − " + backends.front() + " (band: ±2 standard errors)";
+    d.label = backends[b] + " − " + backends.front() + ", paired by seed (band: ±2 standard errors)";
     for (std::int64_t q = 0; q <= quakes; ++q) {
-      const SeedStats& ref = stats[0][static_cast<std::size_t>(q)];
-      const SeedStats& s = stats[b][static_cast<std::size_t>(q)];
-      if (ref.n == 0 || s.n == 0) continue;
-      const Difference dq = difference(ref, s);
-      const double se = std::sqrt(ref.sd * ref.sd / ref.n + s.sd * s.sd / s.n);
+      const Difference dq = difference(stats[0][static_cast<std::size_t>(q)],
+                                       stats[b][static_cast<std::size_t>(q)]);
+      if (dq.n == 0) continue;
+      const double se = dq.n >= 2 ? dq.sd / std::sqrt(static_cast<double>(dq.n)) : 0.0;
       d.x.push_back(static_cast<double>(q));
       d.y.push_back(dq.delta);
       d.yLow.push_back(dq.delta - 2.0 * se);

@@ -82,6 +82,8 @@ std::vector<MetricDef> metricDefs(std::int64_t quakes, const std::vector<std::in
   for (std::int64_t q : at)
     d.push_back({"psi_at_" + std::to_string(q), "Ψ at quake " + std::to_string(q), "",
                  [q](const CompareRun& r) { return psiAt(r, q); }});
+  d.push_back({"psi_gain", "Ψ(N) − Ψ(0): segregation gained after the collapse", "",
+               [quakes](const CompareRun& r) { return psiAt(r, quakes) - psiAt(r, 0); }});
   const std::int64_t first = std::max<std::int64_t>(1, quakes - 9);
   d.push_back({"psi_last10",
                "Ψ, mean of quakes " + std::to_string(first) + "–" + std::to_string(quakes), "",
@@ -186,11 +188,17 @@ SeedStats seedStats(const std::vector<double>& values) {
 }
 
 Difference difference(const SeedStats& a, const SeedStats& b) {
-  Difference d;
-  d.delta = b.mean - a.mean;
-  const double se2 = (a.n > 0 ? a.sd * a.sd / a.n : 0.0) + (b.n > 0 ? b.sd * b.sd / b.n : 0.0);
-  d.z = (a.n >= 2 && b.n >= 2 && se2 > 0.0) ? d.delta / std::sqrt(se2) : kNaN;
-  return d;
+  std::vector<double> d;
+  for (std::size_t k = 0; k < a.values.size() && k < b.values.size(); ++k)
+    if (std::isfinite(a.values[k]) && std::isfinite(b.values[k]))
+      d.push_back(b.values[k] - a.values[k]);
+  const SeedStats s = seedStats(d);
+  Difference out;
+  out.delta = s.mean;
+  out.sd = s.sd;
+  out.n = s.n;
+  out.z = (s.n >= 2 && s.sd > 0.0) ? s.mean / (s.sd / std::sqrt(static_cast<double>(s.n))) : kNaN;
+  return out;
 }
 
 CompareTable buildCompareTable(const std::vector<CompareRun>& runs,
@@ -222,12 +230,13 @@ std::string compareMarkdown(const CompareTable& t, const CompareContext& c,
   md += "Scene `" + c.sceneSource + "`, " + std::to_string(t.quakes) + " quakes, seeds";
   for (std::uint64_t s : t.seeds) md += " " + std::to_string(s);
   md += "; every backend starts from the same initial grains of each seed.\n";
-  md += "Values are mean ± sample standard deviation over the seeds; Δ is the difference from `" +
-        t.backends.front() + "`, z = Δ over its standard error from the seed spread.\n\n";
+  md += "Values are mean ± sample standard deviation over the seeds. Δ is paired by seed (the same "
+        "initial grains): the mean ± sd over the seeds of (backend − `" +
+        t.backends.front() + "`), and z = Δ / (sd/√n), the paired t statistic.\n\n";
   md += "Command: `" + c.command + "`\n\n| quantity |";
   for (const auto& b : t.backends) md += " " + b + " |";
   for (std::size_t k = 1; k < t.backends.size(); ++k)
-    md += " Δ " + t.backends[k] + " − " + t.backends.front() + " | z |";
+    md += " Δ " + t.backends[k] + " − " + t.backends.front() + " (paired) | z |";
   md += "\n|---|";
   for (std::size_t k = 0; k < t.backends.size(); ++k) md += "---|";
   for (std::size_t k = 1; k < t.backends.size(); ++k) md += "---|---|";
@@ -237,7 +246,8 @@ std::string compareMarkdown(const CompareTable& t, const CompareContext& c,
     for (const SeedStats& s : m.perBackend) md += " " + pm(s) + " |";
     for (std::size_t k = 1; k < m.perBackend.size(); ++k) {
       const Difference d = difference(m.perBackend.front(), m.perBackend[k]);
-      md += " " + fmt(d.delta) + " | " + fmt(d.z, "%.1f") + " |";
+      md += " " + (d.n >= 2 ? fmt(d.delta) + " ± " + fmt(d.sd, "%.2g") : fmt(d.delta)) + " | " +
+            fmt(d.z, "%.1f") + " |";
     }
     md += "\n";
   }
@@ -288,7 +298,8 @@ std::string compareJson(const CompareTable& t, const CompareContext& c,
     j.beginObject("difference");
     for (std::size_t k = 1; k < t.backends.size(); ++k) {
       const Difference d = difference(m.perBackend.front(), m.perBackend[k]);
-      j.beginObject(t.backends[k]).value("delta", d.delta).value("z", d.z).endObject();
+      j.beginObject(t.backends[k]).value("delta", d.delta).value("sd", d.sd).value("n", d.n);
+      j.value("z", d.z).endObject();
     }
     j.endObject();
     j.endObject();

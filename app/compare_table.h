@@ -50,11 +50,15 @@ struct CompareTable {
   std::vector<CompareMetric> metrics;
 };
 
-/// Difference of backend b's mean from the first backend's, and that difference over its
-/// standard error from the seed spread, z = Δ / √(sd_a²/n_a + sd_b²/n_b) (NaN if undefined).
+/// Paired difference of another backend from the reference: both run from the same initial
+/// grains of each seed, so per seed d_s = other_s - reference_s, and over the seeds with both
+/// values Δ = mean d_s, sd of d_s, and z = Δ / (sd / √n), the paired t statistic (NaN when
+/// n < 2 or sd = 0).
 struct Difference {
-  double delta = 0.0;
-  double z = 0.0;
+  double delta = 0.0;  ///< mean paired difference (NaN with no pair)
+  double sd = 0.0;     ///< sample sd of the paired differences
+  int n = 0;           ///< seeds with both values
+  double z = 0.0;      ///< Δ / (sd/√n)
 };
 Difference difference(const SeedStats& reference, const SeedStats& other);
 
@@ -72,7 +76,7 @@ struct CompareContext {
   std::vector<std::string> initialHashes;  ///< per seed: hash of the initial grains (hex)
 };
 
-/// compare.md: the table, one column per backend (mean ± sd), then each difference and z.
+/// compare.md: the table, one column per backend (mean ± sd), then each paired difference and z.
 std::string compareMarkdown(const CompareTable& table, const CompareContext& context,
                             const std::vector<CompareRun>& runs);
 /// compare.json: the same numbers, with per-seed values and the run list.

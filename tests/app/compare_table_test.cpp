@@ -26,12 +26,19 @@ TEST(SeedStats, MeanSampleSdAndRangeSkippingNaN) {
   EXPECT_EQ(seedStats({7.0}).sd, 0.0);
 }
 
-TEST(SeedStats, DifferenceAndItsZ) {
-  // Means 2 and 5, sd 1 each over 3 seeds: Δ = 3, standard error √(1/3 + 1/3).
-  const Difference d = difference(seedStats({1, 2, 3}), seedStats({4, 5, 6}));
+TEST(SeedStats, DifferenceIsPairedBySeed) {
+  // Per-seed differences 3, 4, 2: Δ = 3, sd 1, paired t = 3 / (1/√3). The seeds' own spread
+  // (1 and 1) does not enter: the same grains start both runs of a seed.
+  const Difference d = difference(seedStats({1, 2, 3}), seedStats({4, 6, 5}));
   EXPECT_DOUBLE_EQ(d.delta, 3.0);
-  EXPECT_NEAR(d.z, 3.0 / std::sqrt(2.0 / 3.0), 1e-12);
-  EXPECT_TRUE(std::isnan(difference(seedStats({1}), seedStats({2})).z));  // no spread known
+  EXPECT_DOUBLE_EQ(d.sd, 1.0);
+  EXPECT_EQ(d.n, 3);
+  EXPECT_NEAR(d.z, 3.0 * std::sqrt(3.0), 1e-12);
+  // A seed missing on either side drops out of the pairs.
+  const Difference g = difference(seedStats({1, NAN, 3}), seedStats({2, 5, NAN}));
+  EXPECT_EQ(g.n, 1);
+  EXPECT_DOUBLE_EQ(g.delta, 1.0);
+  EXPECT_TRUE(std::isnan(g.z));  // no spread known from one pair
 }
 
 CompareRun run(const std::string& backend, std::uint64_t seed, std::vector<double> psi,
@@ -79,8 +86,10 @@ TEST(CompareTable, PerBackendStatisticsOverSeeds) {
   EXPECT_DOUBLE_EQ(metric(t, "psi_last10").perBackend[0].mean, 0.25);
 
   const std::string md = compareMarkdown(t, {"s", "s.toml", "rubble compare s.toml", {}}, runs);
-  EXPECT_NE(md.find("| quantity | soft | box2d | Δ box2d − soft | z |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| Ψ at quake 2 | 0.3 ± 0.14 | 0.5 | 0.2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| quantity | soft | box2d | Δ box2d − soft (paired) | z |"), std::string::npos)
+      << md;
+  // Δ pairs seed 1 only (box2d seed 2 is missing): 0.5 − 0.2, not 0.5 − mean(0.2, 0.4).
+  EXPECT_NE(md.find("| Ψ at quake 2 | 0.3 ± 0.14 | 0.5 | 0.3 | — |"), std::string::npos) << md;
   const std::string json = compareJson(t, {"s", "s.toml", "c", {}}, runs);
   EXPECT_NE(json.find("\"format\": \"rubble-compare\""), std::string::npos);
   EXPECT_NE(json.find("null"), std::string::npos);  // the missing seed
