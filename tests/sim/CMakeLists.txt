@@ -24,6 +24,12 @@ rubble_test(sim_physics_tests
   LIBS rubble_sim
   LABELS physics)
 
+# Hard cases: stability limits, extreme parameters, pathological initial states.
+rubble_test(sim_hard_tests
+  SOURCES hard_cases_test.cpp
+  LIBS rubble_sim
+  LABELS hard)
+
 # --- Backend cross-checks (issue 4): the same test bodies over every backend (a backend that is
 # not built is skipped), and Box2D's own mapping and traps when it is built.
 rubble_test(sim_backend_tests

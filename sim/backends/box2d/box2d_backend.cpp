@@ -224,8 +224,13 @@ void Box2dBackend::readContacts(const GrainModel& model, GrainState& s, double d
     s.torque[b] += rbx * py - rby * px;
     ++touching;
     sliding += slides;
-    const double delta = -static_cast<double>(wm.separations[0]);
-    maxRatio = std::max(maxRatio, delta / std::min(model.radius[a], model.radius[b]));
+    const double ratio =
+        -static_cast<double>(wm.separations[0]) / std::min(model.radius[a], model.radius[b]);
+    if (ratio > maxRatio) {
+      maxRatio = ratio;
+      totals_.worstI = std::min(a, b);
+      totals_.worstJ = std::max(a, b);
+    }
     samples_.push_back({std::min(a, b), std::max(a, b), ln * invDt, std::abs(lt) * invDt, slides});
   }
   totals_.contacts = touching;

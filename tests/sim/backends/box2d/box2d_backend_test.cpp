@@ -119,6 +119,8 @@ TEST_F(Box2dBackendTest, OverlapIsPenetrationOverTheSmallerRadius) {
   steps(*w, 1);
   // Box2D's separation is negative for penetration; the ratio is δ over the smaller radius.
   EXPECT_NEAR(w->backend().totals().maxOverlapRatio, pairOverlap(*w) / 0.5, 1e-5);
+  EXPECT_EQ(w->backend().totals().worstI, 0u);  // the pair that reached it, for health messages
+  EXPECT_EQ(w->backend().totals().worstJ, 1u);
 }
 
 TEST_F(Box2dBackendTest, RestingOverlapSettlesAtTheLinearSlop) {
