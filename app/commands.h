@@ -16,6 +16,7 @@ int plotCommand(const std::vector<std::string>& args);
 int reportCommand(const std::vector<std::string>& args);
 int checkCommand(const std::vector<std::string>& args);
 int shellCommand(const std::vector<std::string>& args);
+int compareCommand(const std::vector<std::string>& args);
 
 /// Exit codes shared by all commands.
 inline constexpr int kExitOk = 0;

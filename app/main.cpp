@@ -23,6 +23,7 @@ const Command kCommands[] = {
     {"shell", &rubble::app::shellCommand, "interactive session: load, set, run, status, fit, plot"},
     {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},
     {"columns", &rubble::app::columnsCommand, "list the series.csv columns (markdown)"},
+    {"compare", &rubble::app::compareCommand, "run backends from the same grains and compare them"},
 };
 
 void usage(std::FILE* out) {
