@@ -2,6 +2,9 @@
 add_library(rubble_app STATIC
   check_command.cpp
   cli_args.cpp
+  compare_command.cpp
+  compare_figures.cpp
+  compare_table.cpp
   frame_recorder.cpp
   keys_command.cpp
   plot_command.cpp

@@ -1,10 +1,13 @@
-// rubble snap RUN --quakes 0,500,1000,2000 --out fig2.png [--size 768] [look options]
+// rubble snap RUN [RUN …] --quakes 0,500,1000,2000 --out fig2.png [--size 768] [look options]
 // A grid of snapshots like the paper's Fig. 2, panels labelled (a), (b), …; one panel for one
 // quake. Frames come from the run's trajectory: the period-end frame of each quake asked, or
 // the nearest recorded one (said on stderr); --times picks the frames nearest given times.
+// Several runs (e.g. the backends of a `rubble compare`) go side by side, one column per run,
+// labelled with their backend (or their directory when the backends are the same).
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "app/commands.h"
@@ -87,8 +90,9 @@ int snapCommand(const std::vector<std::string>& argv) {
   }
   if (args->has("help")) {
     std::printf(
-        "usage: rubble snap RUN --quakes 0,500,1000,2000 [--out fig2.png] [options]\n"
-        "RUN is a run directory (or its trajectory.bin).\n\n%s",
+        "usage: rubble snap RUN [RUN ...] --quakes 0,500,1000,2000 [--out fig2.png] [options]\n"
+        "RUN is a run directory (or its trajectory.bin); several runs go side by side, one\n"
+        "column each, with one colour scale and one view.\n\n%s",
         optionsHelp(specs).c_str());
     return kExitOk;
   }
@@ -96,8 +100,7 @@ int snapCommand(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "rubble snap: %s\n", message.c_str());
     return kExitUsage;
   };
-  if (args->positional.size() != 1)
-    return usage("expected one RUN directory, got " + std::to_string(args->positional.size()));
+  if (args->positional.empty()) return usage("expected a RUN directory (see --help)");
   if (args->has("quakes") == args->has("times"))
     return usage("give --quakes (e.g. 0,500,1000,2000) or --times, not both");
   auto setup = pictureSetupFromArgs(*args);
@@ -108,47 +111,61 @@ int snapCommand(const std::vector<std::string>& argv) {
   setup->style.panelSize = static_cast<int>(*size);
   setup->png.level = static_cast<int>(*level);
   const std::string out = args->get("out", "snap.png");
+  const std::size_t runs = args->positional.size();
+  if (runs > 1 && !args->has("cols")) setup->style.columns = static_cast<int>(runs);
 
-  auto trajectory = openTrajectory(args->positional[0]);
-  if (!trajectory) return usage(trajectory.error().message);
-  std::vector<std::size_t> picks;
+  // Panels row by row: one row per quake (or time), one column per run.
+  std::vector<sim::Snapshot> snapshots;
+  std::vector<std::string> runNames;
   std::string note;
-  if (args->has("quakes")) {
-    auto quakes = parseQuakeList(args->get("quakes"), "--quakes");
-    if (!quakes) return usage(quakes.error().message);
-    // parseQuakeList sorts: panels come in time order.
-    for (std::int64_t q : *quakes) {
-      auto i = frameForQuake(*trajectory, q, note);
-      if (!i) return usage(i.error().message);
-      picks.push_back(*i);
+  for (const std::string& run : args->positional) {
+    auto trajectory = openTrajectory(run);
+    if (!trajectory) return usage(trajectory.error().message);
+    std::vector<std::size_t> picks;
+    if (args->has("quakes")) {
+      auto quakes = parseQuakeList(args->get("quakes"), "--quakes");
+      if (!quakes) return usage(quakes.error().message);
+      for (std::int64_t q : *quakes) {  // sorted: panels come in time order
+        auto i = frameForQuake(*trajectory, q, note);
+        if (!i) return usage(i.error().message);
+        picks.push_back(*i);
+      }
+    } else {
+      for (const std::string& t : split(args->get("times"), ',')) {
+        char* end = nullptr;
+        const double v = std::strtod(t.c_str(), &end);
+        if (t.empty() || *end != '\0')
+          return usage("--times " + args->get("times") + ": '" + t + "' is not a time in seconds");
+        auto i = frameForTime(*trajectory, v, note);
+        if (!i) return usage(i.error().message);
+        picks.push_back(*i);
+      }
     }
-  } else {
-    for (const std::string& t : split(args->get("times"), ',')) {
-      char* end = nullptr;
-      const double v = std::strtod(t.c_str(), &end);
-      if (t.empty() || *end != '\0')
-        return usage("--times " + args->get("times") + ": '" + t + "' is not a time in seconds");
-      auto i = frameForTime(*trajectory, v, note);
-      if (!i) return usage(i.error().message);
-      picks.push_back(*i);
+    for (std::size_t i : picks) {
+      auto s = trajectory->read(i);
+      if (!s) {
+        std::fprintf(stderr, "rubble snap: %s\n", s.error().message.c_str());
+        return kExitFailure;
+      }
+      if (setup->style.panel.chains && !s->hasContacts)
+        return usage("--chains: the frame of quake " + std::to_string(s->quake) + " in " + run +
+                     " holds no contacts; record them with rubble run --frames-contacts");
+      snapshots.push_back(std::move(*s));
+      runNames.push_back(std::filesystem::path(run).filename().string());
     }
   }
   std::fputs(note.c_str(), stderr);
-
-  std::vector<sim::Snapshot> snapshots;
-  for (std::size_t i : picks) {
-    auto s = trajectory->read(i);
-    if (!s) {
-      std::fprintf(stderr, "rubble snap: %s\n", s.error().message.c_str());
-      return kExitFailure;
-    }
-    if (setup->style.panel.chains && !s->hasContacts)
-      return usage("--chains: the frame of quake " + std::to_string(s->quake) +
-                   " holds no contacts; record them with rubble run --frames-contacts");
-    snapshots.push_back(std::move(*s));
-  }
+  const std::size_t perRun = snapshots.size() / runs;
   std::vector<const sim::Snapshot*> panels;
-  for (const auto& s : snapshots) panels.push_back(&s);
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < perRun; ++k)
+    for (std::size_t r = 0; r < runs; ++r) {
+      panels.push_back(&snapshots[r * perRun + k]);
+      names.push_back(runNames[r * perRun + k]);
+    }
+  // Several runs: each letter also names its run, by backend when those differ.
+  bool backendsDiffer = false;
+  for (const sim::Snapshot* p : panels) backendsDiffer |= p->backend != panels[0]->backend;
   std::vector<std::string> labels(panels.size());
   if (args->has("labels")) {
     labels = split(args->get("labels"), '|');
@@ -156,8 +173,10 @@ int snapCommand(const std::vector<std::string>& argv) {
       return usage("--labels has " + std::to_string(labels.size()) + " labels for " +
                    std::to_string(panels.size()) + " panels");
   } else if (panels.size() > 1) {
-    for (std::size_t k = 0; k < labels.size(); ++k)
+    for (std::size_t k = 0; k < labels.size(); ++k) {
       labels[k] = render::panelLetter(static_cast<int>(k));
+      if (runs > 1) labels[k] += " " + (backendsDiffer ? panels[k]->backend : names[k]);
+    }
   }
 
   auto renderer = render::Renderer::create(setup->fonts);
@@ -176,7 +195,9 @@ int snapCommand(const std::vector<std::string>& argv) {
   const render::Image& image = (*renderer)->image();
   std::printf("wrote %s (%dx%d px, %zu panel%s", out.c_str(), image.width, image.height,
               panels.size(), panels.size() == 1 ? "" : "s");
-  for (const auto& s : snapshots) std::printf(", quake %lld", static_cast<long long>(s.quake));
+  for (std::size_t k = 0; k < panels.size(); ++k)
+    std::printf(", %s%squake %lld", runs > 1 ? names[k].c_str() : "", runs > 1 ? " " : "",
+                static_cast<long long>(panels[k]->quake));
   std::printf(")\n");
   return kExitOk;
 }

@@ -62,6 +62,29 @@ TEST_F(PictureRun, TimesPickTheNearestFramesAndChainsNeedContacts) {
   EXPECT_TRUE(render::readPng(out));
 }
 
+TEST_F(PictureRun, SeveralRunsGoSideBySide) {
+  const std::string other = (dir / "other").string();
+  ASSERT_EQ(rubble("run " + (dir / "tiny.toml").string() + " --quakes 2 --out " + other +
+                   " --set init.seed=5")
+                .code,
+            0);
+  const std::string out = (dir / "side.png").string();
+  const auto r = rubble("snap " + run + " " + other + " --quakes 1,2 --size 128 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  // One column per run, one row per quake; the same backend, so panels name their runs.
+  EXPECT_NE(r.output.find("run quake 1, other quake 1, run quake 2, other quake 2"),
+            std::string::npos)
+      << r.output;
+  auto png = render::readPng(out);
+  ASSERT_TRUE(png);
+  const render::FigureLayout l = render::layoutForPanelSize(4, 2, 128, true);
+  EXPECT_EQ(png->width, l.width);
+  EXPECT_EQ(png->height, l.height);
+  const auto missing = rubble("snap " + run + " " + other + " --quakes 3 --out " + out);
+  EXPECT_EQ(missing.code, 2);  // `other` stops at quake 2
+  EXPECT_NE(missing.output.find("holds quakes 0 to 2"), std::string::npos) << missing.output;
+}
+
 TEST_F(PictureRun, SnapErrorsSayWhatToDo) {
   auto r = rubble("snap " + run + " --quakes 7 --out " + (dir / "x.png").string());
   EXPECT_EQ(r.code, 2);
