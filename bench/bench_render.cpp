@@ -3,6 +3,7 @@
 // Run: build/bench/bench_render  (results in docs/PERFORMANCE.md, "Rendering")
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <filesystem>
@@ -46,6 +47,15 @@ sim::Snapshot pile(int n, std::uint64_t seed = 7) {
   return s;
 }
 
+// CPU seconds used by the whole process so far, every thread (llvmpipe's and x264's included):
+// unlike wall time, it does not grow when other programs share the cores.
+double processCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 render::Renderer& renderer() {
   static std::unique_ptr<render::Renderer> r = [] {
     auto made = render::Renderer::create();
@@ -73,11 +83,14 @@ void BM_RenderFrame(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0)), size = static_cast<int>(st.range(1));
   const sim::Snapshot s = pile(n);
   const render::FigureStyle style = panelStyle(size, st.range(2) != 0);
+  const double cpu0 = processCpuSeconds();
   for (auto _ : st) {
     auto list = render::buildFigure({&s}, {""}, colormap(), style);
     if (!renderer().render(*list)) st.SkipWithError("render failed");
     benchmark::DoNotOptimize(renderer().image().rgba.data());
   }
+  st.counters["all_threads_cpu_ms"] =
+      1e3 * (processCpuSeconds() - cpu0) / static_cast<double>(st.iterations());
   st.counters["grains"] = static_cast<double>(s.size());
   st.counters["pixels"] = static_cast<double>(renderer().image().width) * renderer().image().height;
 }
@@ -156,6 +169,7 @@ void BM_Movie1080p(benchmark::State& st) {
   auto list = render::buildFigure({&s}, {""}, colormap(), style);
   renderer().render(*list);
   const render::Image still = renderer().image();
+  const double cpu0 = processCpuSeconds();
   for (auto _ : st) {
     auto movie = render::MovieWriter::open(path, render::MovieOptions{});
     for (int f = 0; f < kFrames; ++f) {
@@ -174,6 +188,8 @@ void BM_Movie1080p(benchmark::State& st) {
     (*movie)->finish();
   }
   std::filesystem::remove(path);
+  st.counters["all_threads_cpu_s"] =
+      (processCpuSeconds() - cpu0) / static_cast<double>(st.iterations());
   st.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(kFrames) * st.iterations(),
                                                    benchmark::Counter::kIsRate);
 }
