@@ -1,8 +1,10 @@
-// rubble movie RUN --out lobes.mp4 [--fps 30] [--from Q --to Q] [--every K] [--size 1920x1080]
-//              [--frames-dir DIR] [look options]
+// rubble movie RUN [RUN …] --out lobes.mp4 [--fps 30] [--from Q --to Q] [--every K]
+//              [--size 1920x1080] [--frames-dir DIR] [look options]
 // Every recorded frame of quakes FROM..TO (period ends, and slow-motion frames when the run has
-// them), one movie frame each, as H.264 MP4 or as a numbered PNG sequence.
+// them), one movie frame each, as H.264 MP4 or as a numbered PNG sequence. Several runs (the
+// backends of a `rubble compare`) play side by side, frames matched by their clock.
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -53,9 +55,9 @@ int movieCommand(const std::vector<std::string>& argv) {
   }
   if (args->has("help")) {
     std::printf(
-        "usage: rubble movie RUN --out lobes.mp4 [--fps 30] [--from Q --to Q] [options]\n"
+        "usage: rubble movie RUN [RUN ...] --out lobes.mp4 [--fps 30] [--from Q --to Q] [options]\n"
         "       rubble movie RUN --frames-dir DIR [options]\n"
-        "RUN is a run directory (or its trajectory.bin).\n\n%s",
+        "RUN is a run directory (or its trajectory.bin); several runs play side by side.\n\n%s",
         optionsHelp(specs).c_str());
     return kExitOk;
   }
@@ -67,8 +69,7 @@ int movieCommand(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "rubble movie: %s\n", message.c_str());
     return kExitFailure;
   };
-  if (args->positional.size() != 1)
-    return usage("expected one RUN directory, got " + std::to_string(args->positional.size()));
+  if (args->positional.empty()) return usage("expected a RUN directory (see --help)");
   if (args->has("out") == args->has("frames-dir"))
     return usage("give --out FILE.mp4 or --frames-dir DIR (a PNG sequence), not both");
   auto setup = pictureSetupFromArgs(*args);
@@ -90,44 +91,87 @@ int movieCommand(const std::vector<std::string>& argv) {
   setup->style.width = mo.width;
   setup->style.height = mo.height;
 
-  auto trajectory = openTrajectory(args->positional[0]);
-  if (!trajectory) return usage(trajectory.error().message);
-  const auto& frames = trajectory->frames();
+  // The first run chooses the frames; other runs (side by side) show the same instants.
+  std::vector<sim::TrajectoryReader> runs;
+  for (const std::string& run : args->positional) {
+    auto trajectory = openTrajectory(run);
+    if (!trajectory) return usage(trajectory.error().message);
+    runs.push_back(std::move(*trajectory));
+  }
+  const auto& frames = runs[0].frames();
   auto from = args->getInt("from", frames.front().quake, 0, 1LL << 40);
   auto to = args->getInt("to", frames.back().quake, 0, 1LL << 40);
   if (!from || !to) return usage((!from ? from : to).error().message);
-  std::vector<std::size_t> picks;
+  std::vector<std::size_t> firstPicks;
   for (std::size_t i = 0, k = 0; i < frames.size(); ++i)
-    if (frames[i].quake >= *from && frames[i].quake <= *to && k++ % *every == 0) picks.push_back(i);
-  if (picks.empty())
+    if (frames[i].quake >= *from && frames[i].quake <= *to && k++ % *every == 0)
+      firstPicks.push_back(i);
+  if (firstPicks.empty())
     return usage("no recorded frame between quakes " + std::to_string(*from) + " and " +
                  std::to_string(*to) + " (the trajectory holds quakes " +
                  std::to_string(frames.front().quake) + " to " +
                  std::to_string(frames.back().quake) + ")");
+  // picks[r][k]: frame index in run r of movie frame k.
+  std::vector<std::vector<std::size_t>> picks(runs.size());
+  picks[0] = firstPicks;
+  // Frames match by period end and quake, or else by time: backends step differently (soft
+  // 25 000 steps a period, box2d 1 500), so their step counters never agree.
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    const auto& other = runs[r].frames();
+    for (std::size_t i : firstPicks) {
+      const sim::FrameInfo& f = frames[i];
+      const double tolerance = 1e-6 * runs[0].header().quakePeriod;
+      std::int64_t match = -1;
+      for (std::size_t j = 0; j < other.size() && match < 0; ++j)
+        if (f.periodEnd ? other[j].periodEnd && other[j].quake == f.quake
+                        : !other[j].periodEnd && std::abs(other[j].time - f.time) <= tolerance)
+          match = static_cast<std::int64_t>(j);
+      if (match < 0)
+        return usage("'" + args->positional[r] + "' has no frame at t = " + std::to_string(f.time) +
+                     " s (quake " + std::to_string(f.quake) + "), which '" + args->positional[0] +
+                     "' has: side-by-side runs need the same recorded instants");
+      picks[r].push_back(static_cast<std::size_t>(match));
+    }
+  }
   if (setup->style.panel.chains) {
-    bool any = false;
-    for (std::size_t i : picks) any = any || frames[i].hasContacts;
-    if (!any)
-      return usage(
-          "--chains: these frames hold no contacts; record them with "
-          "rubble run --frames-contacts");
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      bool any = false;
+      for (std::size_t i : picks[r]) any = any || runs[r].frames()[i].hasContacts;
+      if (!any)
+        return usage("--chains: the frames of '" + args->positional[r] +
+                     "' hold no contacts; record them with rubble run --frames-contacts");
+    }
   }
 
   // One view and one colour scale for the whole movie: fitted over every frame shown, so
   // nothing jitters or changes colour from frame to frame.
-  std::vector<sim::Snapshot> probe;
+  std::vector<sim::Snapshot> probes;
   render::View view;
   view.halfWidth = 0.0;
-  for (std::size_t i : picks) {
-    auto s = trajectory->read(i);
-    if (!s) return failure(s.error().message);
-    const render::View v = render::fitView({&*s});
-    view.halfWidth = std::max(view.halfWidth, v.halfWidth);
-    if (probe.empty()) probe.push_back(std::move(*s));
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    for (std::size_t i : picks[r]) {
+      auto s = runs[r].read(i);
+      if (!s) return failure(s.error().message);
+      view.halfWidth = std::max(view.halfWidth, render::fitView({&*s}).halfWidth);
+      if (probes.size() == r) probes.push_back(std::move(*s));
+    }
   }
   setup->style.view = view;
+  std::vector<const sim::Snapshot*> probePointers;
+  for (const auto& p : probes) probePointers.push_back(&p);
   if (!setup->style.scale)
-    setup->style.scale = render::radiusScale(setup->colormap.kind(), {&probe.front()});
+    setup->style.scale = render::radiusScale(setup->colormap.kind(), probePointers);
+  std::vector<std::string> labels(runs.size());
+  if (runs.size() > 1) {
+    if (!args->has("cols")) setup->style.columns = static_cast<int>(runs.size());
+    bool backendsDiffer = false;
+    for (const auto& p : probes) backendsDiffer |= p.backend != probes[0].backend;
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      labels[r] = render::panelLetter(static_cast<int>(r)) + " " +
+                  (backendsDiffer ? probes[r].backend
+                                  : std::filesystem::path(args->positional[r]).filename().string());
+  }
+  const std::size_t frameCount = firstPicks.size();
 
   auto renderer = render::Renderer::create(setup->fonts);
   if (!renderer) return failure(renderer.error().message);
@@ -143,12 +187,18 @@ int movieCommand(const std::vector<std::string>& argv) {
     if (ec) return failure("cannot create '" + dir + "': " + ec.message());
   }
 
-  Progress bar("movie", static_cast<double>(picks.size()), "frames");
-  for (std::size_t k = 0; k < picks.size(); ++k) {
-    auto s = trajectory->read(picks[k]);
-    if (!s) return failure(s.error().message);
+  Progress bar("movie", static_cast<double>(frameCount), "frames");
+  std::vector<sim::Snapshot> shown(runs.size());
+  std::vector<const sim::Snapshot*> panels;
+  for (const auto& sn : shown) panels.push_back(&sn);
+  for (std::size_t k = 0; k < frameCount; ++k) {
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      auto s = runs[r].read(picks[r][k]);
+      if (!s) return failure(s.error().message);
+      shown[r] = std::move(*s);
+    }
     if (sim::Status st =
-            render::renderFigure(**renderer, {&*s}, {""}, setup->colormap, setup->style);
+            render::renderFigure(**renderer, panels, labels, setup->colormap, setup->style);
         !st)
       return failure(st.error().message);
     if (movie) {
@@ -161,18 +211,18 @@ int movieCommand(const std::vector<std::string>& argv) {
         return failure(st.error().message);
     }
     char extra[48];
-    std::snprintf(extra, sizeof extra, "quake %lld", static_cast<long long>(s->quake));
+    std::snprintf(extra, sizeof extra, "quake %lld", static_cast<long long>(shown[0].quake));
     bar.update(static_cast<double>(k + 1), extra);
   }
   bar.finish();
   if (movie) {
     if (sim::Status st = movie->finish(); !st) return failure(st.error().message);
     std::printf("wrote %s (%zu frames, %dx%d, %d fps, %.1f s; quakes %lld to %lld)\n",
-                args->get("out").c_str(), picks.size(), mo.width, mo.height, mo.fps,
-                static_cast<double>(picks.size()) / mo.fps, static_cast<long long>(*from),
+                args->get("out").c_str(), frameCount, mo.width, mo.height, mo.fps,
+                static_cast<double>(frameCount) / mo.fps, static_cast<long long>(*from),
                 static_cast<long long>(*to));
   } else {
-    std::printf("wrote %zu frames to %s/frame_%06d.png …\n", picks.size(), dir.c_str(), 0);
+    std::printf("wrote %zu frames to %s/frame_%06d.png …\n", frameCount, dir.c_str(), 0);
   }
   return kExitOk;
 }

@@ -68,6 +68,28 @@ TEST_F(PictureRun, MovieAsAPngSequence) {
   EXPECT_FALSE(std::filesystem::exists(seq + "/frame_000002.png"));
 }
 
+TEST_F(PictureRun, SeveralRunsPlaySideBySide) {
+  const std::string scene = (dir / "tiny.toml").string();
+  const std::string twin = (dir / "twin").string(), plain = (dir / "plain").string();
+  ASSERT_EQ(rubble("run " + scene + " --quakes 3 --out " + twin +
+                   " --set init.seed=9 --frames-quakes 1 --frames-every 0.25s")
+                .code,
+            0);
+  ASSERT_EQ(rubble("run " + scene + " --quakes 3 --out " + plain).code, 0);
+  const std::string out = (dir / "side.mp4").string();
+  const auto r = rubble("movie " + run + " " + twin + " --out " + out + " --size 320x180");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(probe(out).frames, kAllFrames);
+  // Without the slow-motion frames the second run cannot show the same instants.
+  const auto bad = rubble("movie " + run + " " + plain + " --out " + out + " --size 320x180");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("has no frame at t = 2.250000 s (quake 1)"), std::string::npos)
+      << bad.output;
+  // Period ends alone match across the two.
+  EXPECT_EQ(rubble("movie " + plain + " " + run + " --out " + out + " --size 320x180").code, 0);
+  EXPECT_EQ(probe(out).frames, 4);
+}
+
 TEST_F(PictureRun, MovieErrorsSayWhatToDo) {
   const std::string out = (dir / "bad.mp4").string();
   auto r = rubble("movie " + run + " --out " + out + " --encoder no_such_encoder");
