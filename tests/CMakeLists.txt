@@ -8,7 +8,14 @@ function(rubble_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
+  get_property(have_box2d GLOBAL PROPERTY RUBBLE_HAVE_BOX2D)
+  if(have_box2d)
+    set(box2d_flag 1)
+  else()
+    set(box2d_flag 0)
+  endif()
+  # Tests that apply only with (or only without) Box2D are compiled in or out, never skipped.
+  target_compile_definitions(${name} PRIVATE RUBBLE_TEST_HAVE_BOX2D=${box2d_flag}
     RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RUBBLE_BINARY_DIR="${CMAKE_BINARY_DIR}")
   set(labels ${T_LABELS})
   if(NOT labels)

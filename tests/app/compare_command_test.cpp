@@ -111,12 +111,14 @@ TEST_F(CompareCommand, BadBackendListsAreUsageErrors) {
   EXPECT_FALSE(fs::exists(dir / "a" / "runs"));
 }
 
+#if !RUBBLE_TEST_HAVE_BOX2D
 TEST_F(CompareCommand, Box2dNotBuiltIsAClearError) {
-  if (box2d) GTEST_SKIP() << "box2d is built here";
+  ASSERT_FALSE(box2d);
   Ran r = rubble("compare " + scene + " --quakes 1 --out " + (dir / "c").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("backend 'box2d' is not available"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("libbox2d-dev"), std::string::npos) << r.output;
 }
+#endif
 
 }  // namespace

@@ -59,8 +59,9 @@ class RunBox2d : public ::testing::Test {
   bool built = false;
 };
 
+#if RUBBLE_TEST_HAVE_BOX2D
 TEST_F(RunBox2d, WritesTheSameRunDirectoryAsSoftAndResumes) {
-  if (!built) GTEST_SKIP() << "box2d not built";
+  ASSERT_TRUE(built);
   const fs::path out = dir / "run";
   Ran r = rubble("run " + scene + " --backend box2d --quakes 2 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -80,12 +81,14 @@ TEST_F(RunBox2d, WritesTheSameRunDirectoryAsSoftAndResumes) {
   EXPECT_EQ(longer.substr(0, series.size()), series);  // the first rows are kept as they were
 }
 
+#else
 TEST_F(RunBox2d, NotBuiltSaysHowToGetIt) {
-  if (built) GTEST_SKIP() << "box2d is built here";
+  ASSERT_FALSE(built);
   Ran r = rubble("run " + scene + " --backend box2d --quakes 1 --out " + (dir / "x").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("backend 'box2d' is not available"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("-DRUBBLE_WITH_BOX2D=ON"), std::string::npos) << r.output;
 }
+#endif
 
 }  // namespace

@@ -23,7 +23,7 @@ class BackendInvariants : public ::testing::TestWithParam<const char*> {
   void SetUp() override {
     const BackendInfo* info = findBackend(GetParam());
     ASSERT_NE(info, nullptr);
-    if (!info->create) GTEST_SKIP() << GetParam() << " not built: " << info->missingReason;
+    ASSERT_NE(info->create, nullptr) << GetParam();
   }
   SceneDef scene() const {
     SceneDef s;
@@ -191,7 +191,15 @@ TEST_P(BackendInvariants, TwoGrainRestitutionFollowsTheContactLaw) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, BackendInvariants, ::testing::Values("soft", "box2d"),
+// Every backend this build has (a backend that is not built has no tests, rather than skipped ones).
+std::vector<const char*> builtBackends() {
+  std::vector<const char*> names;
+  for (const BackendInfo& b : backendTable())
+    if (b.create) names.push_back(b.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, BackendInvariants, ::testing::ValuesIn(builtBackends()),
                          [](const ::testing::TestParamInfo<const char*>& p) {
                            return std::string(p.param);
                          });

@@ -22,7 +22,7 @@ class Box2dBackendTest : public ::testing::Test {
   void SetUp() override {
     const BackendInfo* info = findBackend("box2d");
     ASSERT_NE(info, nullptr);
-    if (!info->create) GTEST_SKIP() << "box2d not built: " << info->missingReason;
+    ASSERT_NE(info->create, nullptr);  // this suite is only built with Box2D
   }
   // No quake; g and R_ast as given.
   static SceneDef scene(double g, double rAst) {
