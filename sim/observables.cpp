@@ -46,6 +46,13 @@ double kineticEnergy(const GrainModel& model, const GrainState& state) {
   return 0.5 * e;
 }
 
+double rotationalEnergy(const GrainModel& model, const GrainState& state) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < model.size(); ++i)
+    if (model.invInertia[i] > 0.0) e += model.inertia[i] * state.omega[i] * state.omega[i];
+  return 0.5 * e;
+}
+
 double maxSpeed(const GrainState& state) {
   double v2 = 0.0;
   for (std::size_t i = 0; i < state.size(); ++i)

@@ -16,6 +16,8 @@ double normalizedPsi(const GrainModel& model, const GrainState& state);
 
 /// Translational plus rotational kinetic energy [J].
 double kineticEnergy(const GrainModel& model, const GrainState& state);
+/// Rotational kinetic energy Σ J_i ω_i² / 2 [J] (0 for frozen rotation).
+double rotationalEnergy(const GrainModel& model, const GrainState& state);
 /// Largest grain speed |v_i| [m/s].
 double maxSpeed(const GrainState& state);
 

@@ -69,7 +69,8 @@ struct Box2dDef {
 /// Rest detection: skip the rest of a period once the pile is still (DESIGN.md, issue 6).
 struct RestDef {
   bool detect = false;          ///< skip to the period end once at rest
-  double keThreshold = 1e-6;    ///< kinetic energy per grain below which the pile is at rest [J]
+  double keThreshold = 1e-6;    ///< translational kinetic energy per grain below which the pile
+                                ///< is at rest [J]
   double speedThreshold = 1e-3; ///< largest grain speed below which the pile is at rest [m/s]
   double minSettle = 2.0;       ///< never skip before this long after a quake ends [s]
 };

@@ -88,7 +88,7 @@ const Param kParams[] = {
     {"rest.detect", ParamKind::Bool, 0, 1, "", "skip to the period end once the pile is at rest",
      RUBBLE_REF(rest.detect)},
     {"rest.ke_threshold", ParamKind::Double, 0, 1e9, "J",
-     "kinetic energy per grain below which the pile is at rest", RUBBLE_REF(rest.keThreshold)},
+     "translational kinetic energy per grain below which the pile is at rest", RUBBLE_REF(rest.keThreshold)},
     {"rest.speed_threshold", ParamKind::Double, 0, 1e9, "m/s",
      "largest grain speed below which the pile is at rest", RUBBLE_REF(rest.speedThreshold)},
     {"rest.min_settle", ParamKind::Double, 0, 1e6, "s",

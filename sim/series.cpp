@@ -36,6 +36,7 @@ const std::vector<ColumnDef>& columnDefs() {
                  bigPsi, false),
       RUBBLE_COL("kinetic", "J", "kinetic energy (translation + rotation) at the period end",
                  kinetic, false),
+      RUBBLE_COL("rotational", "J", "of which rotation", rotational, false),
       RUBBLE_COL("max_speed", "m/s", "largest grain speed at the period end", maxSpeed, false),
       RUBBLE_COL("contacts", "", "touching grain pairs at the period end", contacts, true),
       RUBBLE_COL("coordination", "", "mean contacts per grain, 2 contacts / n", coordination,
@@ -93,6 +94,7 @@ SeriesRow observePeriodEnd(const World& world, const GrainState* previous) {
   row.psi = segregationPsi(m, s);
   row.bigPsi = normalizedPsi(m, s);
   row.kinetic = kineticEnergy(m, s);
+  row.rotational = rotationalEnergy(m, s);
   row.maxSpeed = maxSpeed(s);
   const ContactTotals totals = world.backend().totals();
   std::vector<ContactSample> contacts;

@@ -21,6 +21,7 @@ struct SeriesRow {
   double psi = 1.0;              ///< ψ, paper eq. 3
   double bigPsi = 0.0;           ///< Ψ, paper eq. 4
   double kinetic = 0.0;          ///< kinetic energy, translation + rotation [J]
+  double rotational = 0.0;       ///< of which rotation [J] (J* = 1e4 grains keep spinning)
   double maxSpeed = 0.0;         ///< largest grain speed [m/s]
   std::int64_t contacts = 0;     ///< touching grain pairs
   double coordination = 0.0;     ///< mean contacts per grain, 2 contacts / n

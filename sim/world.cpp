@@ -137,7 +137,9 @@ bool World::atRest() const {
                             (period_ >= 1 ? scene_.quake.duration : 0.0);
   if (sinceQuake < scene_.rest.minSettle) return false;
   const double n = static_cast<double>(model_.size());
-  return kineticEnergy(model_, state_) / n < scene_.rest.keThreshold &&
+  // Translation only: grains with a large J* keep spinning in place long after the pile is still.
+  return (kineticEnergy(model_, state_) - rotationalEnergy(model_, state_)) / n <
+             scene_.rest.keThreshold &&
          maxSpeed(state_) < scene_.rest.speedThreshold;
 }
 
