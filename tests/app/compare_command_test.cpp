@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -16,48 +18,18 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Ran {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Ran rubble(const std::string& args) {
-  const std::string cmd = std::string(RUBBLE_BINARY_DIR) + "/rubble " + args + " 2>&1";
-  Ran r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using rubble::testing::Ran;
+using rubble::testing::rubble;
+using rubble::testing::slurp;
 
 long lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
 
-class CompareCommand : public ::testing::Test {
+class CompareCommand : public rubble::testing::CliTest {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("rubble_compare_test_" + std::to_string(::getpid()) + "_" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    scene = (dir / "small.toml").string();
-    std::ofstream(scene) << "name = \"small\"\n[grains]\nn_large = 20\nn_small = 80\n"
-                            "[quake]\nperiod = 2.0\nduration = 0.2\n";
+    CliTest::SetUp();
     box2d = rubble::sim::findBackend("box2d")->create != nullptr;
   }
-  void TearDown() override { fs::remove_all(dir); }
-  fs::path dir;
-  std::string scene;
   bool box2d = false;
 };
 

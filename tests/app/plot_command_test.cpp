@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <array>
 #include <cstdint>
 #include <cstdio>
@@ -17,14 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 
 int rubble(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string(RUBBLE_BINARY_DIR) + "/rubble " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  std::string out;
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const rubble::testing::Ran r = rubble::testing::rubble(args);
+  if (output) *output = r.output;
+  return r.code;
 }
 
 // Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23), 0 if not a PNG.

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -18,44 +20,16 @@
 namespace {
 
 namespace fs = std::filesystem;
+using rubble::testing::Ran;
+using rubble::testing::rubble;
+using rubble::testing::slurp;
 
-struct Ran {
-  int code;
-  std::string output;
-};
-
-Ran rubble(const std::string& args) {
-  const std::string cmd = std::string(RUBBLE_BINARY_DIR) + "/rubble " + args + " 2>&1";
-  Ran r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class RunBox2d : public ::testing::Test {
+class RunBox2d : public rubble::testing::CliTest {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() / ("rubble_run_box2d_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    scene = (dir / "small.toml").string();
-    std::ofstream(scene) << "name = \"small\"\n[grains]\nn_large = 20\nn_small = 80\n"
-                            "[quake]\nperiod = 2.0\nduration = 0.2\n";
+    CliTest::SetUp();
     built = rubble::sim::findBackend("box2d")->create != nullptr;
   }
-  void TearDown() override { fs::remove_all(dir); }
-  fs::path dir;
-  std::string scene;
   bool built = false;
 };
 

@@ -14,6 +14,7 @@
 #include "sim/contact_restitution.h"
 #include "sim/observables.h"
 #include "sim/world.h"
+#include "test_worlds.h"
 
 namespace rubble::sim {
 namespace {
@@ -147,22 +148,11 @@ TEST_P(BackendInvariants, WithoutFrictionThereIsNoTangentialForce) {
 // `gap` is the initial clearance: varying it moves the contact's start against the step grid.
 double collide(const SceneDef& base, double ri, double rj, bool attractive, double gap) {
   SceneDef s = base;
-  s.field.g = 0.0;
-  s.field.rAst = 1.0;
-  s.quake.duration = 0.0;
   s.contact.attractiveDashpot = attractive;
-  GrainModel m;
-  m.add(ri, false, 1.0, 1.0);
-  m.add(rj, false, 1.0, 1.0);
-  GrainState st;
-  st.resize(2);
   const double v0 = 0.5;
-  st.x = {-ri - gap, rj};
-  st.vx = {v0, 0.0};
-  auto created = World::create(s, m, st);
-  EXPECT_TRUE(created) << (created ? "" : created.error().message);
+  auto created = testing::headOnPair(s, ri, rj, gap, v0);
   if (!created) return NAN;
-  World& w = **created;
+  World& w = *created;
   bool touched = false;
   for (int k = 0; k < 20000; ++k) {
     EXPECT_NE(w.step(), StepOutcome::Failed) << w.failure();

@@ -34,6 +34,25 @@ inline std::unique_ptr<World> makeWorld(const SceneDef& scene) {
   return w ? std::move(*w) : nullptr;
 }
 
+/// Two grains on the x axis with no field and no quake: grain 0 (radius ri) at x < 0 moving
+/// right at v0 towards grain 1 (radius rj) at rest, a clearance `gap` apart. Both rotations are
+/// free (J* = 1): a head-on collision does not spin them.
+inline std::unique_ptr<World> headOnPair(const SceneDef& base, double ri, double rj, double gap,
+                                         double v0 = 0.5) {
+  SceneDef s = base;
+  s.field.g = 0.0;
+  s.field.rAst = 1.0;
+  s.quake.duration = 0.0;
+  GrainModel m;
+  m.add(ri, ri > 0.7, 1.0, 1.0);
+  m.add(rj, rj > 0.7, 1.0, 1.0);
+  GrainState st;
+  st.resize(2);
+  st.x = {-ri - gap, rj};
+  st.vx = {v0, 0.0};
+  return makeWorld(s, m, st);
+}
+
 /// A scene of n grains (20 % large) that settles quickly: for determinism and restart tests.
 inline SceneDef smallPileScene(int n) {
   SceneDef s;

@@ -13,6 +13,7 @@
 
 #include "sim/checkpoint.h"
 #include "sim/world.h"
+#include "../../test_worlds.h"
 
 namespace rubble::sim::box2d {
 namespace {
@@ -138,23 +139,12 @@ TEST_F(Box2dBackendTest, RestingOverlapSettlesAtTheLinearSlop) {
 double collide(double ri, double rj, bool attractive, double gap) {
   SceneDef s;
   s.backend = "box2d";
-  s.field.g = 0.0;
-  s.field.rAst = 1.0;
-  s.quake.duration = 0.0;
   s.contact.attractiveDashpot = attractive;
-  GrainModel m;
-  m.add(ri, false, 1.0, 1.0);
-  m.add(rj, false, 1.0, 1.0);
-  GrainState st;
-  st.resize(2);
   const double v0 = 0.5;
-  st.x = {-ri - gap, rj};
-  st.vx = {v0, 0.0};
-  auto w = World::create(s, m, st);
-  EXPECT_TRUE(w) << (w ? "" : w.error().message);
+  auto w = testing::headOnPair(s, ri, rj, gap, v0);
   if (!w) return NAN;
-  for (int k = 0; k < 240; ++k) EXPECT_NE((*w)->step(), StepOutcome::Failed) << (*w)->failure();
-  return ((*w)->state().vx[1] - (*w)->state().vx[0]) / v0;
+  for (int k = 0; k < 240; ++k) EXPECT_NE(w->step(), StepOutcome::Failed) << w->failure();
+  return (w->state().vx[1] - w->state().vx[0]) / v0;
 }
 
 TEST_F(Box2dBackendTest, TwoGrainRestitutionIsTheMappedValue) {

@@ -28,19 +28,11 @@ struct Measured {
 // they part and the force duration, with contact start (δ = 0) and force end (k δ + γ v_n = 0)
 // located by linear interpolation between steps.
 Measured collide(double r0, double r1, bool attractive, double dt) {
-  SceneDef scene = testing::contactOnlyScene();
+  SceneDef scene;
   scene.contact.attractiveDashpot = attractive;
   scene.dt = dt;
-  scene.grains.inertiaScale = INFINITY;
-  GrainModel m;
-  m.add(r0, r0 > 0.7, 1.0, INFINITY);
-  m.add(r1, r1 > 0.7, 1.0, INFINITY);
-  GrainState s;
-  s.resize(2);
   const double v0 = 0.5;
-  s.x = {-r0 - 0.01, r1};
-  s.vx = {v0, 0.0};
-  auto w = testing::makeWorld(scene, m, s);
+  auto w = testing::headOnPair(scene, r0, r1, 0.01, v0);
   const double kn = scene.contact.kn, gamma = scene.contact.gamma;
   auto gap = [&] { return w->state().x[1] - w->state().x[0] - r0 - r1; };  // -δ
   auto force = [&] {
