@@ -14,6 +14,7 @@
 #include "sim/contact_restitution.h"
 #include "sim/observables.h"
 #include "sim/world.h"
+#include "test_worlds.h"
 
 namespace rubble::sim {
 namespace {
@@ -23,7 +24,7 @@ class BackendInvariants : public ::testing::TestWithParam<const char*> {
   void SetUp() override {
     const BackendInfo* info = findBackend(GetParam());
     ASSERT_NE(info, nullptr);
-    if (!info->create) GTEST_SKIP() << GetParam() << " not built: " << info->missingReason;
+    ASSERT_NE(info->create, nullptr) << GetParam();
   }
   SceneDef scene() const {
     SceneDef s;
@@ -147,22 +148,11 @@ TEST_P(BackendInvariants, WithoutFrictionThereIsNoTangentialForce) {
 // `gap` is the initial clearance: varying it moves the contact's start against the step grid.
 double collide(const SceneDef& base, double ri, double rj, bool attractive, double gap) {
   SceneDef s = base;
-  s.field.g = 0.0;
-  s.field.rAst = 1.0;
-  s.quake.duration = 0.0;
   s.contact.attractiveDashpot = attractive;
-  GrainModel m;
-  m.add(ri, false, 1.0, 1.0);
-  m.add(rj, false, 1.0, 1.0);
-  GrainState st;
-  st.resize(2);
   const double v0 = 0.5;
-  st.x = {-ri - gap, rj};
-  st.vx = {v0, 0.0};
-  auto created = World::create(s, m, st);
-  EXPECT_TRUE(created) << (created ? "" : created.error().message);
+  auto created = testing::headOnPair(s, ri, rj, gap, v0);
   if (!created) return NAN;
-  World& w = **created;
+  World& w = *created;
   bool touched = false;
   for (int k = 0; k < 20000; ++k) {
     EXPECT_NE(w.step(), StepOutcome::Failed) << w.failure();
@@ -191,7 +181,15 @@ TEST_P(BackendInvariants, TwoGrainRestitutionFollowsTheContactLaw) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, BackendInvariants, ::testing::Values("soft", "box2d"),
+// Every backend this build has (a backend that is not built has no tests, rather than skipped ones).
+std::vector<const char*> builtBackends() {
+  std::vector<const char*> names;
+  for (const BackendInfo& b : backendTable())
+    if (b.create) names.push_back(b.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, BackendInvariants, ::testing::ValuesIn(builtBackends()),
                          [](const ::testing::TestParamInfo<const char*>& p) {
                            return std::string(p.param);
                          });
