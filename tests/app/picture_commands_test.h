@@ -1,32 +1,19 @@
 #pragma once
-// Shared fixture of the snap and movie command tests: a tiny run made once per suite.
+// Shared fixture of the snap and movie command tests: a tiny run made once per suite (through
+// the CLI runner of cli_runner.h).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
+
+#include "cli_runner.h"
 
 namespace rubble::app::testing {
 
-struct Ran {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-inline Ran rubble(const std::string& args) {
-  const std::string cmd = std::string(RUBBLE_BINARY_DIR) + "/rubble " + args + " 2>&1";
-  Ran r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using rubble::testing::Ran;
+using rubble::testing::rubble;
 
 /// A 100-grain run of 3 quakes with slow-motion frames through quake 1 and contacts.
 class PictureRun : public ::testing::Test {
