@@ -42,7 +42,7 @@ endfunction()
 enable_testing()
 
 add_subdirectory(sim)
-if(RUBBLE_WITH_RENDER AND EXISTS "${CMAKE_SOURCE_DIR}/render/CMakeLists.txt")
+if(EXISTS "${CMAKE_SOURCE_DIR}/render/CMakeLists.txt")
   add_subdirectory(render)
 endif()
 add_subdirectory(app)

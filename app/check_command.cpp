@@ -22,7 +22,8 @@ int checkCommand(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   if (args->has("help") || args->positional.size() != 1) {
-    std::printf("usage: rubble check SCENE [--set key=value ...]\n\n%s", optionsHelp(specs).c_str());
+    std::printf("usage: rubble check SCENE [--set key=value ...]\n\n%s",
+                optionsHelp(specs).c_str());
     return args->has("help") ? kExitOk : kExitUsage;
   }
   auto scene = loadSceneWithOverrides(args->positional[0], args->all("set"));

@@ -66,7 +66,8 @@ sim::Result<Args> parseArgs(const std::string& command, const std::vector<Option
     const OptionSpec* spec = nullptr;
     for (const OptionSpec& s : specs)
       if (name == s.name) spec = &s;
-    if (!spec) return sim::Error{"rubble " + command + ": unknown option '--" + name + "' (see --help)"};
+    if (!spec)
+      return sim::Error{"rubble " + command + ": unknown option '--" + name + "' (see --help)"};
     if (spec->takesValue && !inlineValue) {
       if (i + 1 >= argv.size())
         return sim::Error{"rubble " + command + ": option '--" + name + "' needs a value"};

@@ -12,10 +12,10 @@ namespace rubble::app {
 
 /// One option a subcommand accepts.
 struct OptionSpec {
-  const char* name;      ///< without dashes: "quakes"
-  bool takesValue;       ///< false for flags
-  bool repeatable;       ///< may appear several times (--set)
-  const char* help;      ///< one line
+  const char* name;  ///< without dashes: "quakes"
+  bool takesValue;   ///< false for flags
+  bool repeatable;   ///< may appear several times (--set)
+  const char* help;  ///< one line
 };
 
 /// Parsed arguments of one subcommand.

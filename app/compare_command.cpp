@@ -145,8 +145,9 @@ int compareCommand(const std::vector<std::string>& argv) {
   const std::string outDir = args->get("out", "runs/compare-" + scene->name);
   const bool resume = args->has("resume"), force = args->has("force");
   if (!resume && !force && fs::exists(outDir + "/compare.json")) {
-    std::fprintf(stderr, "rubble compare: '%s' already holds a comparison; use --resume to "
-                         "continue it, --force to replace it, or another --out\n",
+    std::fprintf(stderr,
+                 "rubble compare: '%s' already holds a comparison; use --resume to "
+                 "continue it, --force to replace it, or another --out\n",
                  outDir.c_str());
     return kExitUsage;
   }
@@ -203,11 +204,10 @@ int compareCommand(const std::vector<std::string>& argv) {
 
   const CompareTable table = buildCompareTable(runs, backends, seeds, *quakes, at);
   const std::string md = compareMarkdown(table, context, runs);
-  for (const auto& [name, text] :
-       {std::pair<std::string, std::string>{"compare.md", md},
-        {"compare.json", compareJson(table, context, runs)},
-        {"psi.csv", psiLongCsv(runs)},
-        {"psi_stats.csv", psiStatsCsv(runs, backends, *quakes)}}) {
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"compare.md", md},
+                                   {"compare.json", compareJson(table, context, runs)},
+                                   {"psi.csv", psiLongCsv(runs)},
+                                   {"psi_stats.csv", psiStatsCsv(runs, backends, *quakes)}}) {
     if (sim::Status s = sim::writeFileAtomic(outDir + "/" + name, text); !s) {
       std::fprintf(stderr, "rubble compare: %s\n", s.error().message.c_str());
       return kExitFailure;
@@ -230,8 +230,9 @@ int compareCommand(const std::vector<std::string>& argv) {
     return kExitInterrupted;
   }
   if (failed) {
-    std::fprintf(stderr, "rubble compare: at least one run failed a health check (see the "
-                         "runs table); the others are compared as they are\n");
+    std::fprintf(stderr,
+                 "rubble compare: at least one run failed a health check (see the "
+                 "runs table); the others are compared as they are\n");
     return kExitFailure;
   }
   return kExitOk;

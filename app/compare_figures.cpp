@@ -6,8 +6,8 @@
 namespace rubble::app {
 
 render::plot::Figure comparePsiFigure(const std::vector<CompareRun>& runs,
-                                      const std::vector<std::string>& backends,
-                                      std::int64_t quakes, const std::string& title) {
+                                      const std::vector<std::string>& backends, std::int64_t quakes,
+                                      const std::string& title) {
   using namespace render::plot;
   Figure fig;
   fig.width = 1200;
@@ -33,8 +33,8 @@ render::plot::Figure comparePsiFigure(const std::vector<CompareRun>& runs,
       std::vector<double> v(seeds.size(), std::nan(""));
       for (const CompareRun& r : runs) {
         if (r.backend != backends[b]) continue;
-        const std::size_t k = static_cast<std::size_t>(
-            std::find(seeds.begin(), seeds.end(), r.seed) - seeds.begin());
+        const std::size_t k =
+            static_cast<std::size_t>(std::find(seeds.begin(), seeds.end(), r.seed) - seeds.begin());
         for (const auto& row : r.series)
           if (row.quake == q) v[k] = row.bigPsi;
       }
@@ -74,10 +74,11 @@ render::plot::Figure comparePsiFigure(const std::vector<CompareRun>& runs,
     d.colour = colour;
     d.width = 2.0;
     d.band = true;
-    d.label = backends[b] + " − " + backends.front() + ", paired by seed (band: ±2 standard errors)";
+    d.label =
+        backends[b] + " − " + backends.front() + ", paired by seed (band: ±2 standard errors)";
     for (std::int64_t q = 0; q <= quakes; ++q) {
-      const Difference dq = difference(stats[0][static_cast<std::size_t>(q)],
-                                       stats[b][static_cast<std::size_t>(q)]);
+      const Difference dq =
+          difference(stats[0][static_cast<std::size_t>(q)], stats[b][static_cast<std::size_t>(q)]);
       if (dq.n == 0) continue;
       const double se = dq.n >= 2 ? dq.sd / std::sqrt(static_cast<double>(dq.n)) : 0.0;
       d.x.push_back(static_cast<double>(q));

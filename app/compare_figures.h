@@ -14,7 +14,7 @@ namespace rubble::app {
 /// backend. Bottom: mean Ψ of each other backend minus the first's, with a ±2 standard-error
 /// band from the seed spread, and the zero line.
 render::plot::Figure comparePsiFigure(const std::vector<CompareRun>& runs,
-                                      const std::vector<std::string>& backends,
-                                      std::int64_t quakes, const std::string& title);
+                                      const std::vector<std::string>& backends, std::int64_t quakes,
+                                      const std::string& title);
 
 }  // namespace rubble::app

@@ -103,11 +103,10 @@ std::vector<MetricDef> metricDefs(std::int64_t quakes, const std::vector<std::in
                  const sim::ExponentialFit f = fitOf(r);
                  return f.ok() ? f.tau : kNaN;
                }});
-  d.push_back({"seconds_per_quake", "wall time per quake (one core shared)", "s",
-               [](const CompareRun& r) {
-                 return r.periodsTimed > 0 ? r.wallSeconds / static_cast<double>(r.periodsTimed)
-                                           : kNaN;
-               }});
+  d.push_back(
+      {"seconds_per_quake", "wall time per quake (one core shared)", "s", [](const CompareRun& r) {
+         return r.periodsTimed > 0 ? r.wallSeconds / static_cast<double>(r.periodsTimed) : kNaN;
+       }});
   d.push_back({"us_per_step", "wall time per step", "µs", [](const CompareRun& r) {
                  return r.steps > 0 ? 1e6 * r.wallSeconds / static_cast<double>(r.steps) : kNaN;
                }});
@@ -131,20 +130,20 @@ std::vector<MetricDef> metricDefs(std::int64_t quakes, const std::vector<std::in
                [](const CompareRun& r) {
                  return meanOf(r, [](const sim::SeriesRow& x) { return x.kinetic; });
                }});
-  d.push_back({"kinetic_final", "kinetic energy at the last period end", "J",
-               [](const CompareRun& r) { return r.series.empty() ? kNaN : r.series.back().kinetic; }});
-  d.push_back({"alpha_s", "α_S, sliding contact-steps (mean over quakes)", "",
-               [](const CompareRun& r) {
-                 return meanOf(r, [](const sim::SeriesRow& x) { return x.slidingFraction; });
-               }});
-  d.push_back({"alpha_s_rest", "α_S at period end (mean over quakes)", "",
-               [](const CompareRun& r) {
+  d.push_back(
+      {"kinetic_final", "kinetic energy at the last period end", "J",
+       [](const CompareRun& r) { return r.series.empty() ? kNaN : r.series.back().kinetic; }});
+  d.push_back(
+      {"alpha_s", "α_S, sliding contact-steps (mean over quakes)", "", [](const CompareRun& r) {
+         return meanOf(r, [](const sim::SeriesRow& x) { return x.slidingFraction; });
+       }});
+  d.push_back({"alpha_s_rest", "α_S at period end (mean over quakes)", "", [](const CompareRun& r) {
                  return meanOf(r, [](const sim::SeriesRow& x) { return x.restSliding; });
                }});
-  d.push_back({"d_all", "mean displacement per quake d̄ (mean over quakes)", "m",
-               [](const CompareRun& r) {
-                 return meanOf(r, [](const sim::SeriesRow& x) { return x.dAll; });
-               }});
+  d.push_back(
+      {"d_all", "mean displacement per quake d̄ (mean over quakes)", "m", [](const CompareRun& r) {
+         return meanOf(r, [](const sim::SeriesRow& x) { return x.dAll; });
+       }});
   d.push_back({"com_offset_max", "centre-of-mass offset from O (max over quakes)", "m",
                [](const CompareRun& r) {
                  return maxOf(r, [](const sim::SeriesRow& x) { return x.comOffset; });
@@ -230,9 +229,10 @@ std::string compareMarkdown(const CompareTable& t, const CompareContext& c,
   md += "Scene `" + c.sceneSource + "`, " + std::to_string(t.quakes) + " quakes, seeds";
   for (std::uint64_t s : t.seeds) md += " " + std::to_string(s);
   md += "; every backend starts from the same initial grains of each seed.\n";
-  md += "Values are mean ± sample standard deviation over the seeds. Δ is paired by seed (the same "
-        "initial grains): the mean ± sd over the seeds of (backend − `" +
-        t.backends.front() + "`), and z = Δ / (sd/√n), the paired t statistic.\n\n";
+  md +=
+      "Values are mean ± sample standard deviation over the seeds. Δ is paired by seed (the same "
+      "initial grains): the mean ± sd over the seeds of (backend − `" +
+      t.backends.front() + "`), and z = Δ / (sd/√n), the paired t statistic.\n\n";
   md += "Command: `" + c.command + "`\n\n| quantity |";
   for (const auto& b : t.backends) md += " " + b + " |";
   for (std::size_t k = 1; k < t.backends.size(); ++k)
@@ -251,7 +251,8 @@ std::string compareMarkdown(const CompareTable& t, const CompareContext& c,
     }
     md += "\n";
   }
-  md += "\n## Runs\n\n| backend | seed | quakes done | status | directory |\n|---|---|---|---|---|\n";
+  md +=
+      "\n## Runs\n\n| backend | seed | quakes done | status | directory |\n|---|---|---|---|---|\n";
   for (const CompareRun& r : runs) {
     const std::string done = r.series.empty() ? "0" : std::to_string(r.series.back().quake);
     md += "| " + r.backend + " | " + std::to_string(r.seed) + " | " + done + " | " +

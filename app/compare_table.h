@@ -25,20 +25,20 @@ struct CompareRun {
 
 /// Mean and spread of one quantity over the seeds of one backend (NaN values are left out).
 struct SeedStats {
-  std::vector<double> values;  ///< per seed, in seed order (NaN where not available)
-  int n = 0;                   ///< finite values
-  double mean = 0.0;           ///< NaN when n == 0
-  double sd = 0.0;             ///< sample standard deviation (n - 1); 0 when n < 2
-  double min = 0.0, max = 0.0; ///< range of the finite values
+  std::vector<double> values;   ///< per seed, in seed order (NaN where not available)
+  int n = 0;                    ///< finite values
+  double mean = 0.0;            ///< NaN when n == 0
+  double sd = 0.0;              ///< sample standard deviation (n - 1); 0 when n < 2
+  double min = 0.0, max = 0.0;  ///< range of the finite values
 };
 /// Statistics of per-seed values.
 SeedStats seedStats(const std::vector<double>& values);
 
 /// One row of the comparison table.
 struct CompareMetric {
-  std::string key;    ///< JSON key: "psi_at_100", "seconds_per_quake"
-  std::string label;  ///< markdown label: "Ψ at quake 100"
-  std::string unit;   ///< "", "s", "J"
+  std::string key;                    ///< JSON key: "psi_at_100", "seconds_per_quake"
+  std::string label;                  ///< markdown label: "Ψ at quake 100"
+  std::string unit;                   ///< "", "s", "J"
   std::vector<SeedStats> perBackend;  ///< in CompareTable::backends order
 };
 
@@ -70,9 +70,9 @@ CompareTable buildCompareTable(const std::vector<CompareRun>& runs,
 
 /// Where a comparison came from, for the headers of its files.
 struct CompareContext {
-  std::string scene;        ///< scene name
-  std::string sceneSource;  ///< scene file
-  std::string command;      ///< the command line
+  std::string scene;                       ///< scene name
+  std::string sceneSource;                 ///< scene file
+  std::string command;                     ///< the command line
   std::vector<std::string> initialHashes;  ///< per seed: hash of the initial grains (hex)
 };
 

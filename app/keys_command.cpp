@@ -48,7 +48,8 @@ int keysCommand(const std::vector<std::string>& argv) {
       for (char& c : range)
         if (c == '|') c = '/';  // a bare pipe would split the markdown cell
     }
-    std::printf("| `%s` | %s | %s | %s | %s |\n", p.key, value.c_str(), p.unit, range.c_str(), p.doc);
+    std::printf("| `%s` | %s | %s | %s | %s |\n", p.key, value.c_str(), p.unit, range.c_str(),
+                p.doc);
   }
   return kExitOk;
 }

@@ -26,8 +26,8 @@ std::string fitLabel(const RunData& r) {
   if (!f.ok()) return r.label + " (fit: " + f.status + ", " + f.reason + ")";
   char buf[256];
   if (f.withOffset)
-    std::snprintf(buf, sizeof buf, "%s: Ψ₀ = %.3f, Ψ∞ = %.3f ± %.3f, τ = %.0f ± %.0f", r.label.c_str(),
-                  f.psi0, f.psiInf, f.psiInfError, f.tau, f.tauError);
+    std::snprintf(buf, sizeof buf, "%s: Ψ₀ = %.3f, Ψ∞ = %.3f ± %.3f, τ = %.0f ± %.0f",
+                  r.label.c_str(), f.psi0, f.psiInf, f.psiInfError, f.tau, f.tauError);
   else
     std::snprintf(buf, sizeof buf, "%s: Ψ∞ = %.3f ± %.3f, τ = %.0f ± %.0f", r.label.c_str(),
                   f.psiInf, f.psiInfError, f.tau, f.tauError);
@@ -36,7 +36,8 @@ std::string fitLabel(const RunData& r) {
 
 }  // namespace
 
-render::plot::Figure psiFigure(const std::vector<RunData>& runs, bool inset, int width, int height) {
+render::plot::Figure psiFigure(const std::vector<RunData>& runs, bool inset, int width,
+                               int height) {
   using namespace render::plot;
   Figure fig;
   fig.width = width;
@@ -118,7 +119,8 @@ int plotCommand(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   if (args->has("help") || args->positional.empty()) {
-    std::printf("usage: rubble plot RUN [RUN ...] [options]\n\n%s", optionsHelp(kPlotOptions).c_str());
+    std::printf("usage: rubble plot RUN [RUN ...] [options]\n\n%s",
+                optionsHelp(kPlotOptions).c_str());
     return args->has("help") ? kExitOk : kExitUsage;
   }
   auto width = args->getInt("width", 1200, 200, 10000);
@@ -133,8 +135,8 @@ int plotCommand(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   const std::string out = args->get("out", "psi.png");
-  const auto fig = psiFigure(*runs, !args->has("no-inset"), static_cast<int>(*width),
-                             static_cast<int>(*height));
+  const auto fig =
+      psiFigure(*runs, !args->has("no-inset"), static_cast<int>(*width), static_cast<int>(*height));
   if (sim::Status s = render::plot::savePlot(fig, out); !s) {
     std::fprintf(stderr, "rubble plot: %s\n", s.error().message.c_str());
     return kExitFailure;

@@ -1,7 +1,7 @@
 #include "app/progress.h"
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 namespace rubble::app {
 

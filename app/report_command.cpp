@@ -105,7 +105,8 @@ int reportCommand(const std::vector<std::string>& argv) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) {
-    std::fprintf(stderr, "rubble report: cannot create '%s': %s\n", out.c_str(), ec.message().c_str());
+    std::fprintf(stderr, "rubble report: cannot create '%s': %s\n", out.c_str(),
+                 ec.message().c_str());
     return kExitFailure;
   }
 
@@ -141,20 +142,24 @@ int reportCommand(const std::vector<std::string>& argv) {
     Figure f;
     f.height = 1100;
     Panel a = panel("Fig. 5: mobility over the first τ quakes", "μ", "d̄#dl#u [m]");
-    a.series = grouped(all, "T#dS#u", ts, mu, [&](const RunData& r) { return m(r).dLarge; }, Marker::Circle);
+    a.series = grouped(
+        all, "T#dS#u", ts, mu, [&](const RunData& r) { return m(r).dLarge; }, Marker::Circle);
     Panel b = panel("", "μ", "d̄#ds#u [m]");
-    b.series = grouped(all, "T#dS#u", ts, mu, [&](const RunData& r) { return m(r).dSmall; }, Marker::Square);
+    b.series = grouped(
+        all, "T#dS#u", ts, mu, [&](const RunData& r) { return m(r).dSmall; }, Marker::Square);
     Panel c = panel("", "μ", "d̄#dl#u − d̄#ds#u [m]");
-    c.series = grouped(all, "T#dS#u", ts, mu,
-                       [&](const RunData& r) { return m(r).dLarge - m(r).dSmall; }, Marker::Diamond);
+    c.series = grouped(
+        all, "T#dS#u", ts, mu, [&](const RunData& r) { return m(r).dLarge - m(r).dSmall; },
+        Marker::Diamond);
     f.panels = {a, b, c};
     render::plot::gridLayout(f, 3, 1);
     figures.emplace_back("fig5_mobility_vs_mu.png", f);
 
     Figure g;
     Panel s = panel("Fig. 8: sliding contacts", "μ", "α#dS#u");
-    s.series = grouped(all, "", [](const RunData&) { return 0.0; }, mu,
-                       [](const RunData& r) { return r.analysis.alphaS; }, Marker::Circle);
+    s.series = grouped(
+        all, "", [](const RunData&) { return 0.0; }, mu,
+        [](const RunData& r) { return r.analysis.alphaS; }, Marker::Circle);
     s.series[0].line = false;
     s.series[0].label = "α#dS#u over the first τ quakes' contact-steps";
     std::vector<double> mus, alphas;
@@ -182,15 +187,16 @@ int reportCommand(const std::vector<std::string>& argv) {
     Figure f6;
     Panel p6 = panel("Fig. 6: segregation time against mobility", "1/d̄ [1/m]", "τ [quakes]");
     p6.yLog = true;
-    p6.series = grouped(fitted, "μ", mu, [&](const RunData& r) { return 1.0 / m(r).dAll; }, tau,
-                        Marker::Circle);
+    p6.series = grouped(
+        fitted, "μ", mu, [&](const RunData& r) { return 1.0 / m(r).dAll; }, tau, Marker::Circle);
     for (auto& s : p6.series) s.line = false;
     f6.panels = {p6};
     figures.emplace_back("fig6_tau_vs_inverse_mobility.png", f6);
     Figure f7;
     Panel p7 = panel("Fig. 7: quality against mobility difference", "d̄#dl#u − d̄#ds#u [m]", "Ψ∞");
-    p7.series = grouped(fitted, "μ", mu, [&](const RunData& r) { return m(r).dLarge - m(r).dSmall; },
-                        psiInf, Marker::Circle);
+    p7.series = grouped(
+        fitted, "μ", mu, [&](const RunData& r) { return m(r).dLarge - m(r).dSmall; }, psiInf,
+        Marker::Circle);
     for (auto& s : p7.series) s.line = false;
     f7.panels = {p7};
     figures.emplace_back("fig7_quality_vs_mobility_difference.png", f7);
@@ -232,7 +238,9 @@ int reportCommand(const std::vector<std::string>& argv) {
     }
   }
 
-  std::string md = "# rubble report\n\n| run | μ | T_S [s] | g | T_S√g | J* | quakes | fit | Ψ∞ | τ | d̄ | d̄_s | d̄_l | α_S | lobes (last) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string md =
+      "# rubble report\n\n| run | μ | T_S [s] | g | T_S√g | J* | quakes | fit | Ψ∞ | τ | d̄ | d̄_s | "
+      "d̄_l | α_S | lobes (last) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   sim::JsonWriter j;
   j.beginObject();
   j.value("format", "rubble-report").value("format_version", 1);
@@ -242,14 +250,17 @@ int reportCommand(const std::vector<std::string>& argv) {
     md += "| " + r.label + " | " + fmt(r.scene.contact.mu) + " | " + fmt(r.scene.quake.duration) +
           " | " + fmt(r.scene.field.g) + " | " + fmt(strength(r)) + " | " +
           (std::isinf(js(r)) ? std::string("∞") : fmt(js(r))) + " | " +
-          std::to_string(r.series.back().quake) + " | " + (f.ok() ? (f.withOffset ? "ok (Ψ0 free)" : "ok") : f.status) +
-          " | " + (f.ok() ? fmt(f.psiInf) + " ± " + fmt(f.psiInfError, "%.2g") : "—") + " | " +
+          std::to_string(r.series.back().quake) + " | " +
+          (f.ok() ? (f.withOffset ? "ok (Ψ0 free)" : "ok") : f.status) + " | " +
+          (f.ok() ? fmt(f.psiInf) + " ± " + fmt(f.psiInfError, "%.2g") : "—") + " | " +
           (f.ok() ? fmt(f.tau) + " ± " + fmt(f.tauError, "%.2g") : "—") + " | " + fmt(m(r).dAll) +
           " | " + fmt(m(r).dSmall) + " | " + fmt(m(r).dLarge) + " | " + fmt(r.analysis.alphaS) +
           " | " + std::to_string(r.analysis.finalLobes) + " |\n";
     j.beginObject();
     j.value("run", r.dir).value("label", r.label).value("mu", r.scene.contact.mu);
-    j.value("ts", r.scene.quake.duration).value("g", r.scene.field.g).value("ts_sqrt_g", strength(r));
+    j.value("ts", r.scene.quake.duration)
+        .value("g", r.scene.field.g)
+        .value("ts_sqrt_g", strength(r));
     j.value("inertia_scale", js(r)).value("quakes", r.series.back().quake);
     j.value("fit_status", f.status).value("fit_with_offset", f.withOffset);
     if (f.ok()) {
@@ -262,9 +273,10 @@ int reportCommand(const std::vector<std::string>& argv) {
   }
   j.endArray();
   j.endObject();
-  md += "\nFits: the paper's Ψ∞ (1 − e^{−n/τ}); \"ok (Ψ0 free)\" where only the form with a free "
-        "starting value holds. Mobility d̄ over the first τ quakes (all quakes if the run is "
-        "shorter). Figures:";
+  md +=
+      "\nFits: the paper's Ψ∞ (1 − e^{−n/τ}); \"ok (Ψ0 free)\" where only the form with a free "
+      "starting value holds. Mobility d̄ over the first τ quakes (all quakes if the run is "
+      "shorter). Figures:";
   for (const std::string& name : written) md += " [" + name + "](" + name + ")";
   md += "\n";
   for (const auto& [file, text] : {std::pair<std::string, std::string>{out + "/report.md", md},

@@ -34,7 +34,8 @@ sim::Result<FramePlan> framePlanFromArgs(const Args& args) {
   plan.enabled = !args.has("no-frames");
   plan.contacts = args.has("frames-contacts");
   if (args.has("frames-every") && !args.has("frames-quakes"))
-    return sim::Error{"--frames-every needs --frames-quakes (which quakes to record in slow motion)"};
+    return sim::Error{
+        "--frames-every needs --frames-quakes (which quakes to record in slow motion)"};
   if (args.has("frames-quakes")) {
     auto list = parseQuakeList(args.get("frames-quakes"), "--frames-quakes");
     if (!list) return list.error();
@@ -57,8 +58,10 @@ int runCommand(const std::vector<std::string>& argv) {
     return kExitUsage;
   }
   if (args->has("help")) {
-    std::printf("usage: rubble run SCENE [options]\n       rubble run --resume --out DIR "
-                "[--quakes N]\n\n%s", optionsHelp(kRunOptions).c_str());
+    std::printf(
+        "usage: rubble run SCENE [options]\n       rubble run --resume --out DIR "
+        "[--quakes N]\n\n%s",
+        optionsHelp(kRunOptions).c_str());
     return kExitOk;
   }
   RunRequest req;
@@ -81,14 +84,17 @@ int runCommand(const std::vector<std::string>& argv) {
   req.frames = *frames;
   if (req.resume) {
     if (!args->has("out") || !args->positional.empty() || args->has("set")) {
-      std::fprintf(stderr, "rubble run --resume takes --out DIR and no SCENE or --set: the "
-                           "checkpoint holds the scene\n");
+      std::fprintf(stderr,
+                   "rubble run --resume takes --out DIR and no SCENE or --set: the "
+                   "checkpoint holds the scene\n");
       return kExitUsage;
     }
     for (const char* o : {"frames-quakes", "frames-every", "frames-contacts", "no-frames"})
       if (args->has(o)) {
-        std::fprintf(stderr, "rubble run --resume takes no --%s: the trajectory holds the "
-                             "recording plan\n", o);
+        std::fprintf(stderr,
+                     "rubble run --resume takes no --%s: the trajectory holds the "
+                     "recording plan\n",
+                     o);
         return kExitUsage;
       }
     req.outDir = args->get("out");
@@ -121,8 +127,8 @@ int runCommand(const std::vector<std::string>& argv) {
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (i % stride != 0 && i + 1 != rows.size()) continue;
       const auto& r = rows[i];
-      std::printf("%5lld %8.1f %8.5f %8.5f %12.4e %9lld\n", static_cast<long long>(r.quake),
-                  r.time, r.psi, r.bigPsi, r.kinetic, static_cast<long long>(r.contacts));
+      std::printf("%5lld %8.1f %8.5f %8.5f %12.4e %9lld\n", static_cast<long long>(r.quake), r.time,
+                  r.psi, r.bigPsi, r.kinetic, static_cast<long long>(r.contacts));
     }
   }
   std::printf("%s: %lld steps in %.2f s wall (%.2f us/step); files in %s\n",
@@ -130,8 +136,9 @@ int runCommand(const std::vector<std::string>& argv) {
               static_cast<long long>(out->steps), out->wallSeconds, out->usPerStep(),
               req.outDir.c_str());
   if (!out->failure.empty()) {
-    std::fprintf(stderr, "rubble run: health check failed: %s\nseries so far and summary written "
-                         "to %s; the last good checkpoint is kept\n",
+    std::fprintf(stderr,
+                 "rubble run: health check failed: %s\nseries so far and summary written "
+                 "to %s; the last good checkpoint is kept\n",
                  out->failure.c_str(), req.outDir.c_str());
     return kExitFailure;
   }

@@ -49,8 +49,7 @@ sim::Result<std::vector<RunData>> loadRuns(const std::vector<std::string>& dirs)
   std::multiset<std::string> names;
   for (const RunData& r : runs) names.insert(r.label);
   for (RunData& r : runs)
-    if (names.count(r.label) > 1)
-      r.label = std::filesystem::path(r.dir).filename().string();
+    if (names.count(r.label) > 1) r.label = std::filesystem::path(r.dir).filename().string();
   return runs;
 }
 

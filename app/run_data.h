@@ -13,11 +13,11 @@
 namespace rubble::app {
 
 struct RunData {
-  std::string dir;                    ///< run directory
-  std::string label;                  ///< legend label: scene name, or the directory's name
-  sim::SceneDef scene;                ///< from scene.toml
-  std::vector<sim::SeriesRow> series; ///< from series.csv
-  sim::RunAnalysis analysis;          ///< fit, mobility, α_S, lobes
+  std::string dir;                     ///< run directory
+  std::string label;                   ///< legend label: scene name, or the directory's name
+  sim::SceneDef scene;                 ///< from scene.toml
+  std::vector<sim::SeriesRow> series;  ///< from series.csv
+  sim::RunAnalysis analysis;           ///< fit, mobility, α_S, lobes
 };
 
 /// The fit a figure shows: the form with a free Ψ0 when it holds and Ψ0 differs from 0 by more

@@ -119,8 +119,9 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
 
   if (req.resume) {
     auto bytes = sim::readFile(files.checkpoint());
-    if (!bytes) return sim::Error{"--resume: no checkpoint in '" + req.outDir + "' (" +
-                                  bytes.error().message + ")"};
+    if (!bytes)
+      return sim::Error{"--resume: no checkpoint in '" + req.outDir + "' (" +
+                        bytes.error().message + ")"};
     auto cp = sim::decodeCheckpoint(*bytes, files.checkpoint());
     if (!cp) return cp.error();
     auto text = sim::readFile(files.series());
@@ -135,7 +136,8 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
     world = std::move(cp->world);
   } else {
     if (fs::exists(files.series()) && !req.force)
-      return sim::Error{"'" + req.outDir + "' already holds a run (series.csv); use --resume to "
+      return sim::Error{"'" + req.outDir +
+                        "' already holds a run (series.csv); use --resume to "
                         "continue it, --force to replace it, or another --out"};
     auto created = sim::World::create(req.scene);
     if (!created) return created.error();
@@ -215,7 +217,8 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
     std::snprintf(extra, sizeof extra, "Psi %.3f", row.bigPsi);
     if (req.progress) bar.update(static_cast<double>(row.quake), extra);
     const auto now = std::chrono::steady_clock::now();
-    if (done || gStop || now - lastCheckpoint > std::chrono::duration<double>(req.checkpointSeconds)) {
+    if (done || gStop ||
+        now - lastCheckpoint > std::chrono::duration<double>(req.checkpointSeconds)) {
       out.wallSeconds = std::chrono::duration<double>(now - start).count();
       out.steps = world->stepsTaken() - stepsBefore;
       ioError = writeAll(done ? "completed" : "running");
@@ -230,8 +233,7 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
   bar.finish();
   std::signal(SIGINT, oldInt);
   std::signal(SIGTERM, oldTerm);
-  out.wallSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.steps = world->stepsTaken() - stepsBefore;
   out.completed = done && out.failure.empty();
   if (!ioError) return ioError.error();

@@ -1,12 +1,12 @@
 // rubble shell [SCENE]: an interactive session around one World. Reads commands from stdin (a
 // terminal, or a script piped in), so everything it does can also be replayed in batch.
 
+#include <unistd.h>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "app/commands.h"
 #include "app/psi_figure.h"
@@ -83,17 +83,16 @@ class Session {
     if (!world_) return fail("no world: load a scene first");
     const sim::Energies e = world_->energies();
     const sim::CentreOfMass c = sim::centreOfMass(world_->model(), world_->state());
-    std::printf("scene '%s' (%s), t = %.4f s, period %lld, step %lld/%lld\n"
-                "Psi = %.4f, psi = %.4f, kinetic = %.4g J (rotation %.4g), field = %.6g J, "
-                "contact = %.4g J\ncontacts = %lld, centre of mass offset = %.3g m\n",
-                world_->scene().name.c_str(), world_->scene().backend.c_str(), world_->time(),
-                static_cast<long long>(world_->period()),
-                static_cast<long long>(world_->stepInPeriod()),
-                static_cast<long long>(world_->stepsPerPeriod()),
-                sim::normalizedPsi(world_->model(), world_->state()),
-                sim::segregationPsi(world_->model(), world_->state()), e.kinetic, e.rotational,
-                e.field, e.contact, static_cast<long long>(world_->backend().totals().contacts),
-                c.offset());
+    std::printf(
+        "scene '%s' (%s), t = %.4f s, period %lld, step %lld/%lld\n"
+        "Psi = %.4f, psi = %.4f, kinetic = %.4g J (rotation %.4g), field = %.6g J, "
+        "contact = %.4g J\ncontacts = %lld, centre of mass offset = %.3g m\n",
+        world_->scene().name.c_str(), world_->scene().backend.c_str(), world_->time(),
+        static_cast<long long>(world_->period()), static_cast<long long>(world_->stepInPeriod()),
+        static_cast<long long>(world_->stepsPerPeriod()),
+        sim::normalizedPsi(world_->model(), world_->state()),
+        sim::segregationPsi(world_->model(), world_->state()), e.kinetic, e.rotational, e.field,
+        e.contact, static_cast<long long>(world_->backend().totals().contacts), c.offset());
     return true;
   }
   bool check() const {
@@ -108,8 +107,8 @@ class Session {
     for (const sim::ExponentialFit* f : {&a.fit, &a.offsetFit}) {
       std::printf("%s: %s", f->withOffset ? "free Psi0 " : "paper form", f->status.c_str());
       if (f->ok())
-        std::printf(" Psi_inf = %.4f +- %.4f, tau = %.1f +- %.1f", f->psiInf, f->psiInfError, f->tau,
-                    f->tauError);
+        std::printf(" Psi_inf = %.4f +- %.4f, tau = %.1f +- %.1f", f->psiInf, f->psiInfError,
+                    f->tau, f->tauError);
       else
         std::printf(" (%s)", f->reason.c_str());
       std::printf("\n");
@@ -135,7 +134,8 @@ class Session {
   }
 
  private:
-  bool start(const sim::SceneDef& scene, const sim::GrainModel* model, const sim::GrainState* state) {
+  bool start(const sim::SceneDef& scene, const sim::GrainModel* model,
+             const sim::GrainState* state) {
     auto w = model ? sim::World::create(scene, *model, *state) : sim::World::create(scene);
     if (!w) return fail(w.error().message);
     world_ = std::move(*w);
@@ -185,10 +185,14 @@ int shellCommand(const std::vector<std::string>& argv) {
     std::getline(in >> std::ws, arg);
     if (cmd.empty() || cmd[0] == '#') continue;
     bool ok = true;
-    if (cmd == "quit" || cmd == "exit") break;
-    else if (cmd == "help") std::fputs(kHelp, stdout);
-    else if (cmd == "load") ok = session.load(arg);
-    else if (cmd == "set") ok = session.set(arg);
+    if (cmd == "quit" || cmd == "exit")
+      break;
+    else if (cmd == "help")
+      std::fputs(kHelp, stdout);
+    else if (cmd == "load")
+      ok = session.load(arg);
+    else if (cmd == "set")
+      ok = session.set(arg);
     else if (cmd == "run" || cmd == "step") {
       char* end = nullptr;
       const long n = std::strtol(arg.c_str(), &end, 10);
@@ -198,11 +202,16 @@ int shellCommand(const std::vector<std::string>& argv) {
       } else {
         ok = cmd == "run" ? session.runQuakes(n) : session.steps(n);
       }
-    } else if (cmd == "status") ok = session.status();
-    else if (cmd == "check") ok = session.check();
-    else if (cmd == "fit") ok = session.fit();
-    else if (cmd == "plot") ok = session.plot(arg.empty() ? "psi.png" : arg);
-    else if (cmd == "keys") ok = session.keys();
+    } else if (cmd == "status")
+      ok = session.status();
+    else if (cmd == "check")
+      ok = session.check();
+    else if (cmd == "fit")
+      ok = session.fit();
+    else if (cmd == "plot")
+      ok = session.plot(arg.empty() ? "psi.png" : arg);
+    else if (cmd == "keys")
+      ok = session.keys();
     else {
       std::printf("error: unknown command '%s' (type help)\n", cmd.c_str());
       ok = false;

@@ -50,11 +50,10 @@ void BM_SoftGrainStep(benchmark::State& st) {
   auto world = std::move(*World::create(*scene));
   for (int i = 0; i < 2000; ++i) world->step();
   for (auto _ : st) world->step();
-  st.counters["ns_per_grain_step"] = benchmark::Counter(
-      static_cast<double>(st.iterations()) * n * 1e-9,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  st.counters["contacts_per_grain"] =
-      static_cast<double>(world->backend().totals().contacts) / n;
+  st.counters["ns_per_grain_step"] =
+      benchmark::Counter(static_cast<double>(st.iterations()) * n * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["contacts_per_grain"] = static_cast<double>(world->backend().totals().contacts) / n;
 }
 BENCHMARK(BM_SoftGrainStep)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond)->Iterations(300);
 

@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
   std::fprintf(out, "rubble initial grains of scene '%s'\n\n%zu atoms\n1 atom types\n\n",
                scene->name.c_str(), m.size());
   const double box = 4.0 * extent;  // room for the quakes; LAMMPS boundary s s p shrink-wraps
-  std::fprintf(out, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n",
+  std::fprintf(out,
+               "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n",
                -box, box, -box, box);
   // atom-ID atom-type diameter density x y z; density as mass per disc area (LAMMPS 2d discs).
   for (std::size_t i = 0; i < m.size(); ++i)

@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   double mass = 0.0, sumMr2 = 0.0;
   for (std::size_t i = 0; i < w.model().size(); ++i) {
     mass += w.model().mass[i];
-    sumMr2 += w.model().mass[i] * (w.state().x[i] * w.state().x[i] + w.state().y[i] * w.state().y[i]);
+    sumMr2 +=
+        w.model().mass[i] * (w.state().x[i] * w.state().x[i] + w.state().y[i] * w.state().y[i]);
   }
   const double before = w.energies().total();
   while (w.time() < scene->quake.period + scene->quake.duration - 1e-9) w.step();
@@ -52,7 +53,8 @@ int main(int argc, char** argv) {
               (g / rAst) * sumMr2 * sinh2);
   std::printf("| ½ M g R_ast sinh² (uniform disk of radius R_ast) | %.2f |\n",
               0.5 * mass * g * rAst * sinh2);
-  std::printf("| 3/2 M g R_ast sinh² (paper's prefactor) | %.2f |\n", 1.5 * mass * g * rAst * sinh2);
+  std::printf("| 3/2 M g R_ast sinh² (paper's prefactor) | %.2f |\n",
+              1.5 * mass * g * rAst * sinh2);
   std::printf("| measured: E(end of quake 1) − E(just before it), settled pile | %.2f |\n",
               after - before);
   std::printf("\nR_ast = %.3f (%s), M = %.2f, Σ m r² / (M R_ast²) = %.3f (uniform disk: 0.5)\n",

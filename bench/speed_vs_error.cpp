@@ -80,9 +80,9 @@ double restitutionError(const SceneDef& cfg) {
   s.field.g = 0.0;
   s.field.rAst = 1.0;
   s.quake.duration = 0.0;
-  const double exact =
-      linearContact(s.contact.kn, s.contact.gamma, effectiveMass(0.16, 0.16), s.contact.attractiveDashpot)
-          .restitution;
+  const double exact = linearContact(s.contact.kn, s.contact.gamma, effectiveMass(0.16, 0.16),
+                                     s.contact.attractiveDashpot)
+                           .restitution;
   double sum = 0.0;
   const int phases = 8;
   for (int p = 0; p < phases; ++p) {
@@ -96,7 +96,8 @@ double restitutionError(const SceneDef& cfg) {
     st.vx = {0.5, 0.0};
     auto w = World::create(s, m, st);
     if (!w) return NAN;
-    for (int k = 0; k < 200000 && (*w)->state().x[1] - (*w)->state().x[0] < 0.8 + 0.02; ++k) (*w)->step();
+    for (int k = 0; k < 200000 && (*w)->state().x[1] - (*w)->state().x[0] < 0.8 + 0.02; ++k)
+      (*w)->step();
     const double e = ((*w)->state().vx[1] - (*w)->state().vx[0]) / 0.5;
     sum += std::abs(e / exact - 1.0);
   }
@@ -229,17 +230,20 @@ int main(int argc, char** argv) {
   std::string docs = RUBBLE_SOURCE_DIR "/docs";
   unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "--docs") && i + 1 < argc) docs = argv[++i];
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::max(1, std::atoi(argv[++i]));
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--docs") && i + 1 < argc)
+      docs = argv[++i];
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::max(1, std::atoi(argv[++i]));
     else {
       std::fprintf(stderr, "usage: speed_vs_error [--quick] [--docs DIR] [--threads N]\n");
       return 2;
     }
   }
   const int quakes = quick ? 6 : 50;
-  const std::vector<std::uint64_t> seeds = quick ? std::vector<std::uint64_t>{1, 2}
-                                                 : std::vector<std::uint64_t>{1, 2, 3};
+  const std::vector<std::uint64_t> seeds =
+      quick ? std::vector<std::uint64_t>{1, 2} : std::vector<std::uint64_t>{1, 2, 3};
   auto base = loadScene(RUBBLE_SOURCE_DIR "/assets/scenes/reference.toml");
   if (!base) {
     std::fprintf(stderr, "%s\n", base.error().message.c_str());
@@ -252,15 +256,21 @@ int main(int argc, char** argv) {
       {"soft dt=2.5e-4", "", {"dt=2.5e-4"}},
       {"soft dt=1e-4", "", {"dt=1e-4"}},
       {"soft dt=5e-4 rest-skip", "rest detection on", {"dt=5e-4", "rest.detect=true"}},
-      {"soft dt=5e-4 no-sliding", "sliding bookkeeping off", {"dt=5e-4", "soft.track_sliding=false"}},
+      {"soft dt=5e-4 no-sliding",
+       "sliding bookkeeping off",
+       {"dt=5e-4", "soft.track_sliding=false"}},
       {"soft dt=1e-3 rest-skip", "", {"dt=1e-3", "rest.detect=true"}},
   };
   if (const BackendInfo* b2 = findBackend("box2d"); b2 && b2->create) {
-    configs.push_back({"box2d dt=1/60 8/3", "", {"backend=box2d", "box2d.dt=0.016666666666666666"}});
+    configs.push_back(
+        {"box2d dt=1/60 8/3", "", {"backend=box2d", "box2d.dt=0.016666666666666666"}});
     configs.push_back({"box2d dt=1/120 8/3", "default", {"backend=box2d"}});
-    configs.push_back({"box2d dt=1/240 8/3", "", {"backend=box2d", "box2d.dt=0.004166666666666667"}});
-    configs.push_back({"box2d dt=1/120 20/8", "more iterations",
-                       {"backend=box2d", "box2d.velocity_iterations=20", "box2d.position_iterations=8"}});
+    configs.push_back(
+        {"box2d dt=1/240 8/3", "", {"backend=box2d", "box2d.dt=0.004166666666666667"}});
+    configs.push_back(
+        {"box2d dt=1/120 20/8",
+         "more iterations",
+         {"backend=box2d", "box2d.velocity_iterations=20", "box2d.position_iterations=8"}});
   }
   const Config refConfig{"reference soft dt=5e-5", "", {"dt=5e-5"}};
   const SceneDef ref = configured(*base, refConfig);
@@ -277,8 +287,10 @@ int main(int argc, char** argv) {
   for (std::size_t c = 0; c < all.size(); ++c)
     for (std::size_t s = 0; s < seeds.size(); ++s) tasks.emplace_back(c, s);
   std::sort(tasks.begin(), tasks.end(), [&](auto a, auto b) {  // longest first
-    return findBackend(configured(*base, all[a.first]).backend)->timeStep(configured(*base, all[a.first])) <
-           findBackend(configured(*base, all[b.first]).backend)->timeStep(configured(*base, all[b.first]));
+    return findBackend(configured(*base, all[a.first]).backend)
+               ->timeStep(configured(*base, all[a.first])) <
+           findBackend(configured(*base, all[b.first]).backend)
+               ->timeStep(configured(*base, all[b.first]));
   });
   std::mutex mu;
   std::size_t next = 0;
@@ -338,8 +350,9 @@ int main(int argc, char** argv) {
     r.psiMean = mean;
     r.wallPerQuake = wall / static_cast<double>(seeds.size() * (quakes + 1));
     r.usPerSimSecond = 1e6 * wall / sim;
-    std::printf("%-26s (a) %.4f (b) %.4f (c) %.4f (d) %+.4f  %.3f s/quake\n", configs[c].name.c_str(),
-                r.restitutionError, r.positionRms, r.psiError, r.energyError, r.wallPerQuake);
+    std::printf("%-26s (a) %.4f (b) %.4f (c) %.4f (d) %+.4f  %.3f s/quake\n",
+                configs[c].name.c_str(), r.restitutionError, r.positionRms, r.psiError,
+                r.energyError, r.wallPerQuake);
   }
   // The "only what it needs" switches on a scene where the pile does come to rest (J* = 1):
   // each switch against the same scene without it, Ψ after the same quakes and seeds.
@@ -352,7 +365,9 @@ int main(int argc, char** argv) {
       {"J*=1: dt=5e-4", "baseline", {}},
       {"J*=1: dt=5e-4 rest-skip", "rest detection on", {"rest.detect=true"}},
       {"J*=1: dt=5e-4 no-sliding", "sliding bookkeeping off", {"soft.track_sliding=false"}},
-      {"J*=1: dt=5e-4 rest-skip no-sliding", "both", {"rest.detect=true", "soft.track_sliding=false"}},
+      {"J*=1: dt=5e-4 rest-skip no-sliding",
+       "both",
+       {"rest.detect=true", "soft.track_sliding=false"}},
   };
   std::vector<std::vector<PsiRun>> switchPsi(switches.size(), std::vector<PsiRun>(seeds.size()));
   {
@@ -387,26 +402,39 @@ int main(int argc, char** argv) {
   std::string md;
   md += "# Speed against error\n\n";
   md += quick ? "**Quick mode (smoke test): not a result.**\n\n" : "";
-  md += "Generated by `build/bench/speed_vs_error` (bench/speed_vs_error.cpp) on a 2-core AMD EPYC "
-        "VM (Debian 12, g++ 12 -O2, x86-64 baseline ISA), " + std::to_string(threads) +
-        " runs at a time. Scene: assets/scenes/reference.toml (1000 grains, μ = 0.8, T_S = 1.25 s, "
-        "J* = 1e4). Reference: the soft backend at dt = 5e-5 s. " + std::to_string(quakes) +
-        " quakes × " + std::to_string(seeds.size()) + " seeds per configuration.\n\n";
-  md += "| configuration | note | cost: wall s / quake | speed-up vs paper dt | µs / simulated s | (a) e error, R=0.4 pair | (b') position RMS at the quake's end [R_small] | (b) position RMS after the full quake period [R_small] | (c) mean abs(ΔΨ) after " +
-        std::to_string(quakes) + " quakes | (d) quake energy vs formula |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "Generated by `build/bench/speed_vs_error` (bench/speed_vs_error.cpp) on a 2-core AMD EPYC "
+      "VM (Debian 12, g++ 12 -O2, x86-64 baseline ISA), " +
+      std::to_string(threads) +
+      " runs at a time. Scene: assets/scenes/reference.toml (1000 grains, μ = 0.8, T_S = 1.25 s, "
+      "J* = 1e4). Reference: the soft backend at dt = 5e-5 s. " +
+      std::to_string(quakes) + " quakes × " + std::to_string(seeds.size()) +
+      " seeds per configuration.\n\n";
+  md +=
+      "| configuration | note | cost: wall s / quake | speed-up vs paper dt | µs / simulated s | "
+      "(a) e error, R=0.4 pair | (b') position RMS at the quake's end [R_small] | (b) position RMS "
+      "after the full quake period [R_small] | (c) mean abs(ΔΨ) after " +
+      std::to_string(quakes) +
+      " quakes | (d) quake energy vs formula |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < configs.size(); ++c) {
     const ConfigResult& r = results[c];
-    md += "| " + configs[c].name + " | " + configs[c].note + (r.failed ? " (FAILED: " + r.failure + ")" : "") +
-          " | " + fmt(r.wallPerQuake) + " | " + fmt(paperWall / r.wallPerQuake, "%.2f") + "× | " +
-          fmt(r.usPerSimSecond, "%.0f") + " | " + fmt(100 * r.restitutionError, "%.2f %%") + " | " +
-          fmt(r.quakeRms) + " | " + fmt(r.positionRms) + " | " + fmt(r.psiError, "%.4f") + " | " + fmt(100 * r.energyError, "%+.2f %%") + " |\n";
+    md += "| " + configs[c].name + " | " + configs[c].note +
+          (r.failed ? " (FAILED: " + r.failure + ")" : "") + " | " + fmt(r.wallPerQuake) + " | " +
+          fmt(paperWall / r.wallPerQuake, "%.2f") + "× | " + fmt(r.usPerSimSecond, "%.0f") + " | " +
+          fmt(100 * r.restitutionError, "%.2f %%") + " | " + fmt(r.quakeRms) + " | " +
+          fmt(r.positionRms) + " | " + fmt(r.psiError, "%.4f") + " | " +
+          fmt(100 * r.energyError, "%+.2f %%") + " |\n";
   }
   md += "| reference soft dt=5e-5 | | " + fmt(refWall) + " | " + fmt(paperWall / refWall, "%.2f") +
-        "× | | | | | 0 | " + fmt(100 * (refQuake.injected / refQuake.predicted - 1.0), "%+.2f %%") + " |\n\n";
-  md += "Seed-to-seed spread of the reference Ψ after " + std::to_string(quakes) + " quakes (standard deviation over " +
-        std::to_string(seeds.size()) + " seeds): **" + fmt(refSpread, "%.4f") + "** (mean Ψ " + fmt(refMean, "%.4f") +
-        "). A configuration whose (c) is below this spread is, for the segregation statistics, as good as the "
-        "reference: chaos makes single trajectories diverge within a quake (see (b)), so (c) is the error that "
+        "× | | | | | 0 | " + fmt(100 * (refQuake.injected / refQuake.predicted - 1.0), "%+.2f %%") +
+        " |\n\n";
+  md += "Seed-to-seed spread of the reference Ψ after " + std::to_string(quakes) +
+        " quakes (standard deviation over " + std::to_string(seeds.size()) + " seeds): **" +
+        fmt(refSpread, "%.4f") + "** (mean Ψ " + fmt(refMean, "%.4f") +
+        "). A configuration whose (c) is below this spread is, for the segregation statistics, as "
+        "good as the "
+        "reference: chaos makes single trajectories diverge within a quake (see (b)), so (c) is "
+        "the error that "
         "matters.\n";
 
   {
@@ -417,21 +445,29 @@ int main(int argc, char** argv) {
     }
     for (const PsiRun& p : switchPsi[0]) baseSpread += std::pow(p.psi - baseMean, 2);
     baseSpread = std::sqrt(baseSpread / static_cast<double>(seeds.size() - 1));
-    md += "\n## The \"only what it needs\" switches (assets/scenes/realistic_rotation.toml, J* = 1)\n\n"
-          "Each switch against the same scene without it, same seeds and quakes. The reference scene "
-          "(J* = 1e4) never comes to rest before the period ends (grains with a huge moment of inertia "
-          "keep rolling: the largest speed at a period end is 0.05-0.5 m/s), so rest detection cannot act "
-          "there; at J* = 1 it can.\n\n| configuration | wall s / quake | speed-up | mean abs(ΔΨ) vs baseline | "
-          "quakes ended early |\n|---|---|---|---|---|\n";
+    md +=
+        "\n## The \"only what it needs\" switches (assets/scenes/realistic_rotation.toml, J* = "
+        "1)\n\n"
+        "Each switch against the same scene without it, same seeds and quakes. The reference scene "
+        "(J* = 1e4) never comes to rest before the period ends (grains with a huge moment of "
+        "inertia "
+        "keep rolling: the largest speed at a period end is 0.05-0.5 m/s), so rest detection "
+        "cannot act "
+        "there; at J* = 1 it can.\n\n| configuration | wall s / quake | speed-up | mean abs(ΔΨ) vs "
+        "baseline | "
+        "quakes ended early |\n|---|---|---|---|---|\n";
     for (std::size_t c = 0; c < switches.size(); ++c) {
       double wall = 0.0, err = 0.0;
       for (std::size_t k = 0; k < seeds.size(); ++k) {
         wall += switchPsi[c][k].wall;
-        err += std::abs(switchPsi[c][k].psi - switchPsi[0][k].psi) / static_cast<double>(seeds.size());
+        err +=
+            std::abs(switchPsi[c][k].psi - switchPsi[0][k].psi) / static_cast<double>(seeds.size());
       }
-      md += "| " + switches[c].name + " | " + fmt(wall / static_cast<double>(seeds.size() * (quakes + 1))) + " | " +
-            fmt(base / wall, "%.2f") + "× | " + fmt(err, "%.4f") + " | " + std::to_string(switchPsi[c][0].skipped) +
-            " of " + std::to_string(quakes + 1) + " (seed 1) |\n";
+      md += "| " + switches[c].name + " | " +
+            fmt(wall / static_cast<double>(seeds.size() * (quakes + 1))) + " | " +
+            fmt(base / wall, "%.2f") + "× | " + fmt(err, "%.4f") + " | " +
+            std::to_string(switchPsi[c][0].skipped) + " of " + std::to_string(quakes + 1) +
+            " (seed 1) |\n";
     }
     md += "\nSeed-to-seed spread of the baseline Ψ: " + fmt(baseSpread, "%.4f") + ".\n";
   }
@@ -472,8 +508,10 @@ int main(int argc, char** argv) {
   gridLayout(fig, 2, 1);
   const std::string png = docs + "/img/speed_vs_error" + (quick ? "_quick" : "") + ".png";
   if (Status st = savePlot(fig, png); !st) std::fprintf(stderr, "%s\n", st.error().message.c_str());
-  md += "\n![speed against error](img/speed_vs_error" + std::string(quick ? "_quick" : "") + ".png)\n";
-  const std::string mdPath = docs + (quick ? "/SPEED_VS_ERROR_quick.md" : "/SPEED_VS_ERROR_table.md");
+  md += "\n![speed against error](img/speed_vs_error" + std::string(quick ? "_quick" : "") +
+        ".png)\n";
+  const std::string mdPath =
+      docs + (quick ? "/SPEED_VS_ERROR_quick.md" : "/SPEED_VS_ERROR_table.md");
   if (Status st = writeFileAtomic(mdPath, md); !st) {
     std::fprintf(stderr, "%s\n", st.error().message.c_str());
     return 1;

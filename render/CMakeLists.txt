@@ -3,6 +3,13 @@
 #
 # OSMesa comes through pkg-config, never find_package(OpenGL): libGL linked beside libOSMesa
 # takes over the gl* entry points and silently breaks the off-screen context (DESIGN.md §6).
+# Plots (PLplot) need no GL and are always built; the OSMesa renderer only with RUBBLE_WITH_RENDER.
+add_subdirectory(plot)
+if(NOT RUBBLE_WITH_RENDER)
+  message(STATUS "rubble: renderer off (RUBBLE_WITH_RENDER=OFF): snap and movie report it")
+  return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(RUBBLE_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(RUBBLE_AV REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libavutil libswscale)
@@ -30,5 +37,3 @@ target_link_libraries(rubble_render
 target_compile_definitions(rubble_render PUBLIC
   RUBBLE_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets"
   RUBBLE_FONT_DIR="/usr/share/fonts/truetype/dejavu")
-
-add_subdirectory(plot)

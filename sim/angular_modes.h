@@ -14,12 +14,12 @@ inline constexpr int kAngularModes = 8;
 /// Fourier content of the angular area distribution of the surface-shell large grains.
 struct AngularModes {
   std::array<double, kAngularModes + 1> amplitude{};  ///< A_k, k = 1..8 ([0] unused), in [0, 1]
-  double noise = 0.0;          ///< amplitude expected from randomly placed grains, √Σw²/Σw
-  int dominant = 0;            ///< k with the largest A_k (0 if no grain in the shell)
-  double significance = 0.0;   ///< A_dominant / noise
-  int lobes = 0;               ///< dominant if significance >= kLobeSignificance, else 0
-  std::size_t shellGrains = 0; ///< large grains in the shell
-  double shellRadius = 0.0;    ///< inner radius of the shell [m]
+  double noise = 0.0;           ///< amplitude expected from randomly placed grains, √Σw²/Σw
+  int dominant = 0;             ///< k with the largest A_k (0 if no grain in the shell)
+  double significance = 0.0;    ///< A_dominant / noise
+  int lobes = 0;                ///< dominant if significance >= kLobeSignificance, else 0
+  std::size_t shellGrains = 0;  ///< large grains in the shell
+  double shellRadius = 0.0;     ///< inner radius of the shell [m]
 };
 
 /// Threshold on A_k / noise for calling a mode real: for random angles |Σ w e^{ikθ}|² is

@@ -1,16 +1,22 @@
 #include "sim/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace rubble::sim {
 
 Status writeFileAtomic(const std::string& path, std::string_view bytes) {
+  // The rename would replace whatever `path` is: never let it replace a device, FIFO or
+  // directory (writing to /dev/null must not turn /dev/null into a file).
+  struct stat st;
+  if (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    return Error{"refusing to replace '" + path + "': it exists and is not a regular file"};
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return Error{"cannot write '" + tmp + "': " + std::strerror(errno)};

@@ -32,11 +32,11 @@ struct ContactSample {
 
 /// Contact statistics; counters accumulate until resetCounters().
 struct ContactTotals {
-  std::int64_t contacts = 0;        ///< touching grain pairs now
-  std::int64_t sliding = 0;         ///< of which at the Coulomb limit now
-  std::int64_t contactSteps = 0;    ///< Σ over steps of touching pairs (since reset)
-  std::int64_t slidingSteps = 0;    ///< Σ over steps of sliding pairs (since reset)
-  double maxOverlapRatio = 0.0;     ///< max over steps of δ / min(R_i, R_j) (since reset)
+  std::int64_t contacts = 0;             ///< touching grain pairs now
+  std::int64_t sliding = 0;              ///< of which at the Coulomb limit now
+  std::int64_t contactSteps = 0;         ///< Σ over steps of touching pairs (since reset)
+  std::int64_t slidingSteps = 0;         ///< Σ over steps of sliding pairs (since reset)
+  double maxOverlapRatio = 0.0;          ///< max over steps of δ / min(R_i, R_j) (since reset)
   std::uint32_t worstI = 0, worstJ = 0;  ///< the pair that reached maxOverlapRatio
 };
 
@@ -74,11 +74,11 @@ class Backend {
 
 /// One row of the backend table.
 struct BackendInfo {
-  const char* name;                                             ///< scene value of `backend`
-  const char* summary;                                          ///< one line for --help
-  std::unique_ptr<Backend> (*create)(const SceneDef& scene);    ///< nullptr if not built
-  double (*timeStep)(const SceneDef& scene);                    ///< the step this backend uses
-  const char* missingReason;                                    ///< why create is nullptr
+  const char* name;                                           ///< scene value of `backend`
+  const char* summary;                                        ///< one line for --help
+  std::unique_ptr<Backend> (*create)(const SceneDef& scene);  ///< nullptr if not built
+  double (*timeStep)(const SceneDef& scene);                  ///< the step this backend uses
+  const char* missingReason;                                  ///< why create is nullptr
 };
 
 /// The explicit name → factory table (no static self-registration).

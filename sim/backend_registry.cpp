@@ -15,8 +15,8 @@ const std::vector<BackendInfo>& backendTable() {
       {"soft", "soft-sphere DEM, the paper's model (velocity Verlet at dt)",
        &soft::createSoftBackend, [](const SceneDef& s) { return s.dt; }, ""},
 #ifdef RUBBLE_HAVE_BOX2D
-      {"box2d", "Box2D 2.4 rigid contacts, cross-check (step box2d.dt)",
-       &box2d::createBox2dBackend, [](const SceneDef& s) { return s.box2d.dt; }, ""},
+      {"box2d", "Box2D 2.4 rigid contacts, cross-check (step box2d.dt)", &box2d::createBox2dBackend,
+       [](const SceneDef& s) { return s.box2d.dt; }, ""},
 #else
       {"box2d", "Box2D 2.4 rigid contacts, cross-check (step box2d.dt)", nullptr,
        [](const SceneDef& s) { return s.box2d.dt; },
@@ -37,7 +37,8 @@ Result<std::unique_ptr<Backend>> createBackend(const SceneDef& scene) {
   const BackendInfo* info = findBackend(scene.backend);
   if (!info) {
     std::string names;
-    for (const BackendInfo& b : backendTable()) names += (names.empty() ? "" : ", ") + std::string(b.name);
+    for (const BackendInfo& b : backendTable())
+      names += (names.empty() ? "" : ", ") + std::string(b.name);
     return Error{"unknown backend '" + scene.backend + "' (known: " + names + ")"};
   }
   if (!info->create)

@@ -9,7 +9,9 @@ namespace rubble::sim {
 
 /// The field force component c m x on one grain (paper eq. 1); every kernel below and every
 /// backend's fused loop goes through this one expression.
-inline double centralFieldForce(double c, double mass, double coordinate) { return c * mass * coordinate; }
+inline double centralFieldForce(double c, double mass, double coordinate) {
+  return c * mass * coordinate;
+}
 
 /// Adds c m_i r_i to the force of every grain (c [1/s^2]: -g/R_ast at rest, +g/R_ast in a quake).
 inline void addCentralField(const GrainModel& model, GrainState& state, double c) {

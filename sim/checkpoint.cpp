@@ -114,7 +114,8 @@ Result<Checkpoint> decodeCheckpoint(const std::string& bytes, const std::string&
   std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
   if (fnv1a(bytes.data(), bytes.size() - sizeof stored) != stored)
     return bad("is damaged (checksum mismatch)");
-  const std::string body = bytes.substr(sizeof kMagic, bytes.size() - sizeof kMagic - sizeof stored);
+  const std::string body =
+      bytes.substr(sizeof kMagic, bytes.size() - sizeof kMagic - sizeof stored);
   Reader r(body);
   std::uint32_t version = 0;
   if (!r.get(version) || version != kCheckpointVersion)

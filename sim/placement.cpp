@@ -77,7 +77,8 @@ GrainState placeOnRings(const SceneDef& scene, const GrainModel& model) {
     next = end;
   }
   Rng rng(scene.init.seed ^ 0x9e3779b97f4a7c15ULL);  // a stream apart from the radii
-  for (std::size_t i = 0; i < n; ++i) state.angle[i] = rng.uniform(-std::numbers::pi, std::numbers::pi);
+  for (std::size_t i = 0; i < n; ++i)
+    state.angle[i] = rng.uniform(-std::numbers::pi, std::numbers::pi);
   centreOfMassToOrigin(model, state);
   return state;
 }

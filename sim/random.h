@@ -18,7 +18,8 @@ class Rng {
   std::uint64_t below(std::uint64_t n) {
     const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n);
     std::uint64_t v;
-    do v = gen_(); while (v >= limit);
+    do v = gen_();
+    while (v >= limit);
     return v % n;
   }
 

@@ -43,7 +43,8 @@ RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows) {
   if (!rows.empty()) {
     a.finalLobes = static_cast<int>(rows.back().lobes);
     const std::size_t from = rows.size() - std::max<std::size_t>(1, rows.size() / 4);
-    for (std::size_t i = from; i < rows.size(); ++i) a.meanLobes += static_cast<double>(rows[i].lobes);
+    for (std::size_t i = from; i < rows.size(); ++i)
+      a.meanLobes += static_cast<double>(rows[i].lobes);
     a.meanLobes /= static_cast<double>(rows.size() - from);
   }
   return a;
@@ -76,7 +77,8 @@ void writeAnalysis(JsonWriter& j, const RunAnalysis& a) {
   writeFit(j, "psi_fit_offset", a.offsetFit);
   j.beginObject("mobility");
   j.value("d_all", a.mobility.dAll).value("d_small", a.mobility.dSmall);
-  j.value("d_large", a.mobility.dLarge).value("d_large_minus_small", a.mobility.dLarge - a.mobility.dSmall);
+  j.value("d_large", a.mobility.dLarge)
+      .value("d_large_minus_small", a.mobility.dLarge - a.mobility.dSmall);
   j.value("quakes", a.mobility.quakes).value("covers_tau", a.mobility.coversTau);
   j.endObject();
   j.value("alpha_s", a.alphaS).value("alpha_s_rest", a.alphaSRest);

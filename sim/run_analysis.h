@@ -12,16 +12,16 @@ namespace rubble::sim {
 
 /// Mean displacements between consecutive quakes over the first τ quakes (paper §IV B).
 struct Mobility {
-  double dAll = 0.0;     ///< d̄ [m]
-  double dSmall = 0.0;   ///< d̄_s [m]
-  double dLarge = 0.0;   ///< d̄_l [m]
-  int quakes = 0;        ///< quakes averaged (rows 1..quakes)
+  double dAll = 0.0;       ///< d̄ [m]
+  double dSmall = 0.0;     ///< d̄_s [m]
+  double dLarge = 0.0;     ///< d̄_l [m]
+  int quakes = 0;          ///< quakes averaged (rows 1..quakes)
   bool coversTau = false;  ///< false when the run is shorter than τ (or τ unknown): all rows used
 };
 
 struct RunAnalysis {
-  ExponentialFit fit;         ///< Ψ(n) = Ψ∞ (1 - e^{-n/τ}), rows n >= 0 (the paper's form)
-  ExponentialFit offsetFit;   ///< Ψ0 + (Ψ∞ - Ψ0)(1 - e^{-n/τ}): the initial mixture's Ψ free
+  ExponentialFit fit;        ///< Ψ(n) = Ψ∞ (1 - e^{-n/τ}), rows n >= 0 (the paper's form)
+  ExponentialFit offsetFit;  ///< Ψ0 + (Ψ∞ - Ψ0)(1 - e^{-n/τ}): the initial mixture's Ψ free
   Mobility mobility;
   double alphaS = 0.0;        ///< mean of alpha_s over the rows of the mobility window
   double alphaSRest = 0.0;    ///< mean of alpha_s_rest over the same rows

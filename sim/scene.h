@@ -11,23 +11,23 @@ namespace rubble::sim {
 
 /// The two grain populations (paper §II: 200 large in [0.8,1.2], 800 small in [0.4,0.6]).
 struct GrainsDef {
-  int nLarge = 200;             ///< number of large grains; paper 200
-  int nSmall = 800;             ///< number of small grains; paper 800
-  double largeMin = 0.8;        ///< smallest large radius [m]; paper 0.8
-  double largeMax = 1.2;        ///< largest large radius [m]; paper 1.2
-  double smallMin = 0.4;        ///< smallest small radius [m]; paper 0.4
-  double smallMax = 0.6;        ///< largest small radius [m]; paper 0.6
-  double massScale = 1.0;       ///< m*, mass of a grain of radius R* = 1 [kg]; paper 1
-  double inertiaScale = 1.0;    ///< J*, J_i = J* m_i R_i^2/2; paper 1e-2…1e4, inf = frozen
+  int nLarge = 200;           ///< number of large grains; paper 200
+  int nSmall = 800;           ///< number of small grains; paper 800
+  double largeMin = 0.8;      ///< smallest large radius [m]; paper 0.8
+  double largeMax = 1.2;      ///< largest large radius [m]; paper 1.2
+  double smallMin = 0.4;      ///< smallest small radius [m]; paper 0.4
+  double smallMax = 0.6;      ///< largest small radius [m]; paper 0.6
+  double massScale = 1.0;     ///< m*, mass of a grain of radius R* = 1 [kg]; paper 1
+  double inertiaScale = 1.0;  ///< J*, J_i = J* m_i R_i^2/2; paper 1e-2…1e4, inf = frozen
 };
 
 /// Contact law (paper §II: linear spring-dashpot normal force, Cundall tangential spring).
 struct ContactDef {
-  double kn = 1e4;                ///< normal stiffness k_n [N/m]; paper 1e4
-  double gamma = 30.0;            ///< normal dashpot γ, force γ v_n [kg/s]; paper 30
-  double ktOverKn = 2.0 / 7.0;    ///< k_t / k_n; paper 2/7
-  double mu = 0.8;                ///< Coulomb friction μ; paper 0.3…0.8
-  bool attractiveDashpot = false; ///< allow f_n < 0 at the end of a contact; default never
+  double kn = 1e4;                 ///< normal stiffness k_n [N/m]; paper 1e4
+  double gamma = 30.0;             ///< normal dashpot γ, force γ v_n [kg/s]; paper 30
+  double ktOverKn = 2.0 / 7.0;     ///< k_t / k_n; paper 2/7
+  double mu = 0.8;                 ///< Coulomb friction μ; paper 0.3…0.8
+  bool attractiveDashpot = false;  ///< allow f_n < 0 at the end of a contact; default never
 };
 
 /// The central field F_i = -s(t) m_i g r_i / R_ast (paper eq. 1).
@@ -39,45 +39,45 @@ struct FieldDef {
 
 /// The quake schedule: s = -1 on [N T, N T + T_S] for N ≥ 1, +1 otherwise (paper §II).
 struct QuakeDef {
-  double period = 12.5;   ///< T [s]; paper 12.5
-  double duration = 1.25; ///< T_S [s]; paper 1.25 (0.5…1.75 studied)
+  double period = 12.5;    ///< T [s]; paper 12.5
+  double duration = 1.25;  ///< T_S [s]; paper 1.25 (0.5…1.75 studied)
 };
 
 /// Initial ring placement (paper §II: concentric rings about O, mixed sizes).
 struct InitDef {
-  std::uint64_t seed = 1;   ///< seed of the radii and the shuffle (mt19937_64)
-  double gap = 0.05;        ///< clearance between neighbours on and across rings [m]
+  std::uint64_t seed = 1;      ///< seed of the radii and the shuffle (mt19937_64)
+  double gap = 0.05;           ///< clearance between neighbours on and across rings [m]
   double relaxOverlap = 0.01;  ///< before stepping, relax overlaps above this fraction of the
                                ///< smaller radius by steepest descent (0 = never)
 };
 
 /// Soft-sphere backend tuning (sim/backends/soft).
 struct SoftDef {
-  double skin = 0.3;        ///< Verlet-list skin [m]; list rebuilt when a grain moves skin/2
-  bool trackSliding = true; ///< count sliding contact-steps for α_S
+  double skin = 0.3;         ///< Verlet-list skin [m]; list rebuilt when a grain moves skin/2
+  bool trackSliding = true;  ///< count sliding contact-steps for α_S
 };
 
 /// Box2D backend tuning (sim/backends/box2d).
 struct Box2dDef {
-  double dt = 1.0 / 120.0;     ///< Box2D time step [s]; rigid contacts need no 5e-4 s
-  int velocityIterations = 8;  ///< b2World::Step velocity iterations; Box2D default 8
-  int positionIterations = 3;  ///< b2World::Step position iterations; Box2D default 3
+  double dt = 1.0 / 120.0;             ///< Box2D time step [s]; rigid contacts need no 5e-4 s
+  int velocityIterations = 8;          ///< b2World::Step velocity iterations; Box2D default 8
+  int positionIterations = 3;          ///< b2World::Step position iterations; Box2D default 3
   double restitutionThreshold = 0.01;  ///< approach speed below which Box2D does not bounce
                                        ///< [m/s]; Box2D's default 1 m/s kills every bounce here
 };
 
 /// Rest detection: skip the rest of a period once the pile is still (DESIGN.md, issue 6).
 struct RestDef {
-  bool detect = false;          ///< skip to the period end once at rest
-  double keThreshold = 1e-6;    ///< translational kinetic energy per grain below which the pile
-                                ///< is at rest [J]
-  double speedThreshold = 1e-3; ///< largest grain speed below which the pile is at rest [m/s]
-  double minSettle = 2.0;       ///< never skip before this long after a quake ends [s]
+  bool detect = false;           ///< skip to the period end once at rest
+  double keThreshold = 1e-6;     ///< translational kinetic energy per grain below which the pile
+                                 ///< is at rest [J]
+  double speedThreshold = 1e-3;  ///< largest grain speed below which the pile is at rest [m/s]
+  double minSettle = 2.0;        ///< never skip before this long after a quake ends [s]
 };
 
 /// Health checks run by the World while it steps (DESIGN.md §1).
 struct HealthDef {
-  double maxOverlap = 0.2;  ///< stop when an overlap exceeds this fraction of the smaller radius
+  double maxOverlap = 0.2;     ///< stop when an overlap exceeds this fraction of the smaller radius
   double energyGrowth = 0.05;  ///< stop when mechanical energy rises by this fraction of the
                                ///< kinetic + contact energy between checks outside quakes
 };

@@ -1,11 +1,11 @@
 #include "sim/scene_io.h"
 
+#include <toml++/toml.h>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "sim/scene_params.h"
 
@@ -95,7 +95,8 @@ Status assign(const Param& p, const toml::node& node, SceneDef& scene, const std
       }
       if (std::isnan(v)) return bad("is not a number");
       if (!(p.zeroMeansAuto && v == 0.0) && (v < p.lo || v > p.hi))
-        return bad("is out of range " + rangeText(p) + (p.unit[0] ? std::string(" ") + p.unit : ""));
+        return bad("is out of range " + rangeText(p) +
+                   (p.unit[0] ? std::string(" ") + p.unit : ""));
       *static_cast<double*>(ref) = v;
       return okStatus();
     }
@@ -106,7 +107,8 @@ Status assign(const Param& p, const toml::node& node, SceneDef& scene, const std
 Status readTable(const toml::table& table, const std::string& prefix, SceneDef& scene,
                  std::string_view source) {
   for (auto&& [k, node] : table) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (const toml::table* sub = node.as_table()) {
       Status s = readTable(*sub, key, scene, source);
       if (!s) return s;
@@ -217,10 +219,18 @@ std::string formatScene(const SceneDef& scene) {
     os << "\n" << (dot == std::string::npos ? key : key.substr(dot + 1)) << " = ";
     void* ref = p.ref(copy);
     switch (p.kind) {
-      case ParamKind::Bool: os << (*static_cast<bool*>(ref) ? "true" : "false"); break;
-      case ParamKind::String: os << quoted(*static_cast<std::string*>(ref)); break;
-      case ParamKind::Int: os << *static_cast<int*>(ref); break;
-      case ParamKind::Seed: os << *static_cast<std::uint64_t*>(ref); break;
+      case ParamKind::Bool:
+        os << (*static_cast<bool*>(ref) ? "true" : "false");
+        break;
+      case ParamKind::String:
+        os << quoted(*static_cast<std::string*>(ref));
+        break;
+      case ParamKind::Int:
+        os << *static_cast<int*>(ref);
+        break;
+      case ParamKind::Seed:
+        os << *static_cast<std::uint64_t*>(ref);
+        break;
       case ParamKind::Double: {
         const double v = *static_cast<double*>(ref);
         if (p.zeroMeansAuto && v == 0.0)

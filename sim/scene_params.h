@@ -12,14 +12,14 @@ enum class ParamKind { Int, Double, Bool, String, Seed };
 
 /// One scene key.
 struct Param {
-  const char* key;                 ///< "section.key" as written in scene files
-  ParamKind kind;                  ///< value type
-  double lo, hi;                   ///< allowed closed range for numbers (hi may be +inf)
-  const char* unit;                ///< unit, "" if dimensionless
-  const char* doc;                 ///< one-line meaning with the paper's value
-  void* (*ref)(SceneDef&);         ///< where the value lives
-  const char* choices = nullptr;   ///< for strings: allowed values separated by '|'
-  bool zeroMeansAuto = false;      ///< number where 0 (or the string "auto") selects a rule
+  const char* key;                ///< "section.key" as written in scene files
+  ParamKind kind;                 ///< value type
+  double lo, hi;                  ///< allowed closed range for numbers (hi may be +inf)
+  const char* unit;               ///< unit, "" if dimensionless
+  const char* doc;                ///< one-line meaning with the paper's value
+  void* (*ref)(SceneDef&);        ///< where the value lives
+  const char* choices = nullptr;  ///< for strings: allowed values separated by '|'
+  bool zeroMeansAuto = false;     ///< number where 0 (or the string "auto") selects a rule
 };
 
 /// All keys in file order.

@@ -30,8 +30,8 @@ double ExponentialFit::at(double n) const {
   return psi0 + (psiInf - psi0) * (1.0 - std::exp(-n / tau));
 }
 
-ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn, const std::vector<double>& yIn,
-                                        bool withOffset) {
+ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn,
+                                        const std::vector<double>& yIn, bool withOffset) {
   ExponentialFit fit;
   fit.withOffset = withOffset;
   const Eigen::Index m = static_cast<Eigen::Index>(std::min(nIn.size(), yIn.size()));

@@ -20,12 +20,14 @@ struct ColumnDef {
   bool integer;
 };
 
-#define RUBBLE_COL(name, unit, doc, field, integer)                                       \
-  {{name, unit, doc}, [](const SeriesRow& r) { return static_cast<double>(r.field); },   \
-   [](SeriesRow& r, double v) {                                                          \
-     r.field = static_cast<std::remove_reference_t<decltype(r.field)>>(v);              \
-   },                                                                                    \
-   integer}
+#define RUBBLE_COL(name, unit, doc, field, integer)                                     \
+  {                                                                                     \
+    {name, unit, doc}, [](const SeriesRow& r) { return static_cast<double>(r.field); }, \
+        [](SeriesRow& r, double v) {                                                    \
+          r.field = static_cast<std::remove_reference_t<decltype(r.field)>>(v);         \
+        },                                                                              \
+        integer                                                                         \
+  }
 
 const std::vector<ColumnDef>& columnDefs() {
   static const std::vector<ColumnDef> defs = {
@@ -53,7 +55,8 @@ const std::vector<ColumnDef>& columnDefs() {
       RUBBLE_COL("d_all", "m", "mean displacement since the previous period end", dAll, false),
       RUBBLE_COL("d_small", "m", "mean displacement of small grains", dSmall, false),
       RUBBLE_COL("d_large", "m", "mean displacement of large grains", dLarge, false),
-      RUBBLE_COL("mode_1", "", "angular Fourier amplitude A_1 of surface large grains", modes[0], false),
+      RUBBLE_COL("mode_1", "", "angular Fourier amplitude A_1 of surface large grains", modes[0],
+                 false),
       RUBBLE_COL("mode_2", "", "A_2", modes[1], false),
       RUBBLE_COL("mode_3", "", "A_3", modes[2], false),
       RUBBLE_COL("mode_4", "", "A_4", modes[3], false),
@@ -107,9 +110,9 @@ SeriesRow observePeriodEnd(const World& world, const GrainState* previous) {
                                                 : 0.0;
   std::int64_t slidingNow = 0;
   for (const ContactSample& c : contacts) slidingNow += c.sliding;
-  row.restSliding = contacts.empty() ? 0.0
-                                     : static_cast<double>(slidingNow) /
-                                           static_cast<double>(contacts.size());
+  row.restSliding = contacts.empty()
+                        ? 0.0
+                        : static_cast<double>(slidingNow) / static_cast<double>(contacts.size());
   const CentreOfMass com = centreOfMass(m, s);
   row.comOffset = com.offset();
   row.comKinetic = com.kinetic;

@@ -53,8 +53,9 @@ StabilityReport analyzeStability(const SceneDef& scene, const GrainModel& model,
     // Dense: Gershgorin over a grain's rotation and translation rows with z contacts:
     // ω² ≤ 2 z k_t (R²/J + 1/m).
     const double wtDense = std::sqrt(2.0 * z * kt * (r2OverJ + 1.0 / m));
-    std::snprintf(buf, sizeof buf, "R = %.3g grain, J* = %g, %d contacts: ω² = 2 z k_t (R²/J + 1/m)",
-                  R, scene.grains.inertiaScale, kDenseContacts);
+    std::snprintf(buf, sizeof buf,
+                  "R = %.3g grain, J* = %g, %d contacts: ω² = 2 z k_t (R²/J + 1/m)", R,
+                  scene.grains.inertiaScale, kDenseContacts);
     add("tangential/rotation, dense", buf, wtDense, 0.0);
   }
   // The field: ω = √(g/R_ast), never limiting in practice.
@@ -67,7 +68,8 @@ StabilityReport analyzeStability(const SceneDef& scene, const GrainModel& model,
   r.margin = r.modes[r.limiting].dtLimit / r.dt;
   r.pastLimit = r.margin < 1.0;
   r.closeToLimit = !r.pastLimit && r.margin < 1.0 / kWarnFraction;
-  r.contactSteps = linearContact(kn, gamma, mEff, scene.contact.attractiveDashpot).forceDuration / r.dt;
+  r.contactSteps =
+      linearContact(kn, gamma, mEff, scene.contact.attractiveDashpot).forceDuration / r.dt;
   return r;
 }
 
@@ -86,8 +88,9 @@ std::string StabilityReport::verdict() const {
                   "energy errors; consider a smaller dt.",
                   dt, 100.0 * (1.0 - kWarnFraction), m.name.c_str(), m.dtLimit, margin);
   else
-    std::snprintf(buf, sizeof buf, "dt = %.3g s is stable: limiting mode %s, limit %.3g s, margin %.2f",
-                  dt, m.name.c_str(), m.dtLimit, margin);
+    std::snprintf(buf, sizeof buf,
+                  "dt = %.3g s is stable: limiting mode %s, limit %.3g s, margin %.2f", dt,
+                  m.name.c_str(), m.dtLimit, margin);
   return buf;
 }
 
@@ -95,8 +98,8 @@ std::string StabilityReport::table() const {
   std::string out = "mode                          omega[rad/s]   zeta   dt limit[s]   limit/dt\n";
   char buf[512];
   for (const StabilityMode& m : modes) {
-    std::snprintf(buf, sizeof buf, "%-28s %12.4g %7.3f %13.4g %10.2f   %s\n", m.name.c_str(), m.omega,
-                  m.zeta, m.dtLimit, m.dtLimit / dt, m.detail.c_str());
+    std::snprintf(buf, sizeof buf, "%-28s %12.4g %7.3f %13.4g %10.2f   %s\n", m.name.c_str(),
+                  m.omega, m.zeta, m.dtLimit, m.dtLimit / dt, m.detail.c_str());
     out += buf;
   }
   std::snprintf(buf, sizeof buf, "steps per contact (force duration of the stiffest pair): %.1f\n",

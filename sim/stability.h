@@ -14,21 +14,21 @@ namespace rubble::sim {
 
 /// One oscillation mode of the scene and the largest dt velocity Verlet integrates stably.
 struct StabilityMode {
-  std::string name;    ///< "normal contact, pair", ...
-  std::string detail;  ///< which grains and what formula
-  double omega = 0.0;  ///< undamped angular frequency [rad/s]
-  double zeta = 0.0;   ///< damping ratio
+  std::string name;      ///< "normal contact, pair", ...
+  std::string detail;    ///< which grains and what formula
+  double omega = 0.0;    ///< undamped angular frequency [rad/s]
+  double zeta = 0.0;     ///< damping ratio
   double dtLimit = 0.0;  ///< largest stable dt [s]
 };
 
 struct StabilityReport {
   std::vector<StabilityMode> modes;
-  double dt = 0.0;                 ///< the scene's dt [s]
-  std::size_t limiting = 0;        ///< index of the mode with the smallest dtLimit
-  double margin = 0.0;             ///< dtLimit(limiting) / dt (> 1 is stable)
-  double contactSteps = 0.0;       ///< steps per force duration of the stiffest pair
-  bool pastLimit = false;          ///< dt > dtLimit of some mode: refuse unless allowed
-  bool closeToLimit = false;       ///< dt > kWarnFraction × the limit
+  double dt = 0.0;            ///< the scene's dt [s]
+  std::size_t limiting = 0;   ///< index of the mode with the smallest dtLimit
+  double margin = 0.0;        ///< dtLimit(limiting) / dt (> 1 is stable)
+  double contactSteps = 0.0;  ///< steps per force duration of the stiffest pair
+  bool pastLimit = false;     ///< dt > dtLimit of some mode: refuse unless allowed
+  bool closeToLimit = false;  ///< dt > kWarnFraction × the limit
   /// A one-paragraph verdict naming the mode and the largest stable dt.
   std::string verdict() const;
   /// The table of modes as text lines.

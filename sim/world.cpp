@@ -123,7 +123,7 @@ StepOutcome World::step() {
   in.fieldEnd = fieldSample(t + dt_);
   in.fieldMean = -schedule_.meanSign(t, t + dt_) * gain_;
   backend_->step(in, model_, state_);  // (4)
-  ++stepInPeriod_;                      // (5)
+  ++stepInPeriod_;                     // (5)
   ++stepsTaken_;
   ++integratedInPeriod_;
   if (stepsTaken_ % kHealthEvery == 0 || stepInPeriod_ == stepsPerPeriod_) {  // (6)
@@ -133,8 +133,8 @@ StepOutcome World::step() {
 }
 
 bool World::atRest() const {
-  const double sinceQuake = static_cast<double>(stepInPeriod_) * dt_ -
-                            (period_ >= 1 ? scene_.quake.duration : 0.0);
+  const double sinceQuake =
+      static_cast<double>(stepInPeriod_) * dt_ - (period_ >= 1 ? scene_.quake.duration : 0.0);
   if (sinceQuake < scene_.rest.minSettle) return false;
   const double n = static_cast<double>(model_.size());
   // Translation only: grains with a large J* keep spinning in place long after the pile is still.
@@ -165,8 +165,9 @@ bool World::checkHealth() {
     const std::uint32_t i = totals.worstI, j = totals.worstJ;
     const double closing = std::hypot(state_.vx[i] - state_.vx[j], state_.vy[i] - state_.vy[j]);
     os << describeStep(*this) << ": grains " << i << " and " << j << " overlap by "
-       << totals.maxOverlapRatio << " of the smaller radius (limit health.max_overlap = "
-       << scene_.health.maxOverlap << "), relative speed " << closing
+       << totals.maxOverlapRatio
+       << " of the smaller radius (limit health.max_overlap = " << scene_.health.maxOverlap
+       << "), relative speed " << closing
        << " m/s; likely cause: an impact too fast for k_n (the overlap of a collision at speed v"
        << " is v sqrt(m_eff/k_n)), or dt past its limit (rubble check SCENE)";
     failure_ = os.str();
@@ -204,8 +205,7 @@ bool World::checkHealth() {
 Energies World::energies() const {
   Energies e;
   for (std::size_t i = 0; i < model_.size(); ++i) {
-    e.kinetic += 0.5 * model_.mass[i] *
-                 (state_.vx[i] * state_.vx[i] + state_.vy[i] * state_.vy[i]);
+    e.kinetic += 0.5 * model_.mass[i] * (state_.vx[i] * state_.vx[i] + state_.vy[i] * state_.vy[i]);
     if (model_.invInertia[i] > 0.0)
       e.rotational += 0.5 * model_.inertia[i] * state_.omega[i] * state_.omega[i];
   }

@@ -40,8 +40,8 @@ class World {
                                                GrainState state);
 
   /// Advances by one step. Phases: (1) at a period boundary, open the next period (reset the
-  /// backend's counters, Backend::beginPeriod); (2) if rest detection is on and the pile is still, jump to the
-  /// period end; (3) choose the field coefficient for the step from the quake schedule;
+  /// backend's counters, Backend::beginPeriod); (2) if rest detection is on and the pile is still,
+  /// jump to the period end; (3) choose the field coefficient for the step from the quake schedule;
   /// (4) one backend step; (5) advance the clock; (6) health checks. Never throws.
   StepOutcome step();
 
@@ -113,8 +113,8 @@ class World {
   std::int64_t stepsTaken_ = 0;
   std::int64_t integratedInPeriod_ = 0;
   bool skippedRest_ = false;
-  double energyAtCheck_ = 0.0;   // mechanical energy at the last energy-growth check
-  double scaleAtCheck_ = 0.0;    // kinetic + contact energy then
+  double energyAtCheck_ = 0.0;  // mechanical energy at the last energy-growth check
+  double scaleAtCheck_ = 0.0;   // kinetic + contact energy then
   bool energyCheckArmed_ = false;
   std::string failure_;
 };

@@ -13,8 +13,8 @@ namespace rubble::render::plot {
 namespace {
 
 // Okabe–Ito palette (distinguishable with colour-vision deficiencies), then greys.
-constexpr int kPalette[8][3] = {{0, 114, 178},  {213, 94, 0},  {0, 158, 115}, {204, 121, 167},
-                                {230, 159, 0},  {86, 180, 233}, {0, 0, 0},     {120, 120, 120}};
+constexpr int kPalette[8][3] = {{0, 114, 178}, {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
+                                {230, 159, 0}, {86, 180, 233}, {0, 0, 0},     {120, 120, 120}};
 constexpr int kFirstData = 2;  // cmap0 index of palette entry 0 (0 = background, 1 = ink)
 
 std::mutex gPlplotMutex;  // PLplot keeps global state
@@ -86,12 +86,18 @@ std::vector<double> transformed(const std::vector<double>& v, bool log) {
 // exactly the glyph of the data.
 const char* markerGlyph(Marker m) {
   switch (m) {
-    case Marker::Circle: return "●";
-    case Marker::Square: return "■";
-    case Marker::Triangle: return "▲";
-    case Marker::Diamond: return "◆";
-    case Marker::Cross: return "✕";
-    case Marker::None: return "";
+    case Marker::Circle:
+      return "●";
+    case Marker::Square:
+      return "■";
+    case Marker::Triangle:
+      return "▲";
+    case Marker::Diamond:
+      return "◆";
+    case Marker::Cross:
+      return "✕";
+    case Marker::None:
+      return "";
   }
   return "";
 }
@@ -235,7 +241,8 @@ void drawPanel(const Panel& p) {
     PLFLT w, h;
     plscol0a(13, 255, 255, 255, 0.85);
     pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-             PL_POSITION_INSIDE | PL_POSITION_TOP | (p.legendTopLeft ? PL_POSITION_LEFT : PL_POSITION_RIGHT),
+             PL_POSITION_INSIDE | PL_POSITION_TOP |
+                 (p.legendTopLeft ? PL_POSITION_LEFT : PL_POSITION_RIGHT),
              0.02, 0.02, 0.08, 13, 1, 1, 0, 0, n, optArray.data(), 0.8, 0.8 * p.textScale, 1.6, 0.0,
              ink.data(), textPtrs.data(), nullptr, nullptr, nullptr, nullptr, lineColours.data(),
              lineStyles.data(), lineWidths.data(), symbolColours.data(), symbolScales.data(),
@@ -261,8 +268,7 @@ void gridLayout(Figure& fig, int rows, int cols) {
 
 sim::Status savePlot(const Figure& fig, const std::string& path) {
   const char* device = deviceFor(path);
-  if (!device)
-    return sim::Error{"plot '" + path + "': unknown extension (use .png, .svg or .pdf)"};
+  if (!device) return sim::Error{"plot '" + path + "': unknown extension (use .png, .svg or .pdf)"};
   if (fig.panels.empty()) return sim::Error{"plot '" + path + "': nothing to draw"};
   for (std::size_t i = 0; i < fig.panels.size(); ++i)
     if (sim::Status s = checkPanel(fig.panels[i], i); !s) return s;
@@ -279,7 +285,8 @@ sim::Status savePlot(const Figure& fig, const std::string& path) {
   plscmap0n(16);
   plscol0(0, 255, 255, 255);  // background
   plscol0(1, 20, 20, 20);     // ink
-  for (int i = 0; i < 8; ++i) plscol0(kFirstData + i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
+  for (int i = 0; i < 8; ++i)
+    plscol0(kFirstData + i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
   plsetopt("drvopt", "text_clipping=1");
   plinit();
   pladv(0);

@@ -16,15 +16,15 @@ enum class Marker { None, Circle, Square, Triangle, Diamond, Cross };
 
 /// One curve or set of points.
 struct Series {
-  std::string label;             ///< legend text ("" = not in the legend)
-  std::vector<double> x, y;      ///< data (same length)
+  std::string label;                ///< legend text ("" = not in the legend)
+  std::vector<double> x, y;         ///< data (same length)
   std::vector<double> yLow, yHigh;  ///< optional: a shaded band or error bars (same length)
-  bool band = false;             ///< draw yLow..yHigh as a translucent band (else error bars)
-  bool line = true;              ///< join the points
-  bool dashed = false;           ///< dashed line
-  Marker marker = Marker::None;  ///< marker at each point
-  int colour = -1;               ///< palette index 0..7 (-1 = by series order)
-  double width = 2.0;            ///< line width [pt]
+  bool band = false;                ///< draw yLow..yHigh as a translucent band (else error bars)
+  bool line = true;                 ///< join the points
+  bool dashed = false;              ///< dashed line
+  Marker marker = Marker::None;     ///< marker at each point
+  int colour = -1;                  ///< palette index 0..7 (-1 = by series order)
+  double width = 2.0;               ///< line width [pt]
   std::vector<std::string> pointLabels;  ///< optional text beside each point (same length)
 };
 
@@ -37,14 +37,14 @@ struct ReferenceLine {
 
 /// One set of axes and the series drawn in it.
 struct Panel {
-  std::string title, xLabel, yLabel;  ///< UTF-8 text; units in the labels
-  bool xLog = false, yLog = false;    ///< logarithmic axes (data must be > 0)
+  std::string title, xLabel, yLabel;             ///< UTF-8 text; units in the labels
+  bool xLog = false, yLog = false;               ///< logarithmic axes (data must be > 0)
   std::optional<double> xMin, xMax, yMin, yMax;  ///< limits (default: data range + margin)
   std::vector<Series> series;
   std::vector<ReferenceLine> references;
   bool legend = true;
-  bool legendTopLeft = false;         ///< default top right
-  double textScale = 1.0;             ///< relative text size (insets use ~0.7)
+  bool legendTopLeft = false;  ///< default top right
+  double textScale = 1.0;      ///< relative text size (insets use ~0.7)
   /// Where the axes sit on the page, as fractions of width/height (0..1, y up).
   double left = 0.1, right = 0.95, bottom = 0.12, top = 0.9;
 };

@@ -9,8 +9,8 @@ const std::vector<OptionSpec> kSpecs = {
     {"quakes", true, false, ""}, {"set", true, true, ""}, {"force", false, false, ""}};
 
 TEST(CliArgs, PositionalsValuesAndFlags) {
-  auto a = parseArgs("run", kSpecs, {"scene.toml", "--quakes", "5", "--set=a.b=1", "--set", "c=2",
-                                     "--force"});
+  auto a = parseArgs("run", kSpecs,
+                     {"scene.toml", "--quakes", "5", "--set=a.b=1", "--set", "c=2", "--force"});
   ASSERT_TRUE(a) << a.error().message;
   EXPECT_EQ(a->positional, std::vector<std::string>{"scene.toml"});
   EXPECT_EQ(*a->getInt("quakes", 0, 0, 10), 5);

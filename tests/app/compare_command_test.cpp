@@ -4,14 +4,14 @@
 
 #include "cli_runner.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "sim/backend.h"
 
@@ -71,13 +71,13 @@ TEST_F(CompareCommand, RefusesToOverwriteAndResumesToMoreQuakes) {
 }
 
 TEST_F(CompareCommand, BadBackendListsAreUsageErrors) {
-  Ran unknown = rubble("compare " + scene + " --backends soft,nope --quakes 1 --out " +
-                       (dir / "a").string());
+  Ran unknown =
+      rubble("compare " + scene + " --backends soft,nope --quakes 1 --out " + (dir / "a").string());
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.output.find("unknown backend 'nope' (known: soft, box2d)"), std::string::npos)
       << unknown.output;
-  Ran twice = rubble("compare " + scene + " --backends soft,soft --quakes 1 --out " +
-                     (dir / "b").string());
+  Ran twice =
+      rubble("compare " + scene + " --backends soft,soft --quakes 1 --out " + (dir / "b").string());
   EXPECT_EQ(twice.code, 2);
   EXPECT_NE(twice.output.find("listed twice"), std::string::npos) << twice.output;
   EXPECT_FALSE(fs::exists(dir / "a" / "runs"));

@@ -41,8 +41,8 @@ TEST(SeedStats, DifferenceIsPairedBySeed) {
   EXPECT_TRUE(std::isnan(g.z));  // no spread known from one pair
 }
 
-CompareRun run(const std::string& backend, std::uint64_t seed, std::vector<double> psi,
-               double wall, std::int64_t periods) {
+CompareRun run(const std::string& backend, std::uint64_t seed, std::vector<double> psi, double wall,
+               std::int64_t periods) {
   CompareRun r;
   r.backend = backend;
   r.seed = seed;
@@ -98,8 +98,9 @@ TEST(CompareTable, PerBackendStatisticsOverSeeds) {
 TEST(CompareTable, PsiFiles) {
   const std::vector<CompareRun> runs = {run("soft", 1, {0.0, 0.1}, 1, 1),
                                         run("soft", 2, {0.0, 0.3}, 1, 1)};
-  EXPECT_EQ(psiLongCsv(runs), "quake,backend,seed,Psi\n0,soft,1,0\n1,soft,1,0.10000000000000001\n"
-                              "0,soft,2,0\n1,soft,2,0.29999999999999999\n");
+  EXPECT_EQ(psiLongCsv(runs),
+            "quake,backend,seed,Psi\n0,soft,1,0\n1,soft,1,0.10000000000000001\n"
+            "0,soft,2,0\n1,soft,2,0.29999999999999999\n");
   const std::string stats = psiStatsCsv(runs, {"soft"}, 1);
   EXPECT_EQ(stats.substr(0, stats.find('\n')), "quake,soft_mean,soft_sd,soft_min,soft_max");
   EXPECT_NE(stats.find("\n1,0.2,0.141421356,0.1,0.3\n"), std::string::npos) << stats;

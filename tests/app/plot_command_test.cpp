@@ -5,14 +5,14 @@
 
 #include "cli_runner.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
@@ -32,7 +32,8 @@ std::pair<std::uint32_t, std::uint32_t> pngSize(const fs::path& p) {
   const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (!in || !std::equal(sig, sig + 8, h)) return {0, 0};
   auto be = [&](int o) {
-    return std::uint32_t(h[o]) << 24 | std::uint32_t(h[o + 1]) << 16 | std::uint32_t(h[o + 2]) << 8 | h[o + 3];
+    return std::uint32_t(h[o]) << 24 | std::uint32_t(h[o + 1]) << 16 |
+           std::uint32_t(h[o + 2]) << 8 | h[o + 3];
   };
   return {be(16), be(20)};
 }
@@ -46,9 +47,10 @@ class PlotCommands : public ::testing::Test {
     std::ofstream(dir / "tiny.toml") << "[grains]\nn_large = 20\nn_small = 80\n"
                                         "[quake]\nperiod = 2.0\nduration = 0.2\n";
     for (const char* mu : {"0.3", "0.8"})
-      ASSERT_EQ(rubble("run " + (dir / "tiny.toml").string() + " --quakes 6 --set contact.mu=" + mu +
-                       " --set name=mu" + mu + " --out " + (dir / ("mu" + std::string(mu))).string()),
-                0);
+      ASSERT_EQ(
+          rubble("run " + (dir / "tiny.toml").string() + " --quakes 6 --set contact.mu=" + mu +
+                 " --set name=mu" + mu + " --out " + (dir / ("mu" + std::string(mu))).string()),
+          0);
   }
   static void TearDownTestSuite() { fs::remove_all(dir); }
   static fs::path dir;
@@ -59,7 +61,10 @@ TEST_F(PlotCommands, PlotWritesAPngOfTheAskedSize) {
   const fs::path out = dir / "psi.png";
   std::string text;
   ASSERT_EQ(rubble("plot " + (dir / "mu0.3").string() + " " + (dir / "mu0.8").string() +
-                   " --width 640 --height 480 --out " + out.string(), &text), 0) << text;
+                       " --width 640 --height 480 --out " + out.string(),
+                   &text),
+            0)
+      << text;
   EXPECT_EQ(pngSize(out), (std::pair<std::uint32_t, std::uint32_t>{640, 480}));
   EXPECT_NE(text.find("mu0.3"), std::string::npos);  // one line per run with its fit verdict
 }
@@ -81,7 +86,8 @@ TEST_F(PlotCommands, PlotRefusesBadInput) {
   std::string text;
   EXPECT_EQ(rubble("plot /no/such/run --out " + (dir / "x.png").string(), &text), 2);
   EXPECT_NE(text.find("/no/such/run"), std::string::npos) << text;
-  EXPECT_EQ(rubble("plot " + (dir / "mu0.3").string() + " --out " + (dir / "x.gif").string(), &text), 1);
+  EXPECT_EQ(
+      rubble("plot " + (dir / "mu0.3").string() + " --out " + (dir / "x.gif").string(), &text), 1);
   EXPECT_NE(text.find("unknown extension"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(dir / "x.gif"));
 }
@@ -89,11 +95,14 @@ TEST_F(PlotCommands, PlotRefusesBadInput) {
 TEST_F(PlotCommands, ReportChoosesFiguresFromWhatVaries) {
   const fs::path out = dir / "report";
   std::string text;
-  ASSERT_EQ(rubble("report " + (dir / "mu0.3").string() + " " + (dir / "mu0.8").string() + " --out " +
-                   out.string(), &text), 0) << text;
+  ASSERT_EQ(rubble("report " + (dir / "mu0.3").string() + " " + (dir / "mu0.8").string() +
+                       " --out " + out.string(),
+                   &text),
+            0)
+      << text;
   EXPECT_GT(pngSize(out / "fig5_mobility_vs_mu.png").first, 0u);  // μ varies
   EXPECT_GT(pngSize(out / "fig8_sliding_vs_mu.png").first, 0u);
-  EXPECT_FALSE(fs::exists(out / "fig4_strength.png"));  // T_S √g does not
+  EXPECT_FALSE(fs::exists(out / "fig4_strength.png"));    // T_S √g does not
   EXPECT_FALSE(fs::exists(out / "fig9_10_inertia.png"));  // nor J*
   std::ifstream md(out / "report.md");
   std::stringstream s;

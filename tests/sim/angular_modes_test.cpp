@@ -40,7 +40,9 @@ TEST_P(Lobes, KEqualLobesGiveDominantModeK) {
   GrainModel m;
   GrainState s;
   // Large grains gathered in k clusters of angular half-width 0.25 rad, equally spaced.
-  build(m, s, [&](int i) { return 2 * std::numbers::pi * (i % k) / k + rng.uniform(-0.25, 0.25); }, rng);
+  build(
+      m, s, [&](int i) { return 2 * std::numbers::pi * (i % k) / k + rng.uniform(-0.25, 0.25); },
+      rng);
   const AngularModes a = surfaceLargeGrainModes(m, s);
   EXPECT_EQ(a.dominant, k);
   EXPECT_EQ(a.lobes, k);
@@ -56,7 +58,8 @@ TEST(Lobes, UniformRingHasNoLobes) {
     Rng rng(seed);
     GrainModel m;
     GrainState s;
-    build(m, s, [&](int) { return rng.uniform(0, 2 * std::numbers::pi); }, rng);
+    build(
+        m, s, [&](int) { return rng.uniform(0, 2 * std::numbers::pi); }, rng);
     const AngularModes a = surfaceLargeGrainModes(m, s);
     falsePositives += a.lobes != 0;
     EXPECT_LT(a.amplitude[a.dominant], 5 * a.noise);

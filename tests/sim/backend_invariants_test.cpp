@@ -94,7 +94,8 @@ TEST_P(BackendInvariants, PileCollapsesAndComesToRestUnderTheField) {
     // At rest by the period end: the kinetic energy of the collapse or quake is gone (a few
     // rattlers may still roll), and the grains hold each other (2D frictional coordination
     // is about 3, so well over n contacts).
-    EXPECT_LT(kineticEnergy(w->model(), s), 3e-3 * peak) << "period " << period << ", peak " << peak;
+    EXPECT_LT(kineticEnergy(w->model(), s), 3e-3 * peak)
+        << "period " << period << ", peak " << peak;
     EXPECT_GT(w->backend().totals().contacts, static_cast<std::int64_t>(w->model().size()))
         << "period " << period;
   }
@@ -174,14 +175,14 @@ TEST_P(BackendInvariants, TwoGrainRestitutionFollowsTheContactLaw) {
   for (const auto& p : pairs)
     for (bool attractive : {false, true}) {
       const double expected =
-          linearContact(1e4, 30.0, effectiveMass(p[0] * p[0], p[1] * p[1]), attractive)
-              .restitution;
+          linearContact(1e4, 30.0, effectiveMass(p[0] * p[0], p[1] * p[1]), attractive).restitution;
       EXPECT_NEAR(collide(scene(), p[0], p[1], attractive, 0.01), expected, 0.1 * expected)
           << "R " << p[0] << ", " << p[1] << (attractive ? " attractive" : "");
     }
 }
 
-// Every backend this build has (a backend that is not built has no tests, rather than skipped ones).
+// Every backend this build has (a backend that is not built has no tests, rather than skipped
+// ones).
 std::vector<const char*> builtBackends() {
   std::vector<const char*> names;
   for (const BackendInfo& b : backendTable())

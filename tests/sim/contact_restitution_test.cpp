@@ -14,10 +14,12 @@ TEST(LinearContact, AttractiveMatchesClosedForm) {
   const double mEff05 = effectiveMass(0.25, 0.25);
   const auto s = linearContact(1e4, 30.0, mEff05, true);
   const double beta = 30.0 / (2.0 * std::sqrt(1e4 * mEff05));
-  EXPECT_NEAR(s.restitution, std::exp(-std::numbers::pi * beta / std::sqrt(1 - beta * beta)), 1e-14);
+  EXPECT_NEAR(s.restitution, std::exp(-std::numbers::pi * beta / std::sqrt(1 - beta * beta)),
+              1e-14);
   EXPECT_NEAR(s.restitution, 0.23, 0.01);
   EXPECT_NEAR(linearContact(1e4, 30.0, effectiveMass(1, 1), true).restitution, 0.51, 0.01);
-  EXPECT_NEAR(s.forceDuration, std::numbers::pi / std::sqrt(1e4 / mEff05 * (1 - beta * beta)), 1e-14);
+  EXPECT_NEAR(s.forceDuration, std::numbers::pi / std::sqrt(1e4 / mEff05 * (1 - beta * beta)),
+              1e-14);
 }
 
 // Integrates m δ'' = -max(0, k δ + γ δ') with tiny RK4 steps, independently of the closed form.
@@ -39,7 +41,8 @@ LinearContactSolution integrateNeverAttractive(double k, double g, double m) {
 }
 
 TEST(LinearContact, NeverAttractiveMatchesDirectIntegration) {
-  for (double mEff : {effectiveMass(0.16, 0.16), effectiveMass(0.25, 1.0), effectiveMass(1.44, 1.44)}) {
+  for (double mEff :
+       {effectiveMass(0.16, 0.16), effectiveMass(0.25, 1.0), effectiveMass(1.44, 1.44)}) {
     const auto exact = linearContact(1e4, 30.0, mEff, false);
     const auto num = integrateNeverAttractive(1e4, 30.0, mEff);
     EXPECT_NEAR(exact.restitution, num.restitution, 1e-5) << mEff;

@@ -28,8 +28,8 @@ struct Outcome {
   bool failed = false;
   std::string failure;
   std::vector<SeriesRow> rows;
-  double maxOverlap = 0.0;   // over every period
-  double maxRadius = 0.0;    // largest |r| seen (sampled every 50 steps) [m]
+  double maxOverlap = 0.0;  // over every period
+  double maxRadius = 0.0;   // largest |r| seen (sampled every 50 steps) [m]
 };
 
 Outcome runQuakes(World& w, int quakes) {
@@ -183,9 +183,9 @@ TEST(HardCases, InitialOverlapsOf30PercentRelax) {
   EXPECT_LE(rel.finalOverlap, s.init.relaxOverlap);
   const Outcome o = runQuakes(*w, 2);  // three periods of 12.5 s
   ASSERT_FALSE(o.failed) << o.failure;
-  EXPECT_LT(worst(w->state()), 0.05);           // relaxed
-  EXPECT_LT(o.maxRadius, 1.5 * w->rAst());      // no explosion: nothing thrown out
-  EXPECT_LT(o.rows.back().kinetic, 1.0);        // and at rest
+  EXPECT_LT(worst(w->state()), 0.05);       // relaxed
+  EXPECT_LT(o.maxRadius, 1.5 * w->rAst());  // no explosion: nothing thrown out
+  EXPECT_LT(o.rows.back().kinetic, 1.0);    // and at rest
 }
 
 TEST(HardCases, DtAt90PercentOfTheLimitIsStableAnd110IsRefused) {

@@ -63,7 +63,7 @@ TEST(Observables, InvertedSegregationIsNegative) {
 
 TEST(Observables, KineticEnergyAndCentreOfMass) {
   GrainModel m;
-  m.add(1.0, true, 1.0, 1.0);   // m = 1, J = 0.5
+  m.add(1.0, true, 1.0, 1.0);        // m = 1, J = 0.5
   m.add(0.5, false, 1.0, INFINITY);  // m = 0.25, rotation frozen
   GrainState s;
   s.resize(2);

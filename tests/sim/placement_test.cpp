@@ -23,7 +23,7 @@ TEST(Placement, DrawsTheScenePopulations) {
       EXPECT_GE(m.radius[i], 0.4);
       EXPECT_LT(m.radius[i], 0.6);
     }
-    EXPECT_DOUBLE_EQ(m.mass[i], m.radius[i] * m.radius[i]);  // m* = 1
+    EXPECT_DOUBLE_EQ(m.mass[i], m.radius[i] * m.radius[i]);                       // m* = 1
     EXPECT_DOUBLE_EQ(m.inertia[i], m.mass[i] * m.radius[i] * m.radius[i] / 2.0);  // J* = 1
   }
   EXPECT_EQ(large, 200);

@@ -22,8 +22,8 @@ TEST(SceneIo, EmptyFileGivesPaperDefaults) {
 }
 
 TEST(SceneIo, ReadsSectionsAndInfiniteInertia) {
-  auto s = parseScene("name = \"x\"\n[contact]\nmu = 0.3\n[grains]\ninertia_scale = inf\n",
-                      "<test>");
+  auto s =
+      parseScene("name = \"x\"\n[contact]\nmu = 0.3\n[grains]\ninertia_scale = inf\n", "<test>");
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_EQ(s->name, "x");
   EXPECT_EQ(s->contact.mu, 0.3);

@@ -17,7 +17,8 @@ std::vector<double> quakes(int count) {
 
 // Gaussian noise from two uniforms (Box–Muller), deterministic.
 double gauss(Rng& rng) {
-  return std::sqrt(-2.0 * std::log(1.0 - rng.uniform())) * std::cos(2 * 3.141592653589793 * rng.uniform());
+  return std::sqrt(-2.0 * std::log(1.0 - rng.uniform())) *
+         std::cos(2 * 3.141592653589793 * rng.uniform());
 }
 
 TEST(SegregationFit, RecoversParametersWithinItsOwnErrors) {
@@ -79,7 +80,8 @@ TEST(SegregationFit, OffsetFormRecoversTheStartingValue) {
   Rng rng(8);
   const auto n = quakes(400);
   std::vector<double> y;
-  for (double q : n) y.push_back(-0.06 + (0.7 + 0.06) * (1 - std::exp(-q / 120.0)) + 0.01 * gauss(rng));
+  for (double q : n)
+    y.push_back(-0.06 + (0.7 + 0.06) * (1 - std::exp(-q / 120.0)) + 0.01 * gauss(rng));
   const ExponentialFit f = fitSaturatingExponential(n, y, true);
   ASSERT_TRUE(f.ok()) << f.reason;
   EXPECT_NEAR(f.psi0, -0.06, 3 * f.psi0Error);

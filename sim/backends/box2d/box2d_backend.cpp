@@ -37,8 +37,7 @@ class RestitutionListener final : public b2ContactListener {
   void BeginContact(b2Contact* contact) override {
     const std::uint32_t i = grainOf(contact->GetFixtureA());
     const std::uint32_t j = grainOf(contact->GetFixtureB());
-    contact->SetRestitution(
-        static_cast<float>(pairRestitution(*scene_, (*mass_)[i], (*mass_)[j])));
+    contact->SetRestitution(static_cast<float>(pairRestitution(*scene_, (*mass_)[i], (*mass_)[j])));
   }
 
  private:
@@ -68,11 +67,11 @@ class Box2dBackend final : public Backend {
   void readContacts(const GrainModel& model, GrainState& state, double dt);
 
   SceneDef scene_;
-  std::vector<double> mass_;          // m_i [kg] for the listener; length n
-  RestitutionListener listener_;      // declared before world_: it must outlive it
+  std::vector<double> mass_;      // m_i [kg] for the listener; length n
+  RestitutionListener listener_;  // declared before world_: it must outlive it
   std::unique_ptr<b2World> world_;
-  std::vector<b2Body*> bodies_;       // body of grain i; length n
-  std::vector<float> lastAngle_;      // Box2D's angle of grain i after the last step [rad]
+  std::vector<b2Body*> bodies_;         // body of grain i; length n
+  std::vector<float> lastAngle_;        // Box2D's angle of grain i after the last step [rad]
   std::vector<ContactSample> samples_;  // touching contacts after the last step
   ContactTotals totals_;
 };
@@ -102,8 +101,8 @@ void Box2dBackend::build(const GrainModel& model, const GrainState& state) {
   lastAngle_.assign(n, 0.0f);
   world_.reset();  // bodies and contacts of the old world go before the new one is built
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));  // the field comes from the World
-  world_->SetAllowSleeping(false);       // a sleeping body drops applied forces (ApplyForce)
-  world_->SetContinuousPhysics(false);   // TOI only acts on bullets/static pairs: none here
+  world_->SetAllowSleeping(false);      // a sleeping body drops applied forces (ApplyForce)
+  world_->SetContinuousPhysics(false);  // TOI only acts on bullets/static pairs: none here
   world_->SetWarmStarting(true);
   listener_.configure(scene_, mass_);
   world_->SetContactListener(&listener_);
@@ -124,8 +123,8 @@ void Box2dBackend::build(const GrainModel& model, const GrainState& state) {
     circle.m_radius = static_cast<float>(model.radius[i]);
     b2FixtureDef fd;
     fd.shape = &circle;
-    fd.density = static_cast<float>(model.mass[i] / (std::numbers::pi * model.radius[i] *
-                                                     model.radius[i]));
+    fd.density =
+        static_cast<float>(model.mass[i] / (std::numbers::pi * model.radius[i] * model.radius[i]));
     fd.friction = static_cast<float>(scene_.contact.mu);  // mixed as √(μ μ) = μ
     fd.restitution = 0.0f;  // the pair's value is set per contact (RestitutionListener)
     fd.restitutionThreshold = static_cast<float>(scene_.box2d.restitutionThreshold);
@@ -152,8 +151,8 @@ void Box2dBackend::step(const StepInput& in, const GrainModel& model, GrainState
   std::fill(s.fy.begin(), s.fy.end(), 0.0);
   addCentralField(model, s, in.fieldMean);  // (1)
   for (std::size_t i = 0; i < n; ++i)
-    bodies_[i]->ApplyForceToCenter(
-        b2Vec2(static_cast<float>(s.fx[i]), static_cast<float>(s.fy[i])), false);
+    bodies_[i]->ApplyForceToCenter(b2Vec2(static_cast<float>(s.fx[i]), static_cast<float>(s.fy[i])),
+                                   false);
   world_->Step(static_cast<float>(in.dt), scene_.box2d.velocityIterations,  // (2)
                scene_.box2d.positionIterations);
   for (std::size_t i = 0; i < n; ++i) {  // (3)

@@ -39,9 +39,9 @@ struct Attractive {
 /// plain sample misses up to half a step of it (an O(dt) error in e: 6 % for two R = 0.4 grains
 /// at the paper's dt). At the first overlapping sample, τ = δ/v_n ago, the true dashpot impulse
 /// over this window and the previous (force-free) one is γ v_n (τ + dt/2): weight the dashpot
-/// by (τ + dt/2)/dt; the slip ξ likewise accumulates over τ only. With the attractive law the pull γ v_n < 0 also stops abruptly at
-/// separation: at the first separated sample, τ' = |δ|/|v_n| after it, the missing impulse is
-/// γ v_n (dt/2 - τ'). Both make the collision's impulse exact to O(dt²).
+/// by (τ + dt/2)/dt; the slip ξ likewise accumulates over τ only. With the attractive law the pull
+/// γ v_n < 0 also stops abruptly at separation: at the first separated sample, τ' = |δ|/|v_n| after
+/// it, the missing impulse is γ v_n (dt/2 - τ'). Both make the collision's impulse exact to O(dt²).
 /// τ, the time since a fresh contact began (δ grew from 0 at the approach speed v_n), at most dt.
 inline double onsetTime(double delta, double vn, double dt) {
   return (vn > 0.0 && delta < vn * dt) ? delta / vn : dt;

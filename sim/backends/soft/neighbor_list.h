@@ -23,7 +23,8 @@ class NeighborList {
   const double* xBuild() const { return xBuild_.data(); }
   const double* yBuild() const { return yBuild_.data(); }
   /// Rebuilds the pairs with |r_j - r_i| < R_i + R_j + skin, carrying each surviving pair's
-  /// tangential history and touching flag over. Allocation-free once the buffers have grown to the pile's needs.
+  /// tangential history and touching flag over. Allocation-free once the buffers have grown to the
+  /// pile's needs.
   void build(const GrainModel& model, const GrainState& state);
   /// Number of pairs.
   std::size_t size() const { return first_.size(); }
@@ -49,12 +50,12 @@ class NeighborList {
   std::vector<std::uint32_t> oldFirst_, oldSecond_;
   std::vector<double> oldHistory_;
   std::vector<std::uint8_t> oldTouching_;
-  std::vector<double> xBuild_, yBuild_;        // positions at the last build [m]; length n
-  std::vector<std::int64_t> cellX_, cellY_;    // cell of each grain; length n
-  std::vector<std::uint32_t> bucketStart_;     // CSR over hash buckets; length buckets + 1
-  std::vector<std::uint32_t> bucketGrains_;    // grains sorted by bucket, ascending index; n
-  std::vector<std::uint32_t> candidates_;      // scratch for one row
-  unsigned shift_ = 60;                        // 64 - log2(bucket count)
+  std::vector<double> xBuild_, yBuild_;      // positions at the last build [m]; length n
+  std::vector<std::int64_t> cellX_, cellY_;  // cell of each grain; length n
+  std::vector<std::uint32_t> bucketStart_;   // CSR over hash buckets; length buckets + 1
+  std::vector<std::uint32_t> bucketGrains_;  // grains sorted by bucket, ascending index; n
+  std::vector<std::uint32_t> candidates_;    // scratch for one row
+  unsigned shift_ = 60;                      // 64 - log2(bucket count)
 };
 
 }  // namespace rubble::sim::soft

@@ -148,8 +148,7 @@ void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
   computeForces(model, state, c, 0.0);  // no slip accumulates at attach
 }
 
-void SoftBackend::computeForces(const GrainModel& model, GrainState& state, double c,
-                                double dt) {
+void SoftBackend::computeForces(const GrainModel& model, GrainState& state, double c, double dt) {
   std::fill(state.fx.begin(), state.fx.end(), 0.0);
   std::fill(state.fy.begin(), state.fy.end(), 0.0);
   std::fill(state.torque.begin(), state.torque.end(), 0.0);
@@ -290,8 +289,8 @@ Status SoftBackend::restoreHistory(const std::vector<std::uint8_t>& bytes) {
     double xi;
     std::memcpy(ij, bytes.data() + at, sizeof ij);
     std::memcpy(&xi, bytes.data() + at + sizeof ij, sizeof xi);
-    while (k < list_.size() && (list_.first()[k] < ij[0] ||
-                                (list_.first()[k] == ij[0] && list_.second()[k] < ij[1])))
+    while (k < list_.size() &&
+           (list_.first()[k] < ij[0] || (list_.first()[k] == ij[0] && list_.second()[k] < ij[1])))
       ++k;
     if (k == list_.size() || list_.first()[k] != ij[0] || list_.second()[k] != ij[1])
       return Error{"soft contact history names pair (" + std::to_string(ij[0]) + ", " +

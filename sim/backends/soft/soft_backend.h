@@ -42,7 +42,7 @@ class SoftBackend final : public Backend {
   ForceKernel kernel_ = nullptr;
   NeighborList list_;
   ContactTotals totals_;
-  std::vector<double> invRadius_;     // 1/R_i [1/m]; length n
+  std::vector<double> invRadius_;        // 1/R_i [1/m]; length n
   std::vector<double> vpx_, vpy_, vpw_;  // predicted v(t+dt) for the dashpot; length n
 };
 

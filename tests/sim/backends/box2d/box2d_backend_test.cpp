@@ -11,9 +11,9 @@
 #include <numbers>
 #include <vector>
 
+#include "../../test_worlds.h"
 #include "sim/checkpoint.h"
 #include "sim/world.h"
-#include "../../test_worlds.h"
 
 namespace rubble::sim::box2d {
 namespace {
