@@ -3,7 +3,8 @@
 //
 // Runs every backend from the same initial grains of each seed (one ordinary run directory per
 // backend × seed, through executeRun), then writes the comparison table (compare.md,
-// compare.json), the Ψ series (psi.csv, psi_stats.csv) and their plot (psi.png).
+// compare.json), the Ψ series (psi.csv, psi_stats.csv), their plot (psi.png), and the first
+// seed's runs side by side as a picture (side_by_side.png) and a movie (side_by_side.mp4).
 // Formats: docs/FORMATS.md.
 
 #include <algorithm>
@@ -222,9 +223,25 @@ int compareCommand(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "rubble compare: %s\n", s.error().message.c_str());
     return kExitFailure;
   }
+  // Side by side, the first seed: every backend's pile at the table's quakes, and the whole run
+  // as a movie, through `rubble snap` / `rubble movie` with several runs (one colormap and scale,
+  // each panel labelled with its backend).
+  std::vector<std::string> firstSeed;
+  for (const CompareRun& r : runs)
+    if (r.seed == seeds.front()) firstSeed.push_back(r.dir);
+  std::string quakeList;
+  for (const std::int64_t q : at) quakeList += (quakeList.empty() ? "" : ",") + std::to_string(q);
+  std::vector<std::string> snapArgs = firstSeed, movieArgs = firstSeed;
+  snapArgs.insert(snapArgs.end(), {"--quakes", quakeList, "--out", outDir + "/side_by_side.png"});
+  movieArgs.insert(movieArgs.end(), {"--out", outDir + "/side_by_side.mp4"});
+  const bool pictures = !interrupted && snapCommand(snapArgs) == kExitOk &&
+                        movieCommand(movieArgs) == kExitOk;
   std::fputs(md.c_str(), stdout);
-  std::printf("\nfiles in %s: compare.md, compare.json, psi.csv, psi_stats.csv, psi.png, runs/\n",
-              outDir.c_str());
+  std::printf("\nfiles in %s: compare.md, compare.json, psi.csv, psi_stats.csv, psi.png, %sruns/\n",
+              outDir.c_str(), pictures ? "side_by_side.png, side_by_side.mp4, " : "");
+  if (!pictures)
+    std::fprintf(stderr, "rubble compare: the side-by-side picture and movie were not made "
+                         "(see the message above); the numbers are complete\n");
   if (interrupted) {
     std::fprintf(stderr, "rubble compare: interrupted; continue with --resume\n");
     return kExitInterrupted;
