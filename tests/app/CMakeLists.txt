@@ -28,3 +28,25 @@ if(TARGET rubble_render)
     LABELS render)
   add_dependencies(app_picture_tests rubble)
 endif()
+
+# Smoke tests of the analysis examples (examples/*.sh), shrunk to a few quakes.
+set(smoke "${CMAKE_BINARY_DIR}/examples_smoke")
+foreach(example psi_fit friction_sweep)
+  add_test(NAME examples.${example}
+    COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble QUAKES=3 "MUS=0.3 0.8"
+            RUN=${smoke}/${example} OUT=${smoke}/${example}.out
+            bash ${CMAKE_SOURCE_DIR}/examples/${example}.sh
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(examples.${example} PROPERTIES LABELS examples)
+endforeach()
+if(TARGET rubble_render)
+  get_property(have_box2d GLOBAL PROPERTY RUBBLE_HAVE_BOX2D)
+  if(have_box2d)
+    add_test(NAME examples.compare_backends
+      COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble QUAKES=1 SEEDS=2
+              OUT=${smoke}/compare_backends.out
+              bash ${CMAKE_SOURCE_DIR}/examples/compare_backends.sh
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(examples.compare_backends PROPERTIES LABELS examples)
+  endif()
+endif()
