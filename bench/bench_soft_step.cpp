@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 
 #include "sim/scene_io.h"
@@ -38,9 +39,10 @@ void BM_SoftStepAtRest(benchmark::State& st) {
 }
 BENCHMARK(BM_SoftStepAtRest)->Unit(benchmark::kMicrosecond)->Iterations(8000);
 
-// Linear scaling of the neighbour search and the kernels (issue 6): n grains on touching rings
-// (gap 0), 1 s into their collapse, so every pile is equally dense and contacts are forming;
-// time per grain-step should not grow with n.
+// Linear scaling of the neighbour search and the kernels (issue 6): n grains on rings placed
+// touching (gap 0) and squeezed by 0.5 %, so that every grain presses on its ring neighbours
+// (~2 contacts per grain, overlaps of 1-2 % of a radius) whatever n: the same structure at
+// every size. Time per grain-step should not grow with n.
 void BM_SoftGrainStep(benchmark::State& st) {
   auto scene = rubble::sim::loadScene(RUBBLE_SOURCE_DIR "/assets/scenes/reference.toml");
   const int n = static_cast<int>(st.range(0));
@@ -48,14 +50,19 @@ void BM_SoftGrainStep(benchmark::State& st) {
   scene->grains.nSmall = n - n / 5;
   scene->init.gap = 0.0;
   auto world = std::move(*World::create(*scene));
-  for (int i = 0; i < 2000; ++i) world->step();
+  for (std::size_t i = 0; i < world->model().size(); ++i) {
+    world->mutableState().x[i] *= 0.995;
+    world->mutableState().y[i] *= 0.995;
+  }
+  world->stateChanged();
   for (auto _ : st) world->step();
-  st.counters["ns_per_grain_step"] =
-      benchmark::Counter(static_cast<double>(st.iterations()) * n * 1e-9,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  st.counters["contacts_per_grain"] = static_cast<double>(world->backend().totals().contacts) / n;
+  st.counters["ns_per_grain_step"] = benchmark::Counter(
+      static_cast<double>(st.iterations()) * n * 1e-9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["contacts_per_grain"] =
+      static_cast<double>(world->backend().totals().contacts) / n;
 }
-BENCHMARK(BM_SoftGrainStep)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond)->Iterations(300);
+BENCHMARK(BM_SoftGrainStep)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond)->Iterations(200);
 
 }  // namespace
 
