@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "app/snap_world.h"
 
 namespace rubble::app {
 namespace {
@@ -21,5 +22,11 @@ int unavailable(const char* command) {
 
 int snapCommand(const std::vector<std::string>&) { return unavailable("snap"); }
 int movieCommand(const std::vector<std::string>&) { return unavailable("movie"); }
+
+sim::Result<std::string> snapWorld(const sim::World&, const std::string&, bool, bool) {
+  return sim::Error{
+      "this rubble was built without the renderer (configure with "
+      "-DRUBBLE_WITH_RENDER=ON)"};
+}
 
 }  // namespace rubble::app

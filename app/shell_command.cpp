@@ -12,6 +12,7 @@
 #include "app/psi_figure.h"
 #include "app/run_data.h"
 #include "app/scene_args.h"
+#include "app/snap_world.h"
 #include "render/plot/plot.h"
 #include "sim/observables.h"
 #include "sim/run_analysis.h"
@@ -34,6 +35,8 @@ const char* kHelp =
     "  check               time-step limits of the current scene\n"
     "  fit                 fit Psi(n) so far\n"
     "  plot FILE           plot Psi(n) so far (.png, .svg, .pdf)\n"
+    "  snap FILE [marks] [chains]\n"
+    "                      picture of the pile now (orientation marks, force chains)\n"
     "  keys                every scene key and its current value\n"
     "  help, quit\n";
 
@@ -127,6 +130,26 @@ class Session {
     std::printf("wrote %s\n", path.c_str());
     return true;
   }
+  bool snap(const std::string& arg) const {
+    if (!world_) return fail("no world: load a scene first");
+    std::istringstream in(arg);
+    std::string path, word;
+    in >> path;
+    bool marks = false, chains = false;
+    while (in >> word) {
+      if (word == "marks")
+        marks = true;
+      else if (word == "chains")
+        chains = true;
+      else
+        return fail("snap: unknown option '" + word + "' (marks, chains)");
+    }
+    if (path.empty()) return fail("snap needs a file name: snap pile.png");
+    auto size = snapWorld(*world_, path, marks, chains);
+    if (!size) return fail(size.error().message);
+    std::printf("wrote %s (%s px)\n", path.c_str(), size->c_str());
+    return true;
+  }
   bool keys() const {
     if (!world_) return fail("no world: load a scene first");
     std::fputs(sim::formatScene(world_->scene()).c_str(), stdout);
@@ -212,6 +235,8 @@ int shellCommand(const std::vector<std::string>& argv) {
       ok = session.plot(arg.empty() ? "psi.png" : arg);
     else if (cmd == "keys")
       ok = session.keys();
+    else if (cmd == "snap")
+      ok = session.snap(arg);
     else {
       std::printf("error: unknown command '%s' (type help)\n", cmd.c_str());
       ok = false;

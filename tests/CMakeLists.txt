@@ -14,8 +14,15 @@ function(rubble_test name)
   else()
     set(box2d_flag 0)
   endif()
-  # Tests that apply only with (or only without) Box2D are compiled in or out, never skipped.
+  if(TARGET rubble_render)
+    set(render_flag 1)
+  else()
+    set(render_flag 0)
+  endif()
+  # Tests that apply only with (or only without) Box2D or the renderer are compiled in or out,
+  # never skipped.
   target_compile_definitions(${name} PRIVATE RUBBLE_TEST_HAVE_BOX2D=${box2d_flag}
+    RUBBLE_TEST_HAVE_RENDER=${render_flag}
     RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RUBBLE_BINARY_DIR="${CMAKE_BINARY_DIR}")
   set(labels ${T_LABELS})
   if(NOT labels)

@@ -96,11 +96,18 @@ namespace {
 TEST_F(RunCommand, ShellRunsAScriptAndReportsErrors) {
   const fs::path script = dir / "script.txt";
   std::ofstream(script) << "load " << scene << "\nrun 2\nset contact.mu=0.2\nrun 1\nstatus\n"
-                        << "plot " << (dir / "shell.png").string() << "\n";
+                        << "plot " << (dir / "shell.png").string() << "\n"
+#if RUBBLE_TEST_HAVE_RENDER
+                        << "snap " << (dir / "pile.png").string() << " marks\n"
+#endif
+      ;
   Ran ok = rubble("shell < " + script.string());
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_NE(ok.output.find("quake 2"), std::string::npos) << ok.output;
   EXPECT_TRUE(fs::exists(dir / "shell.png"));
+#if RUBBLE_TEST_HAVE_RENDER
+  EXPECT_TRUE(fs::exists(dir / "pile.png")) << ok.output;
+#endif
   std::ofstream(script) << "load " << scene << "\nset contact.mu=-1\nrun many\n";
   Ran bad = rubble("shell < " + script.string());
   EXPECT_EQ(bad.code, 1);
