@@ -16,15 +16,14 @@ int checkCommand(const std::vector<std::string>& argv) {
       {"set", true, true, "override a scene key (repeatable)"},
       {"help", false, false, "show this help"},
   };
-  auto args = parseArgs("check", specs, argv);
-  if (!args) {
-    std::fprintf(stderr, "%s\n", args.error().message.c_str());
+  Args parsed;
+  if (auto exit = parseCommand("check", specs, argv,
+                               "usage: rubble check SCENE [--set key=value ...]\n", parsed))
+    return *exit;
+  const Args* args = &parsed;
+  if (args->positional.size() != 1) {
+    std::fprintf(stderr, "rubble check: expected one SCENE file (see --help)\n");
     return kExitUsage;
-  }
-  if (args->has("help") || args->positional.size() != 1) {
-    std::printf("usage: rubble check SCENE [--set key=value ...]\n\n%s",
-                optionsHelp(specs).c_str());
-    return args->has("help") ? kExitOk : kExitUsage;
   }
   auto scene = loadSceneWithOverrides(args->positional[0], args->all("set"));
   if (!scene) {

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace rubble::app {
@@ -90,6 +91,26 @@ std::string optionsHelp(const std::vector<OptionSpec>& specs) {
     out += left + " " + s.help + "\n";
   }
   return out;
+}
+
+}  // namespace rubble::app
+
+namespace rubble::app {
+
+std::optional<int> parseCommand(const std::string& command, const std::vector<OptionSpec>& specs,
+                                const std::vector<std::string>& argv, const std::string& usage,
+                                Args& out) {
+  auto args = parseArgs(command, specs, argv);
+  if (!args) {
+    std::fprintf(stderr, "%s\n", args.error().message.c_str());
+    return 2;  // kExitUsage (app/commands.h)
+  }
+  out = std::move(*args);
+  if (out.has("help")) {
+    std::printf("%s\n%s", usage.c_str(), optionsHelp(specs).c_str());
+    return 0;
+  }
+  return std::nullopt;
 }
 
 }  // namespace rubble::app

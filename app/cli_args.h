@@ -3,6 +3,7 @@
 // flags, checked against the options each subcommand declares. Unknown options are errors.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,5 +42,12 @@ sim::Result<Args> parseArgs(const std::string& command, const std::vector<Option
                             const std::vector<std::string>& argv);
 /// Usage text for a subcommand's options.
 std::string optionsHelp(const std::vector<OptionSpec>& specs);
+
+/// The start every subcommand shares: parses argv into `out`; on a parse error prints it and
+/// returns the usage exit code, on --help prints `usage` and the options and returns 0, else
+/// returns nothing and the command goes on.
+std::optional<int> parseCommand(const std::string& command, const std::vector<OptionSpec>& specs,
+                                const std::vector<std::string>& argv, const std::string& usage,
+                                Args& out);
 
 }  // namespace rubble::app

@@ -74,16 +74,11 @@ std::int64_t existingRows(const std::string& seriesPath) {
 
 int compareCommand(const std::vector<std::string>& argv) {
   namespace fs = std::filesystem;
-  auto args = parseArgs("compare", kCompareOptions, argv);
-  if (!args) {
-    std::fprintf(stderr, "%s\n", args.error().message.c_str());
-    return kExitUsage;
-  }
-  if (args->has("help")) {
-    std::printf("usage: rubble compare SCENE [options]\n\n%s",
-                optionsHelp(kCompareOptions).c_str());
-    return kExitOk;
-  }
+  Args parsed;
+  if (auto exit = parseCommand("compare", kCompareOptions, argv,
+                               "usage: rubble compare SCENE [options]\n", parsed))
+    return *exit;
+  const Args* args = &parsed;
   if (args->positional.size() != 1) {
     std::fprintf(stderr, "rubble compare: expected one SCENE file, got %zu (see --help)\n",
                  args->positional.size());
@@ -234,14 +229,15 @@ int compareCommand(const std::vector<std::string>& argv) {
   std::vector<std::string> snapArgs = firstSeed, movieArgs = firstSeed;
   snapArgs.insert(snapArgs.end(), {"--quakes", quakeList, "--out", outDir + "/side_by_side.png"});
   movieArgs.insert(movieArgs.end(), {"--out", outDir + "/side_by_side.mp4"});
-  const bool pictures = !interrupted && snapCommand(snapArgs) == kExitOk &&
-                        movieCommand(movieArgs) == kExitOk;
+  const bool pictures =
+      !interrupted && snapCommand(snapArgs) == kExitOk && movieCommand(movieArgs) == kExitOk;
   std::fputs(md.c_str(), stdout);
   std::printf("\nfiles in %s: compare.md, compare.json, psi.csv, psi_stats.csv, psi.png, %sruns/\n",
               outDir.c_str(), pictures ? "side_by_side.png, side_by_side.mp4, " : "");
   if (!pictures)
-    std::fprintf(stderr, "rubble compare: the side-by-side picture and movie were not made "
-                         "(see the message above); the numbers are complete\n");
+    std::fprintf(stderr,
+                 "rubble compare: the side-by-side picture and movie were not made "
+                 "(see the message above); the numbers are complete\n");
   if (interrupted) {
     std::fprintf(stderr, "rubble compare: interrupted; continue with --resume\n");
     return kExitInterrupted;

@@ -48,19 +48,16 @@ bool parseSize(const std::string& text, int& w, int& h) {
 
 int movieCommand(const std::vector<std::string>& argv) {
   const auto specs = movieOptions();
-  auto args = parseArgs("movie", specs, argv);
-  if (!args) {
-    std::fprintf(stderr, "%s\n", args.error().message.c_str());
-    return kExitUsage;
-  }
-  if (args->has("help")) {
-    std::printf(
-        "usage: rubble movie RUN [RUN ...] --out lobes.mp4 [--fps 30] [--from Q --to Q] [options]\n"
-        "       rubble movie RUN --frames-dir DIR [options]\n"
-        "RUN is a run directory (or its trajectory.bin); several runs play side by side.\n\n%s",
-        optionsHelp(specs).c_str());
-    return kExitOk;
-  }
+  Args parsed;
+  if (auto exit = parseCommand(
+          "movie", specs, argv,
+          "usage: rubble movie RUN [RUN ...] --out lobes.mp4 [--fps 30] [--from Q --to Q] "
+          "[options]\n"
+          "       rubble movie RUN --frames-dir DIR [options]\n"
+          "RUN is a run directory (or its trajectory.bin); several runs play side by side.\n",
+          parsed))
+    return *exit;
+  const Args* args = &parsed;
   auto usage = [](const std::string& message) {
     std::fprintf(stderr, "rubble movie: %s\n", message.c_str());
     return kExitUsage;

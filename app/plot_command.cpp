@@ -113,15 +113,14 @@ render::plot::Figure psiFigure(const std::vector<RunData>& runs, bool inset, int
 }
 
 int plotCommand(const std::vector<std::string>& argv) {
-  auto args = parseArgs("plot", kPlotOptions, argv);
-  if (!args) {
-    std::fprintf(stderr, "%s\n", args.error().message.c_str());
+  Args parsed;
+  if (auto exit = parseCommand("plot", kPlotOptions, argv,
+                               "usage: rubble plot RUN [RUN ...] [options]\n", parsed))
+    return *exit;
+  const Args* args = &parsed;
+  if (args->positional.empty()) {
+    std::fprintf(stderr, "rubble plot: expected at least one RUN directory (see --help)\n");
     return kExitUsage;
-  }
-  if (args->has("help") || args->positional.empty()) {
-    std::printf("usage: rubble plot RUN [RUN ...] [options]\n\n%s",
-                optionsHelp(kPlotOptions).c_str());
-    return args->has("help") ? kExitOk : kExitUsage;
   }
   auto width = args->getInt("width", 1200, 200, 10000);
   auto height = args->getInt("height", 800, 200, 10000);

@@ -85,15 +85,14 @@ std::size_t distinct(const std::vector<RunData>& runs, double (*get)(const RunDa
 }  // namespace
 
 int reportCommand(const std::vector<std::string>& argv) {
-  auto args = parseArgs("report", kReportOptions, argv);
-  if (!args) {
-    std::fprintf(stderr, "%s\n", args.error().message.c_str());
+  Args parsed;
+  if (auto exit = parseCommand("report", kReportOptions, argv,
+                               "usage: rubble report RUN [RUN ...] [--out DIR]\n", parsed))
+    return *exit;
+  const Args* args = &parsed;
+  if (args->positional.empty()) {
+    std::fprintf(stderr, "rubble report: expected at least one RUN directory (see --help)\n");
     return kExitUsage;
-  }
-  if (args->has("help") || args->positional.empty()) {
-    std::printf("usage: rubble report RUN [RUN ...] [--out DIR]\n\n%s",
-                optionsHelp(kReportOptions).c_str());
-    return args->has("help") ? kExitOk : kExitUsage;
   }
   auto loaded = loadRuns(args->positional);
   if (!loaded) {

@@ -52,18 +52,13 @@ sim::Result<FramePlan> framePlanFromArgs(const Args& args) {
 }  // namespace
 
 int runCommand(const std::vector<std::string>& argv) {
-  auto args = parseArgs("run", kRunOptions, argv);
-  if (!args) {
-    std::fprintf(stderr, "%s\n", args.error().message.c_str());
-    return kExitUsage;
-  }
-  if (args->has("help")) {
-    std::printf(
-        "usage: rubble run SCENE [options]\n       rubble run --resume --out DIR "
-        "[--quakes N]\n\n%s",
-        optionsHelp(kRunOptions).c_str());
-    return kExitOk;
-  }
+  Args parsed;
+  if (auto exit = parseCommand("run", kRunOptions, argv,
+                               "usage: rubble run SCENE [options]\n"
+                               "       rubble run --resume --out DIR [--quakes N]\n",
+                               parsed))
+    return *exit;
+  const Args* args = &parsed;
   RunRequest req;
   req.resume = args->has("resume");
   req.force = args->has("force");

@@ -83,19 +83,15 @@ std::vector<std::string> split(const std::string& text, char sep) {
 
 int snapCommand(const std::vector<std::string>& argv) {
   const auto specs = snapOptions();
-  auto args = parseArgs("snap", specs, argv);
-  if (!args) {
-    std::fprintf(stderr, "%s\n", args.error().message.c_str());
-    return kExitUsage;
-  }
-  if (args->has("help")) {
-    std::printf(
-        "usage: rubble snap RUN [RUN ...] --quakes 0,500,1000,2000 [--out fig2.png] [options]\n"
-        "RUN is a run directory (or its trajectory.bin); several runs go side by side, one\n"
-        "column each, with one colour scale and one view.\n\n%s",
-        optionsHelp(specs).c_str());
-    return kExitOk;
-  }
+  Args parsed;
+  if (auto exit = parseCommand(
+          "snap", specs, argv,
+          "usage: rubble snap RUN [RUN ...] --quakes 0,500,1000,2000 [--out fig2.png] [options]\n"
+          "RUN is a run directory (or its trajectory.bin); several runs go side by side, one\n"
+          "column each, with one colour scale and one view.\n",
+          parsed))
+    return *exit;
+  const Args* args = &parsed;
   auto usage = [](const std::string& message) {
     std::fprintf(stderr, "rubble snap: %s\n", message.c_str());
     return kExitUsage;
