@@ -1,8 +1,9 @@
 # render/: GL-free scene building, the OSMesa renderer, PNG, movies (rubble_render) and plots
 # (rubble_plot, render/plot/). Depends on sim's public snapshot headers only.
 #
-# OSMesa comes through pkg-config, never through CMake's FindOpenGL module: libGL linked beside libOSMesa
-# takes over the gl* entry points and silently breaks the off-screen context (DESIGN.md §6).
+# OSMesa comes through pkg-config, never through CMake's FindOpenGL module: libGL linked beside
+# libOSMesa takes over the gl* entry points and silently breaks the off-screen context
+# (DESIGN.md §6).
 # Plots (PLplot) need no GL and are always built; the OSMesa renderer only with RUBBLE_WITH_RENDER.
 add_subdirectory(plot)
 if(NOT RUBBLE_WITH_RENDER)
