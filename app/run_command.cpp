@@ -133,7 +133,7 @@ int runCommand(const std::vector<std::string>& argv) {
   if (!out->failure.empty()) {
     std::fprintf(stderr,
                  "rubble run: health check failed: %s\nseries so far and summary written "
-                 "to %s; the last good checkpoint is kept\n",
+                 "to %s; checkpoint.bin holds the last period end before it\n",
                  out->failure.c_str(), req.outDir.c_str());
     return kExitFailure;
   }

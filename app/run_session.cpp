@@ -177,13 +177,18 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
   log.line(recorder.note());
 
   sim::GrainState previous = world->state();  // positions at the last period end
+  // The last period end, encoded (~0.1 ms a quake): a failed run's final checkpoint is the last
+  // healthy state, not the broken one, and --resume continues from it.
+  std::string lastGood;
   auto writeAll = [&](const std::string& status) -> sim::Status {
     if (sim::Status s = sim::writeFileAtomic(files.series(), seriesText(out.series)); !s) return s;
     if (sim::Status s = recorder.sync(); !s) return s;  // frames on disk before the checkpoint
-    if (status != "failed") {
-      const auto cp = sim::encodeCheckpoint(*world, static_cast<std::int64_t>(out.series.size()));
+    const std::string cp =
+        status == "failed"
+            ? lastGood
+            : sim::encodeCheckpoint(*world, static_cast<std::int64_t>(out.series.size()));
+    if (!cp.empty())
       if (sim::Status s = sim::writeFileAtomic(files.checkpoint(), cp); !s) return s;
-    }
     return sim::writeFileAtomic(files.summary(), summaryJson(*world, out, status));
   };
 
@@ -211,6 +216,7 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
     if (r != sim::StepOutcome::PeriodEnd) continue;
     out.series.push_back(sim::observePeriodEnd(*world, out.series.empty() ? nullptr : &previous));
     previous = world->state();
+    lastGood = sim::encodeCheckpoint(*world, static_cast<std::int64_t>(out.series.size()));
     const sim::SeriesRow& row = out.series.back();
     done = row.quake >= req.quakes;
     char extra[64];
@@ -240,7 +246,7 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
 
   if (!out.failure.empty()) {
     log.line("FAILED: " + out.failure);
-    // The series so far and a summary saying why; the last good checkpoint is kept as it was.
+    // The series so far, a summary saying why, and the checkpoint of the last period end.
     if (sim::Status s = writeAll("failed"); !s) return s.error();
   } else if (out.interrupted) {
     log.line("interrupted at quake " + std::to_string(out.series.back().quake) +

@@ -116,3 +116,28 @@ TEST_F(RunCommand, ShellRunsAScriptAndReportsErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// A quake of 6 s on the 100-grain pile throws grains out so far that they come back too fast for
+// k_n: the health check stops the run in period 1, after the first period end.
+TEST_F(RunCommand, AFailedRunKeepsTheSeriesAndTheLastPeriodEndCheckpoint) {
+  const fs::path out = dir / "run";
+  const std::string sets = " --set quake.period=12.5 --set quake.duration=6";
+  Ran r = rubble("run " + scene + sets + " --quakes 3 --out " + out.string());
+  ASSERT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("health check failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("period 1"), std::string::npos) << r.output;
+  const std::string series = slurp(out / "series.csv");
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 2);  // header + quake 0
+  EXPECT_NE(slurp(out / "summary.json").find("\"status\": \"failed\""), std::string::npos);
+  EXPECT_NE(slurp(out / "log.txt").find("FAILED"), std::string::npos);
+  // The checkpoint is the end of period 0: resuming runs into the same failure, at the same step.
+  Ran again = rubble("run --resume --out " + out.string() + " --quakes 3");
+  EXPECT_EQ(again.code, 1) << again.output;
+  const auto step = [](const std::string& text) { return text.substr(text.find("step "), 20); };
+  EXPECT_EQ(step(again.output), step(r.output));
+  EXPECT_EQ(slurp(out / "series.csv"), series);
+}
+
+}  // namespace
