@@ -31,14 +31,14 @@ endif()
 
 # Smoke tests of the analysis examples (examples/*.sh), shrunk to a few quakes.
 set(smoke "${CMAKE_BINARY_DIR}/examples_smoke")
-foreach(example psi_fit friction_sweep)
+foreach(example psi_fit friction_sweep inertia_sweep strength_sweep)
   if(example STREQUAL psi_fit)
     set(out ${smoke}/${example}.png)  # a plot file
   else()
     set(out ${smoke}/${example}.out)  # a report directory
   endif()
   add_test(NAME examples.${example}
-    COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble QUAKES=3 "MUS=0.3 0.8"
+    COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble QUAKES=3 "MUS=0.3 0.8" "JS=1 inf" "TS=1.0 1.5"
             RUN=${smoke}/${example} OUT=${out}
             bash ${CMAKE_SOURCE_DIR}/examples/${example}.sh
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
