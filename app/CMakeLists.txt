@@ -2,6 +2,7 @@
 add_library(rubble_app STATIC
   check_command.cpp
   cli_args.cpp
+  export_command.cpp
   compare_command.cpp
   compare_figures.cpp
   compare_table.cpp
@@ -12,6 +13,7 @@ add_library(rubble_app STATIC
   report_command.cpp
   run_command.cpp
   run_data.cpp
+  run_trajectory.cpp
   run_session.cpp
   scene_args.cpp
   shell_command.cpp

@@ -16,6 +16,7 @@ int plotCommand(const std::vector<std::string>& args);
 int reportCommand(const std::vector<std::string>& args);
 int checkCommand(const std::vector<std::string>& args);
 int shellCommand(const std::vector<std::string>& args);
+int exportCommand(const std::vector<std::string>& args);
 int compareCommand(const std::vector<std::string>& args);
 int snapCommand(const std::vector<std::string>& args);
 int movieCommand(const std::vector<std::string>& args);

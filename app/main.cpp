@@ -23,6 +23,7 @@ const Command kCommands[] = {
     {"plot", &rubble::app::plotCommand, "plot Psi against quakes with its fit (paper Fig. 3)"},
     {"report", &rubble::app::reportCommand,
      "the paper's cross-run figures (Figs. 4-10) and a table"},
+    {"export", &rubble::app::exportCommand, "frames as extended XYZ or a LAMMPS dump (OVITO, ParaView)"},
     {"shell", &rubble::app::shellCommand, "interactive session: load, set, run, status, fit, plot"},
     {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},
     {"columns", &rubble::app::columnsCommand, "list the series.csv columns (markdown)"},

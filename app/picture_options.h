@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/cli_args.h"
+#include "app/run_trajectory.h"
 #include "render/colormap.h"
 #include "render/figure.h"
 #include "render/png_io.h"
@@ -27,9 +28,6 @@ struct PictureSetup {
 std::vector<OptionSpec> pictureOptionSpecs();
 /// Reads them; errors name the option and the value.
 sim::Result<PictureSetup> pictureSetupFromArgs(const Args& args);
-/// Opens RUN: a run directory (its trajectory.bin) or a trajectory file. Errors say why there
-/// are no frames (recording off, not a run) and what to do.
-sim::Result<sim::TrajectoryReader> openTrajectory(const std::string& run);
 /// Directory holding assets/ (colormaps): $RUBBLE_ASSETS, else the source tree's.
 std::string assetDir();
 

@@ -6,6 +6,7 @@ add_library(rubble_sim STATIC
   atomic_file.cpp
   backend_registry.cpp
   checkpoint.cpp
+  export_formats.cpp
   contact_restitution.cpp
   grains.cpp
   json_writer.cpp

@@ -4,6 +4,7 @@ rubble_test(sim_unit_tests
     scene_io_test.cpp
     quake_schedule_test.cpp
     atomic_file_test.cpp
+    export_formats_test.cpp
     placement_test.cpp
     random_test.cpp
     observables_test.cpp
