@@ -167,3 +167,31 @@ TEST_F(RunCommand, ExportWritesEveryRecordedFrame) {
 }
 
 }  // namespace
+
+namespace {
+
+// Ctrl-C (SIGINT) finishes the current period, checkpoints and exits 130; --resume then ends
+// with exactly the series of an uninterrupted run.
+TEST_F(RunCommand, InterruptedRunResumesToTheSameSeries) {
+  const std::string a = (dir / "straight").string(), b = (dir / "interrupted").string();
+  ASSERT_EQ(rubble("run " + scene + " --quakes 300 --no-frames --out " + a).code, 0);
+  const std::string cmd = "sh -c '" + std::string(RUBBLE_BINARY_DIR) + "/rubble run " + scene +
+                          " --quakes 300 --no-frames --out " + b +
+                          " > /dev/null 2>&1 & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; "
+                          "echo exit=$?'";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[64] = {};
+  ASSERT_NE(std::fgets(buf, sizeof buf, p), nullptr);
+  pclose(p);
+  ASSERT_EQ(std::string(buf), "exit=130\n") << "the run must still be going after 0.5 s";
+  const std::string partial = slurp(fs::path(b) / "series.csv");
+  const long rows = std::count(partial.begin(), partial.end(), '\n') - 1;
+  EXPECT_GT(rows, 0);
+  EXPECT_LT(rows, 301);
+  EXPECT_NE(slurp(fs::path(b) / "log.txt").find("interrupted"), std::string::npos);
+  Ran resumed = rubble("run --resume --out " + b + " --quakes 300");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(slurp(fs::path(b) / "series.csv"), slurp(fs::path(a) / "series.csv"));
+}
+
+}  // namespace
