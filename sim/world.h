@@ -19,7 +19,7 @@ namespace rubble::sim {
 enum class StepOutcome {
   Advanced,   ///< integrated one step inside the current period
   PeriodEnd,  ///< reached the end of a period (just before the next quake): record now
-  Failed,     ///< health check failed; failure() says why, the state is left as it was found
+  Failed,     ///< health check failed; failure() says why; the state is the one that failed
 };
 
 /// Energy budget [J]: translational + rotational kinetic, field potential, contact springs.
