@@ -24,20 +24,10 @@ int keysCommand(const std::vector<std::string>& argv) {
     std::fputs(sim::formatScene(sim::SceneDef{}).c_str(), stdout);
     return kExitOk;
   }
-  // The default of each key is read from the formatted default scene, so the table shows
-  // exactly what a resolved scene.toml holds.
-  const std::string text = sim::formatScene(sim::SceneDef{});
+  sim::SceneDef defaults;
   std::printf("| key | default | unit | range | meaning |\n|---|---|---|---|---|\n");
-  std::string section;
   for (const sim::Param& p : sim::sceneParams()) {
-    const std::string key = p.key;
-    const auto dot = key.find('.');
-    const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
-    const std::string sec = dot == std::string::npos ? "" : key.substr(0, dot);
-    std::size_t at = text.find(sec.empty() ? "\n" + leaf + " = " : "[" + sec + "]");
-    if (!sec.empty()) at = text.find("\n" + leaf + " = ", at);
-    const std::size_t start = text.find(" = ", at) + 3;
-    const std::string value = text.substr(start, text.find('\n', start) - start);
+    const std::string value = sim::formatParamValue(p, defaults);
     std::string range;
     if (p.kind == sim::ParamKind::Double || p.kind == sim::ParamKind::Int) {
       char buf[64];

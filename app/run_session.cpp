@@ -183,12 +183,10 @@ sim::Result<RunOutcome> executeRun(const RunRequest& req) {
   auto writeAll = [&](const std::string& status) -> sim::Status {
     if (sim::Status s = sim::writeFileAtomic(files.series(), seriesText(out.series)); !s) return s;
     if (sim::Status s = recorder.sync(); !s) return s;  // frames on disk before the checkpoint
-    const std::string cp =
-        status == "failed"
-            ? lastGood
-            : sim::encodeCheckpoint(*world, static_cast<std::int64_t>(out.series.size()));
-    if (!cp.empty())
-      if (sim::Status s = sim::writeFileAtomic(files.checkpoint(), cp); !s) return s;
+    // Every write follows a period end (or a failure after one), so the checkpoint is the state
+    // encoded there; a run that failed before its first period end has none.
+    if (!lastGood.empty())
+      if (sim::Status s = sim::writeFileAtomic(files.checkpoint(), lastGood); !s) return s;
     return sim::writeFileAtomic(files.summary(), summaryJson(*world, out, status));
   };
 

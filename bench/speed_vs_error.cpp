@@ -286,12 +286,13 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::size_t, std::size_t>> tasks;
   for (std::size_t c = 0; c < all.size(); ++c)
     for (std::size_t s = 0; s < seeds.size(); ++s) tasks.emplace_back(c, s);
-  std::sort(tasks.begin(), tasks.end(), [&](auto a, auto b) {  // longest first
-    return findBackend(configured(*base, all[a.first]).backend)
-               ->timeStep(configured(*base, all[a.first])) <
-           findBackend(configured(*base, all[b.first]).backend)
-               ->timeStep(configured(*base, all[b.first]));
-  });
+  std::vector<double> stepOf(all.size());  // the step each configuration runs at
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    const SceneDef s = configured(*base, all[c]);
+    stepOf[c] = findBackend(s.backend)->timeStep(s);
+  }
+  std::sort(tasks.begin(), tasks.end(),  // longest (smallest step) first
+            [&](auto a, auto b) { return stepOf[a.first] < stepOf[b.first]; });
   std::mutex mu;
   std::size_t next = 0;
   std::vector<std::thread> pool;

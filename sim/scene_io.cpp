@@ -199,6 +199,34 @@ Status validateScene(const SceneDef& s) {
   return okStatus();
 }
 
+std::string formatParamValue(const Param& p, SceneDef& scene) {
+  std::ostringstream os;
+  void* ref = p.ref(scene);
+  switch (p.kind) {
+    case ParamKind::Bool:
+      os << (*static_cast<bool*>(ref) ? "true" : "false");
+      break;
+    case ParamKind::String:
+      os << quoted(*static_cast<std::string*>(ref));
+      break;
+    case ParamKind::Int:
+      os << *static_cast<int*>(ref);
+      break;
+    case ParamKind::Seed:
+      os << *static_cast<std::uint64_t*>(ref);
+      break;
+    case ParamKind::Double: {
+      const double v = *static_cast<double*>(ref);
+      if (p.zeroMeansAuto && v == 0.0)
+        os << "\"auto\"";
+      else
+        os << formatNumber(v);
+      break;
+    }
+  }
+  return os.str();
+}
+
 std::string formatScene(const SceneDef& scene) {
   SceneDef copy = scene;  // Param::ref wants a mutable scene; nothing is written through it
   std::ostringstream os;
@@ -217,29 +245,7 @@ std::string formatScene(const SceneDef& scene) {
     if (p.kind == ParamKind::Double || p.kind == ParamKind::Int) os << "; range " << rangeText(p);
     if (p.choices) os << "; one of " << p.choices;
     os << "\n" << (dot == std::string::npos ? key : key.substr(dot + 1)) << " = ";
-    void* ref = p.ref(copy);
-    switch (p.kind) {
-      case ParamKind::Bool:
-        os << (*static_cast<bool*>(ref) ? "true" : "false");
-        break;
-      case ParamKind::String:
-        os << quoted(*static_cast<std::string*>(ref));
-        break;
-      case ParamKind::Int:
-        os << *static_cast<int*>(ref);
-        break;
-      case ParamKind::Seed:
-        os << *static_cast<std::uint64_t*>(ref);
-        break;
-      case ParamKind::Double: {
-        const double v = *static_cast<double*>(ref);
-        if (p.zeroMeansAuto && v == 0.0)
-          os << "\"auto\"";
-        else
-          os << formatNumber(v);
-        break;
-      }
-    }
+    os << formatParamValue(p, copy);
     os << "\n";
   }
   return os.str();

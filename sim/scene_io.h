@@ -21,6 +21,10 @@ Status applyOverride(SceneDef& scene, std::string_view assignment);
 Status validateScene(const SceneDef& scene);
 /// The scene as TOML with every key, its value, unit and allowed range as comments.
 std::string formatScene(const SceneDef& scene);
+struct Param;
+/// One key's value as TOML text, as formatScene writes it ("auto" for an automatic R_ast).
+/// Param::ref needs a mutable scene; nothing is written through it.
+std::string formatParamValue(const Param& p, SceneDef& scene);
 /// Every key a scene file may hold, in file order ("section.key").
 std::vector<std::string> sceneKeys();
 
