@@ -1,9 +1,10 @@
 cmake_minimum_required(VERSION 3.20)
 project(rubble VERSION 0.1.0 LANGUAGES C CXX)
 
-# Layers (DESIGN.md §1): app -> render, sim; render -> sim; sim -> nothing of ours.
+# Layers (docs/ARCHITECTURE.md): app -> render -> sim/io -> sim/analysis -> sim (the physics core).
 # Each layer sees only the include roots of the layers below it (see rubble_expose_headers), so an
-# #include "render/..." inside sim/ fails to compile rather than merely being frowned upon.
+# #include "render/..." inside sim/, or "sim/io/..." inside the core, fails to compile rather than
+# merely being frowned upon.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,38 +19,49 @@ option(RUBBLE_WITH_RENDER "Build the OSMesa renderer and picture commands" ON)
 option(RUBBLE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RUBBLE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
-# Determinism (DESIGN.md §8): no FMA contraction, no fast-math; same bits on every x86-64.
+# Determinism (docs/ARCHITECTURE.md, "Rules"): no FMA contraction, no fast-math; same bits on every x86-64.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
-# rubble_expose_headers_root(<layer>): only creates the include root (for layers whose targets
-# live in subdirectories and add it themselves).
-function(rubble_expose_headers_root layer)
-  set(root "${CMAKE_BINARY_DIR}/include_${layer}")
-  file(MAKE_DIRECTORY "${root}")
-  if(NOT EXISTS "${root}/${layer}")
-    file(CREATE_LINK "${CMAKE_SOURCE_DIR}/${layer}" "${root}/${layer}" SYMBOLIC)
+# rubble_expose_headers(<target> <dir> [EXCLUDE <entries...>]): makes "<dir>/..." includable by
+# <target> and its users, and nothing else of the source tree. <dir> is a source folder such as
+# sim, sim/io or render. EXCLUDE leaves sub-folders of <dir> out of this root (they are exposed by
+# their own targets), so e.g. the physics core cannot include sim/io/ or sim/analysis/.
+function(rubble_expose_headers target dir)
+  cmake_parse_arguments(E "" "" "EXCLUDE" ${ARGN})
+  string(REPLACE "/" "_" tag "${dir}")
+  if(E_EXCLUDE)
+    set(tag "${tag}_core")
   endif()
-endfunction()
-
-# rubble_expose_headers(<target> <layer>): makes "<layer>/..." includable by <target> and its users,
-# and nothing else of the source tree.
-function(rubble_expose_headers target layer)
-  rubble_expose_headers_root(${layer})
-  target_include_directories(${target} PUBLIC "${CMAKE_BINARY_DIR}/include_${layer}")
+  set(root "${CMAKE_BINARY_DIR}/include_${tag}")
+  set(link "${root}/${dir}")
+  if(E_EXCLUDE)
+    file(MAKE_DIRECTORY "${link}")
+    file(GLOB entries RELATIVE "${CMAKE_SOURCE_DIR}/${dir}" "${CMAKE_SOURCE_DIR}/${dir}/*")
+    foreach(entry ${entries})
+      if(NOT entry IN_LIST E_EXCLUDE AND NOT EXISTS "${link}/${entry}")
+        file(CREATE_LINK "${CMAKE_SOURCE_DIR}/${dir}/${entry}" "${link}/${entry}" SYMBOLIC)
+      endif()
+    endforeach()
+  else()
+    get_filename_component(parent "${link}" DIRECTORY)
+    file(MAKE_DIRECTORY "${parent}")
+    if(NOT EXISTS "${link}")
+      file(CREATE_LINK "${CMAKE_SOURCE_DIR}/${dir}" "${link}" SYMBOLIC)
+    endif()
+  endif()
+  target_include_directories(${target} PUBLIC "${root}")
 endfunction()
 
 enable_testing()
 
 add_subdirectory(sim)
-if(EXISTS "${CMAKE_SOURCE_DIR}/render/CMakeLists.txt")
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)
 add_subdirectory(app)
 
-if(RUBBLE_BUILD_TESTS AND EXISTS "${CMAKE_SOURCE_DIR}/tests/CMakeLists.txt")
+if(RUBBLE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-if(RUBBLE_BUILD_BENCH AND EXISTS "${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt")
+if(RUBBLE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

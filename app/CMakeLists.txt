@@ -19,7 +19,7 @@ add_library(rubble_app STATIC
   shell_command.cpp
 )
 rubble_expose_headers(rubble_app app)
-target_link_libraries(rubble_app PUBLIC rubble_sim rubble_plot)
+target_link_libraries(rubble_app PUBLIC rubble_io rubble_plot)
 target_compile_definitions(rubble_app PUBLIC RUBBLE_VERSION="${PROJECT_VERSION}")
 if(TARGET rubble_render)
   target_sources(rubble_app PRIVATE movie_command.cpp picture_options.cpp snap_command.cpp

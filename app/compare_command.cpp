@@ -20,10 +20,11 @@
 #include "app/compare_table.h"
 #include "app/run_session.h"
 #include "app/scene_args.h"
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 #include "sim/backend.h"
-#include "sim/checkpoint.h"
+#include "sim/io/checkpoint.h"
 #include "sim/placement.h"
+#include "sim/io/series_csv.h"
 
 namespace rubble::app {
 namespace {

@@ -6,8 +6,8 @@
 #include <functional>
 #include <limits>
 
-#include "sim/json_writer.h"
-#include "sim/segregation_fit.h"
+#include "sim/io/json_writer.h"
+#include "sim/analysis/segregation_fit.h"
 
 namespace rubble::app {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/series.h"
+#include "sim/analysis/series.h"
 
 namespace rubble::app {
 

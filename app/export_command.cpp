@@ -9,7 +9,7 @@
 #include "app/commands.h"
 #include "app/progress.h"
 #include "app/run_trajectory.h"
-#include "sim/export_formats.h"
+#include "sim/io/export_formats.h"
 
 namespace rubble::app {
 namespace {

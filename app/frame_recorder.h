@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "sim/result.h"
-#include "sim/trajectory.h"
+#include "sim/io/trajectory.h"
 
 namespace rubble::sim {
 class World;

@@ -7,9 +7,10 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "sim/scene.h"
-#include "sim/scene_io.h"
-#include "sim/scene_params.h"
-#include "sim/series.h"
+#include "sim/io/scene_io.h"
+#include "sim/io/scene_params.h"
+#include "sim/analysis/series.h"
+#include "sim/io/series_csv.h"
 
 namespace rubble::app {
 

@@ -12,7 +12,7 @@
 #include "render/png_io.h"
 #include "render/renderer.h"
 #include "sim/result.h"
-#include "sim/trajectory.h"
+#include "sim/io/trajectory.h"
 
 namespace rubble::app {
 

@@ -13,8 +13,8 @@
 #include "app/commands.h"
 #include "app/run_data.h"
 #include "render/plot/plot.h"
-#include "sim/atomic_file.h"
-#include "sim/json_writer.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/json_writer.h"
 
 namespace rubble::app {
 namespace {

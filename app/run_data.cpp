@@ -5,8 +5,9 @@
 #include <set>
 
 #include "app/run_session.h"
-#include "sim/atomic_file.h"
-#include "sim/scene_io.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/scene_io.h"
+#include "sim/io/series_csv.h"
 
 namespace rubble::app {
 

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "sim/result.h"
-#include "sim/run_analysis.h"
+#include "sim/analysis/run_analysis.h"
 #include "sim/scene.h"
-#include "sim/series.h"
+#include "sim/analysis/series.h"
 
 namespace rubble::app {
 

@@ -10,14 +10,16 @@
 
 #include "app/frame_recorder.h"
 #include "app/progress.h"
-#include "sim/atomic_file.h"
-#include "sim/checkpoint.h"
-#include "sim/json_writer.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/checkpoint.h"
+#include "sim/io/json_writer.h"
 #include "sim/observables.h"
-#include "sim/run_analysis.h"
-#include "sim/scene_io.h"
+#include "sim/analysis/run_analysis.h"
+#include "sim/io/analysis_json.h"
+#include "sim/io/scene_io.h"
 #include "sim/stability.h"
 #include "sim/world.h"
+#include "sim/io/series_csv.h"
 
 namespace rubble::app {
 namespace {

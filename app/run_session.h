@@ -9,7 +9,7 @@
 #include "app/frame_recorder.h"
 #include "sim/result.h"
 #include "sim/scene.h"
-#include "sim/series.h"
+#include "sim/analysis/series.h"
 
 namespace rubble::app {
 

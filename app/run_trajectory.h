@@ -4,7 +4,7 @@
 #include <string>
 
 #include "sim/result.h"
-#include "sim/trajectory.h"
+#include "sim/io/trajectory.h"
 
 namespace rubble::app {
 

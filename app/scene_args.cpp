@@ -1,6 +1,6 @@
 #include "app/scene_args.h"
 
-#include "sim/scene_io.h"
+#include "sim/io/scene_io.h"
 
 namespace rubble::app {
 

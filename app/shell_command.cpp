@@ -15,9 +15,9 @@
 #include "app/snap_world.h"
 #include "render/plot/plot.h"
 #include "sim/observables.h"
-#include "sim/run_analysis.h"
-#include "sim/scene_io.h"
-#include "sim/series.h"
+#include "sim/analysis/run_analysis.h"
+#include "sim/io/scene_io.h"
+#include "sim/analysis/series.h"
 #include "sim/stability.h"
 #include "sim/world.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <memory>
 
-#include "sim/scene_io.h"
+#include "sim/io/scene_io.h"
 #include "sim/world.h"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "sim/scene_io.h"
+#include "sim/io/scene_io.h"
 #include "sim/world.h"
 
 int main(int argc, char** argv) {

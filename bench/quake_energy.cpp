@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/scene_io.h"
+#include "sim/io/scene_io.h"
 #include "sim/world.h"
 
 int main(int argc, char** argv) {

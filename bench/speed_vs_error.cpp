@@ -24,11 +24,11 @@
 #include <vector>
 
 #include "render/plot/plot.h"
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 #include "sim/backend.h"
 #include "sim/contact_restitution.h"
 #include "sim/observables.h"
-#include "sim/scene_io.h"
+#include "sim/io/scene_io.h"
 #include "sim/world.h"
 
 namespace {

@@ -33,7 +33,7 @@ add_library(rubble_render STATIC
 )
 rubble_expose_headers(rubble_render render)
 target_link_libraries(rubble_render
-  PUBLIC rubble_sim
+  PUBLIC rubble_io
   PRIVATE PkgConfig::RUBBLE_OSMESA PkgConfig::RUBBLE_AV PNG::PNG Freetype::Freetype)
 target_compile_definitions(rubble_render PUBLIC
   RUBBLE_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets"

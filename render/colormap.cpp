@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 
 namespace rubble::render {
 

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 
 namespace rubble::render {
 namespace {

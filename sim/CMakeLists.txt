@@ -1,38 +1,28 @@
-# rubble_sim: the DEM core. Knows no GL, no render, no app (DESIGN.md §1).
-find_package(tomlplusplus REQUIRED)
-
+# The sim layer, three targets, each seeing only those below it (docs/ARCHITECTURE.md):
+#   rubble_sim       the physics core: scene model, World, backends, observables. Knows no file
+#                    format, no GL, no render, no app; cannot include sim/io or sim/analysis.
+#   rubble_analysis  sim/analysis/: the series of observables, fits, statistics over runs.
+#   rubble_io        sim/io/: scene files, checkpoints, trajectories, run directories, the run loop.
 add_library(rubble_sim STATIC
-  angular_modes.cpp
-  atomic_file.cpp
   backend_registry.cpp
-  checkpoint.cpp
-  export_formats.cpp
   contact_restitution.cpp
   grains.cpp
-  json_writer.cpp
   observables.cpp
   placement.cpp
   quake_schedule.cpp
   relax.cpp
-  run_analysis.cpp
-  scene_io.cpp
-  scene_params.cpp
-  segregation_fit.cpp
-  series.cpp
   snapshot.cpp
   stability.cpp
-  trajectory.cpp
+  state_hash.cpp
   world.cpp
   backends/soft/neighbor_list.cpp
   backends/soft/soft_backend.cpp
 )
-rubble_expose_headers(rubble_sim sim)
+rubble_expose_headers(rubble_sim sim EXCLUDE io analysis)
 # The stepping hot path at -O3 so its O(n) sweeps vectorise (GCC 12's -O2 cost model refuses
 # loops that need an epilogue). Element-wise IEEE operations only: the bits do not change.
 set_source_files_properties(backends/soft/soft_backend.cpp backends/soft/neighbor_list.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_link_libraries(rubble_sim PRIVATE tomlplusplus::tomlplusplus Eigen3::Eigen)
 
 if(RUBBLE_WITH_BOX2D)
   find_package(box2d 2.4.1...<3.0 QUIET)  # 2.4.1: per-fixture restitution threshold; 3.x is another API
@@ -44,3 +34,6 @@ if(RUBBLE_WITH_BOX2D)
                     "itself as not built")
   endif()
 endif()
+
+add_subdirectory(analysis)
+add_subdirectory(io)

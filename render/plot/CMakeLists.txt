@@ -3,5 +3,5 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 add_library(rubble_plot STATIC plot.cpp)
-target_link_libraries(rubble_plot PUBLIC rubble_sim PRIVATE PkgConfig::PLPLOT)
+target_link_libraries(rubble_plot PUBLIC rubble_io PRIVATE PkgConfig::PLPLOT)
 rubble_expose_headers(rubble_plot render)

@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "app/run_session.h"
-#include "sim/atomic_file.h"
-#include "sim/trajectory.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/trajectory.h"
 
 namespace rubble::app {
 namespace {

@@ -15,7 +15,8 @@
 #include <sstream>
 
 #include "sim/backend.h"
-#include "sim/series.h"
+#include "sim/analysis/series.h"
+#include "sim/io/series_csv.h"
 
 namespace {
 

@@ -1,20 +1,20 @@
 # Tests of the DEM core (sim/). Each suite mirrors one source file or one physical property.
 rubble_test(sim_unit_tests
   SOURCES
-    scene_io_test.cpp
+    io/scene_io_test.cpp
     quake_schedule_test.cpp
-    atomic_file_test.cpp
-    export_formats_test.cpp
+    io/atomic_file_test.cpp
+    io/export_formats_test.cpp
     placement_test.cpp
     random_test.cpp
     observables_test.cpp
     contact_restitution_test.cpp
-    angular_modes_test.cpp
-    segregation_fit_test.cpp
-    series_test.cpp
+    analysis/angular_modes_test.cpp
+    analysis/segregation_fit_test.cpp
+    io/series_test.cpp
     snapshot_test.cpp
-    trajectory_test.cpp
-  LIBS rubble_sim)
+    io/trajectory_test.cpp
+  LIBS rubble_io)
 
 # Physics against analytic values (paper model), and determinism/restart.
 rubble_test(sim_physics_tests
@@ -24,27 +24,27 @@ rubble_test(sim_physics_tests
     field_motion_test.cpp
     energy_conservation_test.cpp
     determinism_test.cpp
-    checkpoint_test.cpp
-  LIBS rubble_sim
+    io/checkpoint_test.cpp
+  LIBS rubble_io
   LABELS physics)
 
 # Hard cases: stability limits, extreme parameters, pathological initial states.
 rubble_test(sim_hard_tests
   SOURCES hard_cases_test.cpp
-  LIBS rubble_sim
+  LIBS rubble_io
   LABELS hard)
 
 # --- Backend cross-checks (issue 4): the same test bodies over every backend (a backend that is
 # not built is skipped), and Box2D's own mapping and traps when it is built.
 rubble_test(sim_backend_tests
   SOURCES backend_invariants_test.cpp
-  LIBS rubble_sim
+  LIBS rubble_io
   LABELS physics)
 get_property(rubble_have_box2d GLOBAL PROPERTY RUBBLE_HAVE_BOX2D)
 if(rubble_have_box2d)
   rubble_test(sim_box2d_tests
     SOURCES backends/box2d/box2d_backend_test.cpp
-    LIBS rubble_sim
+    LIBS rubble_io
     LABELS physics)
 endif()
 # --- end of backend cross-checks

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/checkpoint.h"
+#include "sim/io/checkpoint.h"
 #include "test_worlds.h"
 
 namespace rubble::sim {

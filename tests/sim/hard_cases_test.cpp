@@ -8,7 +8,7 @@
 
 #include "sim/observables.h"
 #include "sim/placement.h"
-#include "sim/series.h"
+#include "sim/analysis/series.h"
 #include "sim/stability.h"
 #include "test_worlds.h"
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "../../test_worlds.h"
-#include "sim/checkpoint.h"
+#include "sim/io/checkpoint.h"
 #include "sim/world.h"
 
 namespace rubble::sim::box2d {

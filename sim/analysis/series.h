@@ -1,14 +1,15 @@
 #pragma once
-// The per-quake series (series.csv): one row at the end of every period, just before the next
-// quake (DESIGN.md §3). Columns are one table (kSeriesColumns in series.cpp), documented in
-// docs/FORMATS.md; the CSV header line is generated from it.
+// The per-quake series: one row of observables at the end of every period, just before the next
+// quake (docs/OBSERVABLES.md). The columns are one table, seriesColumns(), which the CSV file
+// (sim/io/series_csv.h), `rubble columns` and docs/FORMATS.md all follow.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "sim/analysis/angular_modes.h"
 #include "sim/grains.h"
-#include "sim/result.h"
 
 namespace rubble::sim {
 
@@ -33,7 +34,7 @@ struct SeriesRow {
   double dAll = 0.0;              ///< d̄: mean |Δr| since the previous period end [m]
   double dSmall = 0.0;            ///< d̄_s: the same over small grains [m]
   double dLarge = 0.0;            ///< d̄_l: the same over large grains [m]
-  double modes[8] = {};           ///< A_1..A_8: angular Fourier amplitudes of the surface-shell
+  std::array<double, kAngularModes> modes{};  ///< A_1..A_8: angular Fourier amplitudes of the surface-shell
                                   ///< large grains (sim/angular_modes.h)
   std::int64_t lobes = 0;         ///< significant dominant mode (0 = none): number of lobes
   double lobeSignificance = 0.0;  ///< A_dominant / random-placement noise
@@ -45,22 +46,16 @@ struct SeriesRow {
 /// end (empty for the first row) for the displacement columns.
 SeriesRow observePeriodEnd(const World& world, const GrainState* previous);
 
-/// The CSV header line (with trailing newline).
-std::string seriesHeader();
-/// One CSV line (with trailing newline).
-std::string formatSeriesRow(const SeriesRow& row);
-/// Column names in order, and each one's unit and meaning, for docs and readers.
+/// One column of the series: name, unit, meaning, and how to read and write it in a row.
 struct SeriesColumn {
-  const char* name;
-  const char* unit;
-  const char* doc;
+  const char* name;                    ///< CSV header name, e.g. "Psi"
+  const char* unit;                    ///< "" when dimensionless
+  const char* doc;                     ///< one-line meaning
+  double (*get)(const SeriesRow&);     ///< the row's value as a double
+  void (*set)(SeriesRow&, double);     ///< stores a value read back
+  bool integer;                        ///< written without a fractional part
 };
+/// Every column, in file order.
 const std::vector<SeriesColumn>& seriesColumns();
 
-}  // namespace rubble::sim
-
-namespace rubble::sim {
-/// Parses a series.csv written by formatSeriesRow (columns matched by header name, so older
-/// files with fewer columns still read); errors name the file and line.
-Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source);
 }  // namespace rubble::sim

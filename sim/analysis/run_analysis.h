@@ -1,12 +1,11 @@
 #pragma once
-// What a run's series says about the paper's questions (DESIGN.md §3): the Ψ fit, the mobility
+// What a run's series says about the paper's questions (docs/OBSERVABLES.md): the Ψ fit, the mobility
 // over the first τ quakes, the sliding fraction and the lobes.
 
 #include <vector>
 
-#include "sim/json_writer.h"
-#include "sim/segregation_fit.h"
-#include "sim/series.h"
+#include "sim/analysis/segregation_fit.h"
+#include "sim/analysis/series.h"
 
 namespace rubble::sim {
 
@@ -32,7 +31,5 @@ struct RunAnalysis {
 
 /// Analyses a series (rows in quake order, row 0 first).
 RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows);
-/// Writes the analysis as the "analysis" object of a summary.
-void writeAnalysis(JsonWriter& json, const RunAnalysis& a);
 
 }  // namespace rubble::sim

@@ -1,4 +1,4 @@
-#include "sim/json_writer.h"
+#include "sim/io/json_writer.h"
 
 #include <charconv>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "sim/scene_io.h"
+#include "sim/io/scene_io.h"
 
 #include <gtest/gtest.h>
 

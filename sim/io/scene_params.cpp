@@ -1,4 +1,4 @@
-#include "sim/scene_params.h"
+#include "sim/io/scene_params.h"
 
 #include <cmath>
 #include <cstring>

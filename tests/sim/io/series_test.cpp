@@ -1,10 +1,11 @@
-#include "sim/series.h"
+#include "sim/analysis/series.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "test_worlds.h"
+#include "../test_worlds.h"
+#include "sim/io/series_csv.h"
 
 namespace rubble::sim {
 namespace {

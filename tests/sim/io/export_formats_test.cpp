@@ -1,4 +1,4 @@
-#include "sim/export_formats.h"
+#include "sim/io/export_formats.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/scene_io.h"
+#include "sim/io/scene_io.h"
 
 #include <toml++/toml.h>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/scene_params.h"
+#include "sim/io/scene_params.h"
 
 namespace rubble::sim {
 namespace {

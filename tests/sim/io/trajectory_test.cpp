@@ -2,7 +2,7 @@
 // readable prefix after a kill (torn or damaged tail), errors for damage elsewhere, and resume
 // cutting the file back to a clock.
 
-#include "sim/trajectory.h"
+#include "sim/io/trajectory.h"
 
 #include <gtest/gtest.h>
 

@@ -1,36 +1,28 @@
-#include "sim/series.h"
+#include "sim/analysis/series.h"
 
-#include <charconv>
 #include <cmath>
-#include <sstream>
 #include <type_traits>
 #include <vector>
 
-#include "sim/angular_modes.h"
 #include "sim/observables.h"
 #include "sim/world.h"
 
 namespace rubble::sim {
 namespace {
 
-struct ColumnDef {
-  SeriesColumn info;
-  double (*get)(const SeriesRow&);
-  void (*set)(SeriesRow&, double);
-  bool integer;
-};
-
-#define RUBBLE_COL(name, unit, doc, field, integer)                                     \
-  {                                                                                     \
-    {name, unit, doc}, [](const SeriesRow& r) { return static_cast<double>(r.field); }, \
-        [](SeriesRow& r, double v) {                                                    \
-          r.field = static_cast<std::remove_reference_t<decltype(r.field)>>(v);         \
-        },                                                                              \
-        integer                                                                         \
+#define RUBBLE_COL(name, unit, doc, field, integer)                                   \
+  {                                                                                   \
+    name, unit, doc, [](const SeriesRow& r) { return static_cast<double>(r.field); }, \
+        [](SeriesRow& r, double v) {                                                  \
+          r.field = static_cast<std::remove_reference_t<decltype(r.field)>>(v);       \
+        },                                                                            \
+        integer                                                                       \
   }
 
-const std::vector<ColumnDef>& columnDefs() {
-  static const std::vector<ColumnDef> defs = {
+}  // namespace
+
+const std::vector<SeriesColumn>& seriesColumns() {
+  static const std::vector<SeriesColumn> defs = {
       RUBBLE_COL("quake", "", "quakes so far (0 = after the initial collapse)", quake, true),
       RUBBLE_COL("time", "s", "time of the period end", time, false),
       RUBBLE_COL("psi", "", "segregation degree psi, paper eq. 3 (1 = mixed)", psi, false),
@@ -76,17 +68,6 @@ const std::vector<ColumnDef>& columnDefs() {
 }
 
 #undef RUBBLE_COL
-
-}  // namespace
-
-const std::vector<SeriesColumn>& seriesColumns() {
-  static const std::vector<SeriesColumn> cols = [] {
-    std::vector<SeriesColumn> c;
-    for (const ColumnDef& d : columnDefs()) c.push_back(d.info);
-    return c;
-  }();
-  return cols;
-}
 
 SeriesRow observePeriodEnd(const World& world, const GrainState* previous) {
   const GrainModel& m = world.model();
@@ -141,69 +122,6 @@ SeriesRow observePeriodEnd(const World& world, const GrainState* previous) {
   row.steps = world.stepsIntegratedInPeriod();
   row.restSkipped = world.skippedRest() ? 1 : 0;
   return row;
-}
-
-Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source) {
-  std::vector<SeriesRow> rows;
-  std::istringstream in(text);
-  std::string line;
-  std::vector<const ColumnDef*> order;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (line.empty()) continue;
-    std::vector<std::string> cells;
-    std::istringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (order.empty()) {
-      for (const std::string& name : cells) {
-        const ColumnDef* found = nullptr;
-        for (const ColumnDef& d : columnDefs())
-          if (name == d.info.name) found = &d;
-        order.push_back(found);  // unknown columns (from a newer rubble) are skipped
-      }
-      if (order.empty() || !order[0] || std::string(order[0]->info.name) != "quake")
-        return Error{source + ":1: not a rubble series (first column must be 'quake')"};
-      continue;
-    }
-    if (cells.size() != order.size())
-      return Error{source + ":" + std::to_string(lineNo) + ": has " + std::to_string(cells.size()) +
-                   " cells, the header has " + std::to_string(order.size())};
-    SeriesRow row;
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (!order[c]) continue;
-      double v = 0.0;
-      const char* b = cells[c].data();
-      auto res = std::from_chars(b, b + cells[c].size(), v);
-      if (res.ec != std::errc() || res.ptr != b + cells[c].size())
-        return Error{source + ":" + std::to_string(lineNo) + ": column '" + order[c]->info.name +
-                     "' holds '" + cells[c] + "', not a number"};
-      order[c]->set(row, v);
-    }
-    rows.push_back(row);
-  }
-  if (order.empty()) return Error{source + ": empty series"};
-  return rows;
-}
-
-std::string seriesHeader() {
-  std::string h;
-  for (const ColumnDef& d : columnDefs()) h += (h.empty() ? "" : ",") + std::string(d.info.name);
-  return h + "\n";
-}
-
-std::string formatSeriesRow(const SeriesRow& row) {
-  std::string line;
-  char buf[64];
-  for (const ColumnDef& d : columnDefs()) {
-    if (!line.empty()) line += ',';
-    const double v = d.get(row);
-    auto res = d.integer ? std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v))
-                         : std::to_chars(buf, buf + sizeof buf, v);
-    line.append(buf, res.ptr);
-  }
-  return line + "\n";
 }
 
 }  // namespace rubble::sim

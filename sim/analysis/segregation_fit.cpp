@@ -1,4 +1,4 @@
-#include "sim/segregation_fit.h"
+#include "sim/analysis/segregation_fit.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -1,11 +1,11 @@
 // Restart equality: a world checkpointed at a period end (or mid-period) and decoded continues
 // bit-identically to the uninterrupted one. Damaged checkpoints are refused with a message.
 
-#include "sim/checkpoint.h"
+#include "sim/io/checkpoint.h"
 
 #include <gtest/gtest.h>
 
-#include "test_worlds.h"
+#include "../test_worlds.h"
 
 namespace rubble::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,8 +1,8 @@
-#include "sim/checkpoint.h"
+#include "sim/io/checkpoint.h"
 
 #include <cstring>
 
-#include "sim/scene_io.h"
+#include "sim/io/scene_io.h"
 
 namespace rubble::sim {
 namespace {
@@ -64,22 +64,6 @@ std::vector<std::vector<double>*> stateArrays(GrainState& s) {
 }
 
 }  // namespace
-
-std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-std::uint64_t stateHash(const GrainState& state) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const auto* v : {&state.x, &state.y, &state.vx, &state.vy, &state.angle, &state.omega})
-    h = fnv1a(v->data(), v->size() * sizeof(double), h);
-  return h;
-}
 
 std::string encodeCheckpoint(const World& world, std::int64_t seriesRows) {
   Writer w;

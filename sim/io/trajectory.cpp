@@ -1,4 +1,4 @@
-#include "sim/trajectory.h"
+#include "sim/io/trajectory.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,8 +11,8 @@
 #include <cstring>
 #include <utility>
 
-#include "sim/atomic_file.h"
-#include "sim/checkpoint.h"
+#include "sim/io/atomic_file.h"
+#include "sim/state_hash.h"
 #include "sim/world.h"
 
 namespace rubble::sim {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sim/result.h"
+#include "sim/state_hash.h"
 #include "sim/world.h"
 
 namespace rubble::sim {
@@ -26,10 +27,5 @@ struct Checkpoint {
 };
 /// Decodes and rebuilds the world; `source` names the file in messages.
 Result<Checkpoint> decodeCheckpoint(const std::string& bytes, const std::string& source);
-
-/// FNV-1a 64 over bytes (checksums, determinism hashes).
-std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 0xcbf29ce484222325ULL);
-/// Hash of every state array's bits (the determinism test's golden value).
-std::uint64_t stateHash(const GrainState& state);
 
 }  // namespace rubble::sim

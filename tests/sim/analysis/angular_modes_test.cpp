@@ -1,4 +1,4 @@
-#include "sim/angular_modes.h"
+#include "sim/analysis/angular_modes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 
 #include <gtest/gtest.h>
 

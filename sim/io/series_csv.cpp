@@ -1,0 +1,71 @@
+#include "sim/io/series_csv.h"
+
+#include <charconv>
+#include <sstream>
+
+namespace rubble::sim {
+
+Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source) {
+  std::vector<SeriesRow> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::vector<const SeriesColumn*> order;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::istringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (order.empty()) {
+      for (const std::string& name : cells) {
+        const SeriesColumn* found = nullptr;
+        for (const SeriesColumn& d : seriesColumns())
+          if (name == d.name) found = &d;
+        order.push_back(found);  // unknown columns (from a newer rubble) are skipped
+      }
+      if (order.empty() || !order[0] || std::string(order[0]->name) != "quake")
+        return Error{source + ":1: not a rubble series (first column must be 'quake')"};
+      continue;
+    }
+    if (cells.size() != order.size())
+      return Error{source + ":" + std::to_string(lineNo) + ": has " + std::to_string(cells.size()) +
+                   " cells, the header has " + std::to_string(order.size())};
+    SeriesRow row;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (!order[c]) continue;
+      double v = 0.0;
+      const char* b = cells[c].data();
+      auto res = std::from_chars(b, b + cells[c].size(), v);
+      if (res.ec != std::errc() || res.ptr != b + cells[c].size())
+        return Error{source + ":" + std::to_string(lineNo) + ": column '" + order[c]->name +
+                     "' holds '" + cells[c] + "', not a number"};
+      order[c]->set(row, v);
+    }
+    rows.push_back(row);
+  }
+  if (order.empty()) return Error{source + ": empty series"};
+  return rows;
+}
+
+std::string seriesHeader() {
+  std::string h;
+  for (const SeriesColumn& d : seriesColumns()) h += (h.empty() ? "" : ",") + std::string(d.name);
+  return h + "\n";
+}
+
+std::string formatSeriesRow(const SeriesRow& row) {
+  std::string line;
+  char buf[64];
+  for (const SeriesColumn& d : seriesColumns()) {
+    if (!line.empty()) line += ',';
+    const double v = d.get(row);
+    auto res = d.integer ? std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v))
+                         : std::to_chars(buf, buf + sizeof buf, v);
+    line.append(buf, res.ptr);
+  }
+  return line + "\n";
+}
+
+}  // namespace rubble::sim

@@ -1,0 +1,21 @@
+#pragma once
+// series.csv (docs/FORMATS.md): one line per SeriesRow, the columns of seriesColumns() in order
+// under a header line of their names.
+
+#include <string>
+#include <vector>
+
+#include "sim/analysis/series.h"
+#include "sim/result.h"
+
+namespace rubble::sim {
+
+/// The CSV header line (with trailing newline).
+std::string seriesHeader();
+/// One CSV line (with trailing newline); integers without a fraction, doubles round-trip exact.
+std::string formatSeriesRow(const SeriesRow& row);
+/// Parses a series.csv written by formatSeriesRow (columns matched by header name, so older
+/// files with fewer columns still read); errors name the file and line.
+Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source);
+
+}  // namespace rubble::sim
