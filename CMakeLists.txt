@@ -37,7 +37,9 @@ function(rubble_expose_headers target dir)
   set(link "${root}/${dir}")
   if(E_EXCLUDE)
     file(MAKE_DIRECTORY "${link}")
-    file(GLOB entries RELATIVE "${CMAKE_SOURCE_DIR}/${dir}" "${CMAKE_SOURCE_DIR}/${dir}/*")
+    # CONFIGURE_DEPENDS: a new file in the folder re-runs CMake, which links it.
+    file(GLOB entries CONFIGURE_DEPENDS RELATIVE "${CMAKE_SOURCE_DIR}/${dir}"
+         "${CMAKE_SOURCE_DIR}/${dir}/*")
     foreach(entry ${entries})
       if(NOT entry IN_LIST E_EXCLUDE AND NOT EXISTS "${link}/${entry}")
         file(CREATE_LINK "${CMAKE_SOURCE_DIR}/${dir}/${entry}" "${link}/${entry}" SYMBOLIC)

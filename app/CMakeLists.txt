@@ -1,29 +1,26 @@
-# rubble_app: the `rubble` command. Depends on sim (and render when built).
+# rubble_app: the `rubble` command: option parsing (CLI11) and calls into the library. Every
+# command is a define function in its own file (app/command.h); main.cpp holds the table.
+find_package(CLI11 2.1 REQUIRED)
 add_library(rubble_app STATIC
   check_command.cpp
-  cli_args.cpp
-  export_command.cpp
+  columns_command.cpp
+  command.cpp
   compare_command.cpp
-  compare_figures.cpp
-  compare_table.cpp
-  frame_recorder.cpp
+  export_command.cpp
   keys_command.cpp
+  options.cpp
   plot_command.cpp
   progress.cpp
   report_command.cpp
   run_command.cpp
-  run_data.cpp
-  run_trajectory.cpp
-  run_session.cpp
-  scene_args.cpp
   shell_command.cpp
+  shell_session.cpp
 )
 rubble_expose_headers(rubble_app app)
-target_link_libraries(rubble_app PUBLIC rubble_io rubble_plot)
+target_link_libraries(rubble_app PUBLIC rubble_io rubble_plot CLI11::CLI11)
 target_compile_definitions(rubble_app PUBLIC RUBBLE_VERSION="${PROJECT_VERSION}")
 if(TARGET rubble_render)
-  target_sources(rubble_app PRIVATE movie_command.cpp picture_options.cpp snap_command.cpp
-                                    snap_world.cpp)
+  target_sources(rubble_app PRIVATE look_options.cpp movie_command.cpp snap_command.cpp)
   target_link_libraries(rubble_app PUBLIC rubble_render)
 else()
   target_sources(rubble_app PRIVATE render_unavailable.cpp)

@@ -1,55 +1,56 @@
 // rubble: simulate a 2D rubble-pile asteroid shaken by quakes, measure size segregation, render it.
 
 #include <cstdio>
-#include <cstring>
-#include <string>
-#include <vector>
+#include <map>
 
-#include "app/commands.h"
+#include "app/command.h"
 
 namespace {
 
-struct Command {
-  const char* name;
-  rubble::app::CommandFn fn;
-  const char* summary;
-};
+using namespace rubble::app;
 
-const Command kCommands[] = {
-    {"run", &rubble::app::runCommand, "simulate a scene into a run directory"},
-    {"snap", &rubble::app::snapCommand, "picture a run: a grid of snapshots (paper Fig. 2)"},
-    {"movie", &rubble::app::movieCommand, "movie of a run: H.264 MP4 or a PNG sequence"},
-    {"check", &rubble::app::checkCommand, "time-step limits of a scene and the margin of its dt"},
-    {"plot", &rubble::app::plotCommand, "plot Psi against quakes with its fit (paper Fig. 3)"},
-    {"report", &rubble::app::reportCommand,
-     "the paper's cross-run figures (Figs. 4-10) and a table"},
-    {"export", &rubble::app::exportCommand, "frames as extended XYZ or a LAMMPS dump (OVITO, ParaView)"},
-    {"shell", &rubble::app::shellCommand, "interactive session: load, set, run, status, fit, plot"},
-    {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},
-    {"columns", &rubble::app::columnsCommand, "list the series.csv columns (markdown)"},
-    {"compare", &rubble::app::compareCommand, "run backends from the same grains and compare them"},
+const CommandDef kCommands[] = {
+    {"run", "simulate a scene into a run directory", &defineRun},
+    {"snap", "picture a run: a grid of snapshots (paper Fig. 2)", &defineSnap},
+    {"movie", "movie of a run: H.264 MP4 or a PNG sequence", &defineMovie},
+    {"check", "time-step limits of a scene and the margin of its dt", &defineCheck},
+    {"plot", "plot Psi against quakes with its fit (paper Fig. 3)", &definePlot},
+    {"report", "the paper's cross-run figures (Figs. 4-10) and a table", &defineReport},
+    {"export", "frames as extended XYZ or a LAMMPS dump (OVITO, ParaView)", &defineExport},
+    {"shell", "interactive session: load, set, run, status, fit, plot", &defineShell},
+    {"keys", "list every scene key with its default and range", &defineKeys},
+    {"columns", "list the series.csv columns (markdown)", &defineColumns},
+    {"compare", "run backends from the same grains and compare them", &defineCompare},
 };
-
-void usage(std::FILE* out) {
-  std::fprintf(out, "usage: rubble COMMAND [args]   (rubble COMMAND --help for its options)\n\n");
-  for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "help")) {
-    usage(argc < 2 ? stderr : stdout);
-    return argc < 2 ? rubble::app::kExitUsage : rubble::app::kExitOk;
+  setInvocation(argc, argv);
+  CLI::App app{
+      "rubble: a 2D rubble-pile asteroid shaken by quakes, its size segregation, "
+      "pictures and movies"};
+  app.set_version_flag("--version", "rubble " RUBBLE_VERSION);
+  app.require_subcommand(1);
+  std::map<const CLI::App*, Action> actions;
+  for (const CommandDef& c : kCommands) {
+    CLI::App* sub = app.add_subcommand(c.name, c.summary);
+    actions[sub] = c.define(*sub);
   }
-  if (!std::strcmp(argv[1], "--version")) {
-    std::printf("rubble %s\n", RUBBLE_VERSION);
-    return 0;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Every bad command line is a usage error (exit 2), named by its command.
+    std::string where = "rubble";
+    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", where.c_str(), e.what(), where.c_str());
+    return kExitUsage;
   }
-  const std::vector<std::string> rest(argv + 2, argv + argc);
-  for (const Command& c : kCommands)
-    if (!std::strcmp(argv[1], c.name)) return c.fn(rest);
-  std::fprintf(stderr, "rubble: unknown command '%s'\n\n", argv[1]);
-  usage(stderr);
-  return rubble::app::kExitUsage;
+  return actions.at(app.get_subcommands().front())();
 }

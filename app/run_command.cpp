@@ -2,142 +2,138 @@
 //                  [--frames-quakes 10,11 [--frames-every 0.05s]] [--frames-contacts] [--no-frames]
 
 #include <cstdio>
-#include <filesystem>
+#include <memory>
 
-#include "app/cli_args.h"
-#include "app/commands.h"
-#include "app/frame_recorder.h"
-#include "app/run_session.h"
-#include "app/scene_args.h"
+#include "app/command.h"
+#include "app/options.h"
+#include "app/progress.h"
+#include "sim/io/run_loop.h"
+#include "sim/world.h"
 
 namespace rubble::app {
 namespace {
 
-const std::vector<OptionSpec> kRunOptions = {
-    {"quakes", true, false, "quakes to run after the initial collapse (default 50)"},
-    {"out", true, false, "run directory (default runs/<scene name>)"},
-    {"set", true, true, "override a scene key: --set contact.mu=0.5 (repeatable)"},
-    {"backend", true, false, "physics backend, same as --set backend=NAME"},
-    {"resume", false, false, "continue the run in --out from its checkpoint"},
-    {"force", false, false, "replace an existing run in --out"},
-    {"checkpoint-seconds", true, false, "wall seconds between checkpoints (default 10)"},
-    {"frames-quakes", true, false, "also record frames through these quakes: 10,11 or 10-12"},
-    {"frames-every", true, false, "interval of those frames (default 0.05s)"},
-    {"frames-contacts", false, false, "record contact forces with every frame (force chains)"},
-    {"no-frames", false, false, "record no trajectory (then no pictures or movies)"},
-    {"help", false, false, "show this help"},
+struct RunArgs {
+  SceneArgs scene;
+  long long quakes = 50;
+  std::string out;
+  bool resume = false, force = false;
+  double checkpointSeconds = 10.0;
+  std::string framesQuakes, framesEvery = "0.05s";
+  bool framesContacts = false, noFrames = false;
 };
 
-// The trajectory's frame plan from --frames-* and --no-frames.
-sim::Result<FramePlan> framePlanFromArgs(const Args& args) {
-  FramePlan plan;
-  plan.enabled = !args.has("no-frames");
-  plan.contacts = args.has("frames-contacts");
-  if (args.has("frames-every") && !args.has("frames-quakes"))
-    return sim::Error{
-        "--frames-every needs --frames-quakes (which quakes to record in slow motion)"};
-  if (args.has("frames-quakes")) {
-    auto list = parseQuakeList(args.get("frames-quakes"), "--frames-quakes");
-    if (!list) return list.error();
-    plan.quakes = *list;
-    auto every = parseSeconds(args.get("frames-every", "0.05s"), "--frames-every");
-    if (!every) return every.error();
-    plan.everySeconds = *every;
+sim::FramePlan framePlan(const RunArgs& a) {
+  sim::FramePlan plan;
+  plan.enabled = !a.noFrames;
+  plan.contacts = a.framesContacts;
+  if (!a.framesQuakes.empty()) {
+    plan.quakes = *sim::parseQuakeList(a.framesQuakes, "--frames-quakes");  // checked by CLI11
+    plan.everySeconds = *sim::parseSeconds(a.framesEvery, "--frames-every");
   }
-  if (!plan.enabled && (args.has("frames-quakes") || args.has("frames-contacts")))
-    return sim::Error{"--no-frames contradicts --frames-quakes and --frames-contacts"};
   return plan;
 }
 
-}  // namespace
+void printSeries(const std::vector<sim::SeriesRow>& rows) {
+  if (rows.empty()) return;
+  std::printf("quake  time[s]      psi      Psi   kinetic[J]  contacts\n");
+  const std::size_t stride = rows.size() > 60 ? rows.size() / 50 : 1;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i % stride != 0 && i + 1 != rows.size()) continue;
+    const auto& r = rows[i];
+    std::printf("%5lld %8.1f %8.5f %8.5f %12.4e %9lld\n", static_cast<long long>(r.quake), r.time,
+                r.psi, r.bigPsi, r.kinetic, static_cast<long long>(r.contacts));
+  }
+}
 
-int runCommand(const std::vector<std::string>& argv) {
-  Args parsed;
-  if (auto exit = parseCommand("run", kRunOptions, argv,
-                               "usage: rubble run SCENE [options]\n"
-                               "       rubble run --resume --out DIR [--quakes N]\n",
-                               parsed))
-    return *exit;
-  const Args* args = &parsed;
-  RunRequest req;
-  req.resume = args->has("resume");
-  req.force = args->has("force");
-  auto quakes = args->getInt("quakes", 50, 0, 100000000);
-  auto cps = args->getDouble("checkpoint-seconds", 10.0, 0.0, 1e6);
-  if (!quakes || !cps) {
-    std::fprintf(stderr, "rubble run: %s\n",
-                 (!quakes ? quakes.error() : cps.error()).message.c_str());
-    return kExitUsage;
-  }
-  req.quakes = *quakes;
-  req.checkpointSeconds = *cps;
-  auto frames = framePlanFromArgs(*args);
-  if (!frames) {
-    std::fprintf(stderr, "rubble run: %s\n", frames.error().message.c_str());
-    return kExitUsage;
-  }
-  req.frames = *frames;
-  if (req.resume) {
-    if (!args->has("out") || !args->positional.empty() || args->has("set")) {
-      std::fprintf(stderr,
-                   "rubble run --resume takes --out DIR and no SCENE or --set: the "
-                   "checkpoint holds the scene\n");
-      return kExitUsage;
-    }
-    for (const char* o : {"frames-quakes", "frames-every", "frames-contacts", "no-frames"})
-      if (args->has(o)) {
-        std::fprintf(stderr,
-                     "rubble run --resume takes no --%s: the trajectory holds the "
-                     "recording plan\n",
-                     o);
-        return kExitUsage;
-      }
-    req.outDir = args->get("out");
+int execute(const RunArgs& a) {
+  sim::RunRequest req;
+  req.resume = a.resume;
+  req.force = a.force;
+  req.quakes = a.quakes;
+  req.checkpointSeconds = a.checkpointSeconds;
+  req.frames = framePlan(a);
+  if (a.resume) {
+    if (a.out.empty() || !a.scene.path.empty() || !a.scene.sets.empty() || !a.scene.backend.empty())
+      return fail("run",
+                  "--resume takes --out DIR and no SCENE, --set or --backend: the checkpoint "
+                  "holds the scene",
+                  kExitUsage);
+    req.outDir = a.out;
   } else {
-    if (args->positional.size() != 1) {
-      std::fprintf(stderr, "rubble run: expected one SCENE file, got %zu (see --help)\n",
-                   args->positional.size());
-      return kExitUsage;
-    }
-    std::vector<std::string> sets = args->all("set");
-    if (args->has("backend")) sets.push_back("backend=" + args->get("backend"));
-    auto scene = loadSceneWithOverrides(args->positional[0], sets);
-    if (!scene) {
-      std::fprintf(stderr, "rubble run: %s\n", scene.error().message.c_str());
-      return kExitUsage;
-    }
+    auto scene = loadScene(a.scene);
+    if (!scene) return fail("run", scene.error().message, kExitUsage);
     req.scene = *scene;
-    req.sceneSource = args->positional[0];
-    req.outDir = args->get("out", "runs/" + scene->name);
+    req.sceneSource = a.scene.path;
+    req.outDir = a.out.empty() ? "runs/" + scene->name : a.out;
   }
-  auto out = executeRun(req);
-  if (!out) {
-    std::fprintf(stderr, "rubble run: %s\n", out.error().message.c_str());
-    return kExitUsage;
-  }
-  const auto& rows = out->series;
-  if (!rows.empty()) {
-    std::printf("quake  time[s]      psi      Psi   kinetic[J]  contacts\n");
-    const std::size_t stride = rows.size() > 60 ? rows.size() / 50 : 1;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (i % stride != 0 && i + 1 != rows.size()) continue;
-      const auto& r = rows[i];
-      std::printf("%5lld %8.1f %8.5f %8.5f %12.4e %9lld\n", static_cast<long long>(r.quake), r.time,
-                  r.psi, r.bigPsi, r.kinetic, static_cast<long long>(r.contacts));
-    }
-  }
+  InterruptGuard interrupt;
+  std::unique_ptr<Progress> bar;
+  sim::RunHooks hooks;
+  hooks.stop = &InterruptGuard::stop();
+  hooks.onWarning = [](const std::string& m) {
+    std::fprintf(stderr, "rubble run: warning: %s\n", m.c_str());
+  };
+  hooks.onPeriodEnd = [&](const sim::SeriesRow& row, const sim::World& world) {
+    if (!bar)
+      bar = std::make_unique<Progress>(world.scene().name, static_cast<double>(a.quakes), "quakes");
+    char extra[64];
+    std::snprintf(extra, sizeof extra, "Psi %.3f", row.bigPsi);
+    bar->update(static_cast<double>(row.quake), extra);
+  };
+  auto out = sim::executeRun(req, hooks);
+  if (bar) bar->finish();
+  if (!out) return fail("run", out.error().message, kExitUsage);
+  printSeries(out->series);
   std::printf("%s: %lld steps in %.2f s wall (%.2f us/step); files in %s\n",
               out->completed ? "completed" : (out->interrupted ? "interrupted" : "stopped"),
               static_cast<long long>(out->steps), out->wallSeconds, out->usPerStep(),
               req.outDir.c_str());
   if (!out->failure.empty()) {
-    std::fprintf(stderr,
-                 "rubble run: health check failed: %s\nseries so far and summary written "
-                 "to %s; checkpoint.bin holds the last period end before it\n",
-                 out->failure.c_str(), req.outDir.c_str());
+    std::fprintf(
+        stderr,
+        "rubble run: health check failed: %s\nseries so far and summary written to %s; %s\n",
+        out->failure.c_str(), req.outDir.c_str(),
+        out->checkpointed
+            ? "checkpoint.bin holds the last period end before it (rubble run --resume)"
+            : "it failed before its first period end, so there is no checkpoint");
     return kExitFailure;
   }
   return out->interrupted ? kExitInterrupted : kExitOk;
+}
+
+}  // namespace
+
+Action defineRun(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  app.footer(
+      "usage: rubble run SCENE [options]\n       rubble run --resume --out DIR [--quakes N]");
+  addSceneOptions(app, a->scene, true);
+  app.add_option("--quakes", a->quakes, "quakes to run after the initial collapse (default 50)")
+      ->check(wholeIn(0LL, 100000000LL));
+  app.add_option("--out", a->out, "run directory (default runs/<scene name>)");
+  auto* resume =
+      app.add_flag("--resume", a->resume, "continue the run in --out from its checkpoint");
+  auto* force = app.add_flag("--force", a->force, "replace an existing run in --out");
+  force->excludes(resume);
+  app.add_option("--checkpoint-seconds", a->checkpointSeconds,
+                 "wall seconds between checkpoints (default 10)")
+      ->check(numberIn(0.0, 1e6));
+  auto* fq = app.add_option("--frames-quakes", a->framesQuakes,
+                            "also record frames through these quakes: 10,11 or 10-12")
+                 ->check(quakeListCheck());
+  auto* fe =
+      app.add_option("--frames-every", a->framesEvery, "interval of those frames (default 0.05s)")
+          ->check(durationCheck());
+  fe->needs(fq);
+  auto* fc = app.add_flag("--frames-contacts", a->framesContacts,
+                          "record contact forces with every frame (force chains)");
+  auto* nf =
+      app.add_flag("--no-frames", a->noFrames, "record no trajectory (then no pictures or movies)");
+  nf->excludes(fq)->excludes(fc);
+  // A resumed run records as it started: the trajectory holds the recording plan.
+  for (CLI::Option* o : {fq, fe, fc, nf}) resume->excludes(o);
+  return [a] { return execute(*a); };
 }
 
 }  // namespace rubble::app

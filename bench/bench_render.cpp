@@ -24,10 +24,18 @@ using namespace rubble;
 // n grains of the paper's populations (20 % large) on a hexagonal lattice inside a disk, about
 // as dense as a collapsed pile (large grains overlap their neighbours a little: the renderer
 // does not care).
-sim::Snapshot pile(int n, std::uint64_t seed = 7) {
-  sim::Snapshot s;
-  s.scene = "bench";
-  s.backend = "soft";
+// A model and one frame of it.
+struct Pile {
+  sim::PileModel model;
+  sim::Snapshot frame;
+  operator sim::PileFrame() const { return {&model, &frame}; }  // NOLINT: implicit by design
+};
+
+Pile pile(int n, std::uint64_t seed = 7) {
+  Pile p;
+  sim::Snapshot& s = p.frame;
+  p.model.scene = "bench";
+  p.model.backend = "soft";
   s.periodEnd = true;
   std::mt19937_64 bits(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -40,11 +48,11 @@ sim::Snapshot pile(int n, std::uint64_t seed = 7) {
       const bool large = u(bits) < 0.2;
       s.x.push_back(x);
       s.y.push_back(y);
-      s.radius.push_back(large ? 0.8 + 0.4 * u(bits) : 0.4 + 0.2 * u(bits));
-      s.large.push_back(large ? 1 : 0);
+      p.model.radius.push_back(large ? 0.8 + 0.4 * u(bits) : 0.4 + 0.2 * u(bits));
+      p.model.large.push_back(large ? 1 : 0);
       s.angle.push_back(6.28 * u(bits));
     }
-  return s;
+  return p;
 }
 
 // CPU seconds used by the whole process so far, every thread (llvmpipe's and x264's included):
@@ -81,17 +89,17 @@ render::FigureStyle panelStyle(int size, bool marks) {
 
 void BM_RenderFrame(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0)), size = static_cast<int>(st.range(1));
-  const sim::Snapshot s = pile(n);
+  const Pile s = pile(n);
   const render::FigureStyle style = panelStyle(size, st.range(2) != 0);
   const double cpu0 = processCpuSeconds();
   for (auto _ : st) {
-    auto list = render::buildFigure({&s}, {""}, colormap(), style);
+    auto list = render::buildFigure({s}, {""}, colormap(), style);
     if (!renderer().render(*list)) st.SkipWithError("render failed");
     benchmark::DoNotOptimize(renderer().image().rgba.data());
   }
   st.counters["all_threads_cpu_ms"] =
       1e3 * (processCpuSeconds() - cpu0) / static_cast<double>(st.iterations());
-  st.counters["grains"] = static_cast<double>(s.size());
+  st.counters["grains"] = static_cast<double>(s.frame.size());
   st.counters["pixels"] = static_cast<double>(renderer().image().width) * renderer().image().height;
 }
 BENCHMARK(BM_RenderFrame)
@@ -107,8 +115,8 @@ BENCHMARK(BM_RenderFrame)
 // Where a 1000-grain 1024² frame's time goes: the full list, then only its disks, only its
 // segments (colour bar, one rectangle per pixel row), only its texts, nothing but the clear.
 void BM_RenderParts(benchmark::State& st) {
-  const sim::Snapshot s = pile(1000);
-  render::DrawList list = *render::buildFigure({&s}, {""}, colormap(), panelStyle(1024, false));
+  const Pile s = pile(1000);
+  render::DrawList list = *render::buildFigure({s}, {""}, colormap(), panelStyle(1024, false));
   const int part = static_cast<int>(st.range(0));
   if (part != 0 && part != 1) list.disks.clear();
   if (part != 0 && part != 2) list.lines.clear();
@@ -124,16 +132,16 @@ BENCHMARK(BM_RenderParts)
 
 // The GL-free part alone: snapshot to draw list.
 void BM_BuildDrawList(benchmark::State& st) {
-  const sim::Snapshot s = pile(static_cast<int>(st.range(0)));
+  const Pile s = pile(static_cast<int>(st.range(0)));
   const render::FigureStyle style = panelStyle(1024, false);
-  for (auto _ : st) benchmark::DoNotOptimize(render::buildFigure({&s}, {""}, colormap(), style));
+  for (auto _ : st) benchmark::DoNotOptimize(render::buildFigure({s}, {""}, colormap(), style));
 }
 BENCHMARK(BM_BuildDrawList)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 // PNG of a rendered 1000-grain 1024² frame: zlib level and libpng's row filters.
 void BM_PngEncode(benchmark::State& st) {
-  const sim::Snapshot s = pile(1000);
-  auto list = render::buildFigure({&s}, {""}, colormap(), panelStyle(1024, false));
+  const Pile s = pile(1000);
+  auto list = render::buildFigure({s}, {""}, colormap(), panelStyle(1024, false));
   renderer().render(*list);
   const render::Image image = renderer().image();
   const render::PngOptions o{static_cast<int>(st.range(0)), st.range(1) != 0};
@@ -156,17 +164,17 @@ BENCHMARK(BM_PngEncode)
 // encoder sees motion): render + encode per frame, reported as frames/s.
 void BM_Movie1080p(benchmark::State& st) {
   const bool encodeOnly = st.range(0) != 0;
-  sim::Snapshot s = pile(1000);
+  Pile s = pile(1000);
   render::FigureStyle style = panelStyle(0, false);
   style.width = 1920;
   style.height = 1080;
-  style.view = render::fitView({&s}, 0.1);
+  style.view = render::fitView({s}, 0.1);
   const std::string path =
       (std::filesystem::temp_directory_path() / "rubble_bench_movie.mp4").string();
   std::mt19937_64 bits(1);
   std::normal_distribution<double> jitter(0.0, 0.02);
   constexpr int kFrames = 300;
-  auto list = render::buildFigure({&s}, {""}, colormap(), style);
+  auto list = render::buildFigure({s}, {""}, colormap(), style);
   renderer().render(*list);
   const render::Image still = renderer().image();
   const double cpu0 = processCpuSeconds();
@@ -177,11 +185,11 @@ void BM_Movie1080p(benchmark::State& st) {
         (*movie)->addFrame(still);
         continue;
       }
-      for (std::size_t i = 0; i < s.size(); ++i) {
-        s.x[i] += jitter(bits);
-        s.y[i] += jitter(bits);
+      for (std::size_t i = 0; i < s.frame.size(); ++i) {
+        s.frame.x[i] += jitter(bits);
+        s.frame.y[i] += jitter(bits);
       }
-      auto frame = render::buildFigure({&s}, {""}, colormap(), style);
+      auto frame = render::buildFigure({s}, {""}, colormap(), style);
       renderer().render(*frame);
       (*movie)->addFrame(renderer().image());
     }

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
       s += w.model().mass[i] * (w.state().x[i] * w.state().x[i] + w.state().y[i] * w.state().y[i]);
     return s;
   }();
-  const double after = e.kinetic + e.rotational + e.contact + fieldNormal;
+  const double after = e.kinetic() + e.contact + fieldNormal;
   std::printf("| quantity | value [J] |\n|---|---|\n");
   std::printf("| Σ m_i (g/R_ast) r_i² sinh²(T_S√(g/R_ast)), the settled pile's grains | %.2f |\n",
               (g / rAst) * sumMr2 * sinh2);

@@ -24,11 +24,11 @@
 #include <vector>
 
 #include "render/plot/plot.h"
-#include "sim/io/atomic_file.h"
 #include "sim/backend.h"
 #include "sim/contact_restitution.h"
-#include "sim/observables.h"
+#include "sim/io/atomic_file.h"
 #include "sim/io/scene_io.h"
+#include "sim/observables.h"
 #include "sim/world.h"
 
 namespace {
@@ -108,14 +108,14 @@ double restitutionError(const SceneDef& cfg) {
 struct Settled {
   GrainModel model;
   GrainState state;
-  std::vector<std::uint8_t> history;  // soft contact history, so restarts keep the springs
+  std::vector<ContactHistoryEntry> contacts;  // soft contact history: restarts keep the springs
 };
 
 Settled settle(const SceneDef& ref) {
   auto w = std::move(*World::create(ref));
   while (w->step() != StepOutcome::PeriodEnd) {
   }
-  return {w->model(), w->state(), w->backend().saveHistory()};
+  return {w->model(), w->state(), w->save().contacts};
 }
 
 // Runs one full period starting at quake 1 from the settled state; returns positions, and the
@@ -137,8 +137,12 @@ QuakeOutcome oneQuake(const SceneDef& s, const Settled& st) {
   }
   World& w = **created;
   w.setClock(1, 0, 0);
-  w.stateChanged();
-  if (s.backend == "soft") (void)w.backend().restoreHistory(st.history);
+  w.stateChanged();           // forces in the field of t = T
+  if (s.backend == "soft") {  // the settled springs back, forces as just computed
+    WorldState springs = w.save();
+    springs.contacts = st.contacts;
+    (void)w.restore(springs);
+  }
   const double g = s.field.g, om = std::sqrt(g / w.rAst());
   double sumMr2 = 0.0;
   for (std::size_t i = 0; i < st.model.size(); ++i)
@@ -156,7 +160,7 @@ QuakeOutcome oneQuake(const SceneDef& s, const Settled& st) {
   for (std::size_t i = 0; i < w.model().size(); ++i)
     fieldNormal += 0.5 * om * om * w.model().mass[i] *
                    (w.state().x[i] * w.state().x[i] + w.state().y[i] * w.state().y[i]);
-  q.injected = e.kinetic + e.rotational + e.contact + fieldNormal - before;
+  q.injected = e.kinetic() + e.contact + fieldNormal - before;
   q.afterQuake = w.state();
   for (;;) {
     const StepOutcome r = w.step();

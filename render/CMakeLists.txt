@@ -1,9 +1,10 @@
-# render/: GL-free scene building, the OSMesa renderer, PNG, movies (rubble_render) and plots
-# (rubble_plot, render/plot/). Depends on sim's public snapshot headers only.
+# render/: GL-free scene building, the OSMesa renderer, PNG, movies and the picture entry points
+# (rubble_render: render/pictures.h), and plots (rubble_plot, render/plot/). Depends on sim/ and
+# sim/io/ (trajectories), never the other way round.
 #
 # OSMesa comes through pkg-config, never through CMake's FindOpenGL module: libGL linked beside
 # libOSMesa takes over the gl* entry points and silently breaks the off-screen context
-# (DESIGN.md §6).
+# (docs/RENDERING.md).
 # Plots (PLplot) need no GL and are always built; the OSMesa renderer only with RUBBLE_WITH_RENDER.
 add_subdirectory(plot)
 if(NOT RUBBLE_WITH_RENDER)
@@ -27,6 +28,7 @@ add_library(rubble_render STATIC
   gl_context.cpp
   image.cpp
   movie_writer.cpp
+  pictures.cpp
   png_io.cpp
   renderer.cpp
   scene_builder.cpp

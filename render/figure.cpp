@@ -19,10 +19,13 @@ DiskStyle defaultDiskStyle(double smallGrainRadiusPx) {
   return d;
 }
 
-sim::Result<DrawList> buildFigure(const std::vector<const sim::Snapshot*>& panels,
+sim::Result<DrawList> buildFigure(const std::vector<sim::PileFrame>& panels,
                                   const std::vector<std::string>& labels, const Colormap& colormap,
                                   const FigureStyle& style) {
   if (panels.empty()) return sim::Error{"a figure needs at least one snapshot"};
+  for (const sim::PileFrame& p : panels)
+    if (!p.model || !p.frame || p.frame->size() != p.model->size())
+      return sim::Error{"a figure panel's frame does not match its pile model"};
   if (labels.size() != panels.size())
     return sim::Error{"a figure of " + std::to_string(panels.size()) + " panels got " +
                       std::to_string(labels.size()) + " labels"};
@@ -40,24 +43,26 @@ sim::Result<DrawList> buildFigure(const std::vector<const sim::Snapshot*>& panel
   list.height = layout.height;
   list.background = style.background;
   const View view = style.view ? *style.view : fitView(panels);
-  const ColorScale scale = style.scale ? *style.scale : radiusScale(colormap.kind(), panels);
+  std::vector<const sim::PileModel*> models;
+  for (const sim::PileFrame& p : panels) models.push_back(p.model);
+  const ColorScale scale = style.scale ? *style.scale : radiusScale(colormap.kind(), models);
   double rSmall = std::numeric_limits<double>::infinity();
-  for (const sim::Snapshot* s : panels)
-    for (double r : s->radius) rSmall = std::min(rSmall, r);
+  for (const sim::PileModel* m : models)
+    for (double r : m->radius) rSmall = std::min(rSmall, r);
   const PanelMapping first{layout.panels[0], view};
   list.diskStyle = style.disks ? *style.disks : defaultDiskStyle(rSmall * first.scale());
   for (int k = 0; k < n; ++k) {
     const PanelMapping map{layout.panels[static_cast<std::size_t>(k)], view};
-    addGrains(list, *panels[static_cast<std::size_t>(k)], map, colormap, scale, style.panel);
-    addForceChains(list, *panels[static_cast<std::size_t>(k)], map, style.panel);
-    addOverlays(list, *panels[static_cast<std::size_t>(k)], map.rect,
-                labels[static_cast<std::size_t>(k)], style.panel);
+    const sim::PileFrame& panel = panels[static_cast<std::size_t>(k)];
+    addGrains(list, panel, map, colormap, scale, style.panel);
+    addForceChains(list, panel, map, style.panel);
+    addOverlays(list, panel, map.rect, labels[static_cast<std::size_t>(k)], style.panel);
   }
   if (style.colorBar) addColorBar(list, layout.colorBar, colormap, scale, style.panel);
   return list;
 }
 
-sim::Status renderFigure(Renderer& renderer, const std::vector<const sim::Snapshot*>& panels,
+sim::Status renderFigure(Renderer& renderer, const std::vector<sim::PileFrame>& panels,
                          const std::vector<std::string>& labels, const Colormap& colormap,
                          const FigureStyle& style) {
   auto list = buildFigure(panels, labels, colormap, style);

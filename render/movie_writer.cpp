@@ -10,6 +10,7 @@ extern "C" {
 #include <cstdio>
 
 #include "render/png_io.h"
+#include "sim/io/atomic_file.h"
 
 namespace rubble::render {
 namespace {
@@ -65,7 +66,7 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
                       "instead with --frames-dir DIR"};
   std::unique_ptr<MovieWriter> w(new MovieWriter);
   w->path_ = path;
-  w->tmpPath_ = path + ".tmp";
+  w->tmpPath_ = sim::temporaryPathFor(path);
   w->options_ = o;
   w->av_ = std::make_unique<Av>();
   Av& av = *w->av_;

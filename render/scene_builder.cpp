@@ -28,25 +28,27 @@ float PanelMapping::py(double y) const {
   return static_cast<float>(rect.y + 0.5 * rect.h - (y - view.cy) * scale());
 }
 
-View fitView(const std::vector<const sim::Snapshot*>& snapshots, double margin) {
+View fitView(const std::vector<sim::PileFrame>& panels, double margin) {
   double extent = 0.0;
-  for (const sim::Snapshot* s : snapshots)
-    for (std::size_t i = 0; i < s->size(); ++i)
-      extent = std::max(extent, std::max(std::abs(s->x[i]), std::abs(s->y[i])) + s->radius[i]);
+  for (const sim::PileFrame& p : panels) {
+    const sim::Snapshot& s = *p.frame;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      extent = std::max(extent, std::max(std::abs(s.x[i]), std::abs(s.y[i])) + p.model->radius[i]);
+  }
   View v;
   v.halfWidth = extent > 0.0 ? extent * (1.0 + margin) : 1.0;
   return v;
 }
 
-ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::Snapshot*>& snapshots) {
+ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::PileModel*>& models) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double lo = kInf, hi = -kInf, maxSmall = -kInf, minLarge = kInf;
-  for (const sim::Snapshot* s : snapshots)
-    for (std::size_t i = 0; i < s->size(); ++i) {
-      const double r = s->radius[i];
+  for (const sim::PileModel* m : models)
+    for (std::size_t i = 0; i < m->size(); ++i) {
+      const double r = m->radius[i];
       lo = std::min(lo, r);
       hi = std::max(hi, r);
-      if (s->large[i])
+      if (m->large[i])
         minLarge = std::min(minLarge, r);
       else
         maxSmall = std::max(maxSmall, r);
@@ -60,8 +62,10 @@ ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::Snapshot*
   return {mid - half, mid + half};
 }
 
-void addGrains(DrawList& list, const sim::Snapshot& s, const PanelMapping& map,
+void addGrains(DrawList& list, const sim::PileFrame& p, const PanelMapping& map,
                const Colormap& colormap, const ColorScale& scale, const PanelStyle& style) {
+  const sim::Snapshot& s = *p.frame;
+  const std::vector<double>& radius = p.model->radius;
   const bool fade = style.chains && s.hasContacts;
   const float k = static_cast<float>(map.scale());
   list.disks.reserve(list.disks.size() + s.size());
@@ -69,8 +73,8 @@ void addGrains(DrawList& list, const sim::Snapshot& s, const PanelMapping& map,
     DiskItem d;
     d.x = map.px(s.x[i]);
     d.y = map.py(s.y[i]);
-    d.r = static_cast<float>(s.radius[i]) * k;
-    d.fill = colormap.sample(scale.unit(s.radius[i]));
+    d.r = static_cast<float>(radius[i]) * k;
+    d.fill = colormap.sample(scale.unit(radius[i]));
     if (fade) d.fill = mix(d.fill, list.background, style.chainFade);
     d.mark = style.marks;
     d.markAngle = -static_cast<float>(s.angle[i]);  // world counter-clockwise, image y down
@@ -78,8 +82,9 @@ void addGrains(DrawList& list, const sim::Snapshot& s, const PanelMapping& map,
   }
 }
 
-void addForceChains(DrawList& list, const sim::Snapshot& s, const PanelMapping& map,
+void addForceChains(DrawList& list, const sim::PileFrame& p, const PanelMapping& map,
                     const PanelStyle& style) {
+  const sim::Snapshot& s = *p.frame;
   if (!style.chains || !s.hasContacts || s.contacts.empty()) return;
   double sum = 0.0;
   std::size_t pushing = 0;
@@ -91,7 +96,7 @@ void addForceChains(DrawList& list, const sim::Snapshot& s, const PanelMapping& 
   if (pushing == 0) return;
   const double mean = sum / static_cast<double>(pushing);
   double rSmall = std::numeric_limits<double>::infinity();
-  for (double r : s.radius) rSmall = std::min(rSmall, r);
+  for (double r : p.model->radius) rSmall = std::min(rSmall, r);
   const double unitPx = rSmall * map.scale();
   for (const auto& c : s.contacts) {
     if (c.fn <= 0.0) continue;
@@ -115,7 +120,7 @@ std::string timeLabel(const sim::Snapshot& s) {
 
 std::string psiLabel(const sim::Snapshot& s) { return formatNumber("Ψ = %.3f", s.bigPsi); }
 
-std::string sourceLabel(const sim::Snapshot& s) { return s.scene + " · " + s.backend; }
+std::string sourceLabel(const sim::PileModel& m) { return m.scene + " · " + m.backend; }
 
 std::string panelLetter(int index) {
   std::string letters;
@@ -123,8 +128,9 @@ std::string panelLetter(int index) {
   return "(" + letters + ")";
 }
 
-void addOverlays(DrawList& list, const sim::Snapshot& s, const Rect& panel,
+void addOverlays(DrawList& list, const sim::PileFrame& p, const Rect& panel,
                  const std::string& label, const PanelStyle& style) {
+  const sim::Snapshot& s = *p.frame;
   const int size = overlaySize(panel);
   const float pad = 0.4f * static_cast<float>(size);
   const float left = panel.x + pad, right = panel.x + panel.w - pad;
@@ -137,11 +143,11 @@ void addOverlays(DrawList& list, const sim::Snapshot& s, const Rect& panel,
   list.texts.push_back({quakeLabel(s), right, top, size, false, style.text, TextAnchor::TopRight});
   list.texts.push_back(
       {timeLabel(s), right, top + line, size, false, style.text, TextAnchor::TopRight});
-  if (s.shaking())
+  if (p.shaking())
     list.texts.push_back({"shaking", right, top + 2 * line, size, true,
                           Color{0.7f, 0.1f, 0.1f, 1.0f}, TextAnchor::TopRight});
   list.texts.push_back(
-      {sourceLabel(s), left, bottom, size, false, style.text, TextAnchor::BottomLeft});
+      {sourceLabel(*p.model), left, bottom, size, false, style.text, TextAnchor::BottomLeft});
   list.texts.push_back(
       {psiLabel(s), right, bottom, size, false, style.text, TextAnchor::BottomRight});
 }

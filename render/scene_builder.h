@@ -41,23 +41,23 @@ struct PanelMapping {
   float py(double y) const;
 };
 
-/// A view holding every grain of every snapshot, with `margin` (fraction of the half-width).
-View fitView(const std::vector<const sim::Snapshot*>& snapshots, double margin = 0.04);
+/// A view holding every grain of every panel, with `margin` (fraction of the half-width).
+View fitView(const std::vector<sim::PileFrame>& panels, double margin = 0.04);
 /// Radius range of the colour scale. Sequential: [min R, max R]. Diverging: centred on the gap
 /// between the populations (max small R + min large R) / 2, so small grains take one hue and
 /// large the other, half-width reaching the farthest radius; [0.2, 1.2] for the paper.
-ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::Snapshot*>& snapshots);
+ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::PileModel*>& models);
 
-/// Grains of `s` as disks; fill = colormap(scale.unit(R)), faded when chains are drawn.
-void addGrains(DrawList& list, const sim::Snapshot& s, const PanelMapping& map,
+/// Grains of a frame as disks; fill = colormap(scale.unit(R)), faded when chains are drawn.
+void addGrains(DrawList& list, const sim::PileFrame& frame, const PanelMapping& map,
                const Colormap& colormap, const ColorScale& scale, const PanelStyle& style);
 /// Contact-force chains: one segment between the centres of each pair with f_n > 0, half-width
 /// proportional to f_n / mean f_n; nothing when the snapshot holds no contacts.
-void addForceChains(DrawList& list, const sim::Snapshot& s, const PanelMapping& map,
+void addForceChains(DrawList& list, const sim::PileFrame& frame, const PanelMapping& map,
                     const PanelStyle& style);
 /// Corner texts: `label` (bold, top left), quake and time (top right), scene and backend
 /// (bottom left), Ψ (bottom right). Only the label when style.overlays is off.
-void addOverlays(DrawList& list, const sim::Snapshot& s, const Rect& panel,
+void addOverlays(DrawList& list, const sim::PileFrame& frame, const Rect& panel,
                  const std::string& label, const PanelStyle& style);
 /// A vertical colour bar in `strip`, small radii at the bottom, with ticks and a title.
 void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
@@ -68,7 +68,7 @@ void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
 std::string quakeLabel(const sim::Snapshot& s);
 std::string timeLabel(const sim::Snapshot& s);
 std::string psiLabel(const sim::Snapshot& s);
-std::string sourceLabel(const sim::Snapshot& s);
+std::string sourceLabel(const sim::PileModel& m);
 /// Panel letter "(a)", "(b)", … for index 0, 1, ….
 std::string panelLetter(int index);
 /// Tick values for [lo, hi]: multiples of a 1-2-2.5-5 step giving 3 to 7 ticks.

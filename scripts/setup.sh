@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   libeigen3-dev libtomlplusplus-dev            # sim: fits, scene files
+  nlohmann-json3-dev libcli11-dev              # sim/io: JSON files; app: command lines
   libbox2d-dev                                 # sim/backends/box2d
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core   # render
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # movies (H.264 via libx264)

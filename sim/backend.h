@@ -30,6 +30,13 @@ struct ContactSample {
   bool sliding = false;        ///< at the Coulomb limit |F_t| = μ f_n
 };
 
+/// One touching pair's tangential spring, the history a soft contact carries between steps.
+struct ContactHistoryEntry {
+  std::uint32_t i = 0, j = 0;  ///< grain indices, i < j
+  double xi = 0.0;             ///< tangential displacement ξ [m] along t̂ = (-n_y, n_x)
+  bool operator==(const ContactHistoryEntry&) const = default;
+};
+
 /// Contact statistics; counters accumulate until resetCounters().
 struct ContactTotals {
   std::int64_t contacts = 0;             ///< touching grain pairs now
@@ -38,6 +45,7 @@ struct ContactTotals {
   std::int64_t slidingSteps = 0;         ///< Σ over steps of sliding pairs (since reset)
   double maxOverlapRatio = 0.0;          ///< max over steps of δ / min(R_i, R_j) (since reset)
   std::uint32_t worstI = 0, worstJ = 0;  ///< the pair that reached maxOverlapRatio
+  bool operator==(const ContactTotals&) const = default;
 };
 
 class Backend {
@@ -67,9 +75,16 @@ class Backend {
   }
   /// Elastic energy stored in the contacts now [J] (0 for rigid backends).
   virtual double contactEnergy(const GrainModel& model, const GrainState& state) const = 0;
-  /// Contact history, for checkpoints; restoreHistory() after attach() brings it back.
-  virtual std::vector<std::uint8_t> saveHistory() const = 0;
-  virtual Status restoreHistory(const std::vector<std::uint8_t>& bytes) = 0;
+  /// The contact history now (World::save): every touching pair that carries state, in (i, j)
+  /// order; empty for a backend that keeps none between steps.
+  virtual void saveContacts(std::vector<ContactHistoryEntry>& out) const = 0;
+  /// Takes over a saved state (World::restore) without recomputing anything in it: rebuilds what
+  /// the backend derives from the grains, then sets the contact history and the counters. The
+  /// forces in `state` are kept as saved, since Verlet's next half-kick uses them. Errors: a
+  /// history this backend cannot hold (a pair that is not near, or any history for Box2D).
+  virtual Status restore(const GrainModel& model, const GrainState& state,
+                         const std::vector<ContactHistoryEntry>& contacts,
+                         const ContactTotals& counters) = 0;
 };
 
 /// One row of the backend table.

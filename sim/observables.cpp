@@ -46,6 +46,13 @@ double kineticEnergy(const GrainModel& model, const GrainState& state) {
   return 0.5 * e;
 }
 
+double translationalEnergy(const GrainModel& model, const GrainState& state) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < model.size(); ++i)
+    e += model.mass[i] * (state.vx[i] * state.vx[i] + state.vy[i] * state.vy[i]);
+  return 0.5 * e;
+}
+
 double rotationalEnergy(const GrainModel& model, const GrainState& state) {
   double e = 0.0;
   for (std::size_t i = 0; i < model.size(); ++i)

@@ -1,5 +1,6 @@
 #pragma once
-// Observables of a configuration (DESIGN.md §3, paper §III). Pure functions of model and state.
+// Observables of a configuration (docs/OBSERVABLES.md, paper §III). Pure functions of model and
+// state.
 
 #include "sim/grains.h"
 
@@ -14,8 +15,10 @@ double largeAreaFraction(const GrainModel& model);
 /// Ψ = (ψ - 1)/(ψ_max - 1) (paper eq. 4): 0 mixed, 1 fully segregated.
 double normalizedPsi(const GrainModel& model, const GrainState& state);
 
-/// Translational plus rotational kinetic energy [J].
+/// Kinetic energy, translational plus rotational [J]: series.csv's `kinetic`.
 double kineticEnergy(const GrainModel& model, const GrainState& state);
+/// Translational kinetic energy Σ m_i |v_i|² / 2 [J].
+double translationalEnergy(const GrainModel& model, const GrainState& state);
 /// Rotational kinetic energy Σ J_i ω_i² / 2 [J] (0 for frozen rotation).
 double rotationalEnergy(const GrainModel& model, const GrainState& state);
 /// Largest grain speed |v_i| [m/s].

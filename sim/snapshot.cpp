@@ -7,27 +7,31 @@
 
 namespace rubble::sim {
 
-bool Snapshot::shaking() const {
-  // A period-end frame sits at t = (N + 1) T, just before quake N + 1 starts: not shaking.
+bool PileModel::shaking(double time, bool periodEnd) const {
   if (periodEnd || quakePeriod <= 0.0) return false;
   const double n = std::floor(time / quakePeriod);
   return n >= 1.0 && time - n * quakePeriod < quakeDuration;
 }
 
+PileModel pileModelOf(const World& world) {
+  PileModel m;
+  m.scene = world.scene().name;
+  m.backend = world.scene().backend;
+  m.rAst = world.rAst();
+  m.quakePeriod = world.scene().quake.period;
+  m.quakeDuration = world.scene().quake.duration;
+  m.radius = world.model().radius;
+  m.large = world.model().large;
+  return m;
+}
+
 Snapshot takeSnapshot(const World& world, bool withContacts) {
   Snapshot s;
-  s.scene = world.scene().name;
-  s.backend = world.scene().backend;
   s.quake = world.period();
   s.stepInPeriod = world.stepInPeriod();
   s.periodEnd = world.stepInPeriod() >= world.stepsPerPeriod();
   s.time = world.time();
   s.bigPsi = normalizedPsi(world.model(), world.state());
-  s.rAst = world.rAst();
-  s.quakePeriod = world.scene().quake.period;
-  s.quakeDuration = world.scene().quake.duration;
-  s.radius = world.model().radius;
-  s.large = world.model().large;
   s.x = world.state().x;
   s.y = world.state().y;
   s.angle = world.state().angle;

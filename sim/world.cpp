@@ -35,8 +35,8 @@ Result<std::unique_ptr<World>> World::create(const SceneDef& scene) {
   return create(scene, std::move(model), std::move(state));
 }
 
-Result<std::unique_ptr<World>> World::create(const SceneDef& scene, GrainModel model,
-                                             GrainState state) {
+Result<std::unique_ptr<World>> World::build(const SceneDef& scene, GrainModel model,
+                                            GrainState state) {
   if (model.size() != state.size() || model.size() == 0)
     return Error{"the world needs at least one grain and a state for every grain"};
   auto backend = createBackend(scene);
@@ -44,6 +44,62 @@ Result<std::unique_ptr<World>> World::create(const SceneDef& scene, GrainModel m
   std::unique_ptr<World> w(
       new World(scene, std::move(model), std::move(state), std::move(backend.value())));
   return w;
+}
+
+Result<std::unique_ptr<World>> World::create(const SceneDef& scene, GrainModel model,
+                                             GrainState state) {
+  auto w = build(scene, std::move(model), std::move(state));
+  if (w) (*w)->stateChanged();
+  return w;
+}
+
+Result<std::unique_ptr<World>> World::fromState(const SceneDef& scene, GrainModel model,
+                                                const WorldState& state) {
+  if (state.grains.size() != model.size())
+    return Error{"the saved state holds " + std::to_string(state.grains.size()) +
+                 " grains, the model " + std::to_string(model.size())};
+  auto w = build(scene, std::move(model), state.grains);
+  if (!w) return w;
+  if (Status s = (*w)->restore(state); !s) return s.error();
+  return w;
+}
+
+WorldState World::save() const {
+  WorldState s;
+  s.clock = {period_, stepInPeriod_, stepsTaken_, integratedInPeriod_, skippedRest_};
+  s.grains = state_;
+  backend_->saveContacts(s.contacts);
+  s.counters = backend_->totals();
+  return s;
+}
+
+Status World::restore(const WorldState& s) {
+  const std::size_t n = model_.size();
+  const GrainState& g = s.grains;
+  for (const auto* v : {&g.x, &g.y, &g.vx, &g.vy, &g.angle, &g.omega, &g.fx, &g.fy, &g.torque})
+    if (v->size() != n)
+      return Error{"the saved state has an array of " + std::to_string(v->size()) +
+                   " grains where the world has " + std::to_string(n)};
+  const WorldClock& c = s.clock;
+  if (c.period < 0 || c.stepInPeriod < 0 || c.stepInPeriod > stepsPerPeriod_ ||
+      c.integratedInPeriod < 0 || c.integratedInPeriod > c.stepInPeriod || c.stepsTaken < 0)
+    return Error{"the saved clock (period " + std::to_string(c.period) + ", step " +
+                 std::to_string(c.stepInPeriod) + ") does not fit this world's " +
+                 std::to_string(stepsPerPeriod_) + " steps per period"};
+  const WorldState before = save();
+  if (Status st = backend_->restore(model_, g, s.contacts, s.counters); !st) {
+    (void)backend_->restore(model_, before.grains, before.contacts, before.counters);
+    return st.error();
+  }
+  state_ = g;
+  period_ = c.period;
+  stepInPeriod_ = c.stepInPeriod;
+  stepsTaken_ = c.stepsTaken;
+  integratedInPeriod_ = c.integratedInPeriod;
+  skippedRest_ = c.skippedRest;
+  energyCheckArmed_ = false;  // the growth check compares two samples of one stretch of stepping
+  failure_.clear();
+  return okStatus();
 }
 
 World::World(const SceneDef& scene, GrainModel model, GrainState state, std::unique_ptr<Backend> b)
@@ -66,7 +122,6 @@ World::World(const SceneDef& scene, GrainModel model, GrainState state, std::uni
   // Whole steps per period so that every quake starts on a step boundary.
   stepsPerPeriod_ = static_cast<std::int64_t>(std::ceil(scene_.quake.period / wanted - 1e-9));
   dt_ = scene_.quake.period / static_cast<double>(stepsPerPeriod_);
-  backend_->attach(model_, state_, fieldSample(0.0));
 }
 
 double World::time() const {
@@ -138,8 +193,7 @@ bool World::atRest() const {
   if (sinceQuake < scene_.rest.minSettle) return false;
   const double n = static_cast<double>(model_.size());
   // Translation only: grains with a large J* keep spinning in place long after the pile is still.
-  return (kineticEnergy(model_, state_) - rotationalEnergy(model_, state_)) / n <
-             scene_.rest.keThreshold &&
+  return translationalEnergy(model_, state_) / n < scene_.rest.keThreshold &&
          maxSpeed(state_) < scene_.rest.speedThreshold;
 }
 
@@ -183,7 +237,7 @@ bool World::checkHealth() {
       energyCheckArmed_ = false;
     } else {
       const Energies e = energies();
-      const double scale = e.kinetic + e.rotational + e.contact;
+      const double scale = e.kinetic() + e.contact;
       if (energyCheckArmed_ &&
           e.total() - energyAtCheck_ >
               scene_.health.energyGrowth * (scaleAtCheck_ + scale) + 1e-9 * std::abs(e.field)) {
@@ -204,11 +258,8 @@ bool World::checkHealth() {
 
 Energies World::energies() const {
   Energies e;
-  for (std::size_t i = 0; i < model_.size(); ++i) {
-    e.kinetic += 0.5 * model_.mass[i] * (state_.vx[i] * state_.vx[i] + state_.vy[i] * state_.vy[i]);
-    if (model_.invInertia[i] > 0.0)
-      e.rotational += 0.5 * model_.inertia[i] * state_.omega[i] * state_.omega[i];
-  }
+  e.translational = translationalEnergy(model_, state_);
+  e.rotational = rotationalEnergy(model_, state_);
   e.field = centralFieldEnergy(model_, state_, fieldCoefficient(time()));
   e.contact = backend_->contactEnergy(model_, state_);
   return e;

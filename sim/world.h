@@ -1,6 +1,7 @@
 #pragma once
 // The World: owns the grains, the quake schedule and the backend, and advances them with one
-// entry point, step() (cf. b2World_Step). app/, tests/ and examples/ drive only this.
+// entry point, step() (cf. b2World_Step). Everything above the core (the run loop, the shell,
+// tests, examples) steps a pile only through it.
 
 #include <cstdint>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "sim/relax.h"
 #include "sim/result.h"
 #include "sim/scene.h"
+#include "sim/world_state.h"
 
 namespace rubble::sim {
 
@@ -22,22 +24,28 @@ enum class StepOutcome {
   Failed,     ///< health check failed; failure() says why; the state is the one that failed
 };
 
-/// Energy budget [J]: translational + rotational kinetic, field potential, contact springs.
+/// Energy budget [J]: translational and rotational kinetic, field potential, contact springs.
 struct Energies {
-  double kinetic = 0.0;
-  double rotational = 0.0;
-  double field = 0.0;
-  double contact = 0.0;
-  double total() const { return kinetic + rotational + field + contact; }
+  double translational = 0.0;  ///< Σ m_i |v_i|² / 2
+  double rotational = 0.0;     ///< Σ J_i ω_i² / 2 (0 for frozen rotation)
+  double field = 0.0;          ///< potential of the central field
+  double contact = 0.0;        ///< elastic energy in the contact springs
+  /// Translational + rotational: what series.csv calls `kinetic`.
+  double kinetic() const { return translational + rotational; }
+  double total() const { return translational + rotational + field + contact; }
 };
 
 class World {
  public:
   /// Builds the scene's grains on rings (paper §II) and its backend.
   static Result<std::unique_ptr<World>> create(const SceneDef& scene);
-  /// Uses the given grains instead of the ring placement (tests, checkpoints).
+  /// Uses the given grains instead of the ring placement (tests); computes their forces.
   static Result<std::unique_ptr<World>> create(const SceneDef& scene, GrainModel model,
                                                GrainState state);
+  /// A world continuing from a saved state (checkpoints, the shell's `set`): restore() of a
+  /// world built on `model`. Errors as restore().
+  static Result<std::unique_ptr<World>> fromState(const SceneDef& scene, GrainModel model,
+                                                  const WorldState& state);
 
   /// Advances by one step. Phases: (1) at a period boundary, open the next period (reset the
   /// backend's counters, Backend::beginPeriod); (2) if rest detection is on and the pile is still,
@@ -85,13 +93,21 @@ class World {
   Energies energies() const;
   /// Why the last step failed ("" if it did not).
   const std::string& failure() const { return failure_; }
-  /// Sets the clock (checkpoint restore).
+  /// The mutable state now: stepping on from restore(save()) gives the same bits.
+  WorldState save() const;
+  /// Takes `state` over exactly, forces and contact history included (nothing is recomputed).
+  /// Errors: arrays of the wrong length, a clock outside the period, a history the backend
+  /// cannot hold; the world is then unchanged.
+  Status restore(const WorldState& state);
+  /// Sets the clock (tests that start a pile at a given quake; call stateChanged() after).
   void setClock(std::int64_t period, std::int64_t stepInPeriod, std::int64_t stepsTaken);
   /// True once a rest skip ended the current period early.
   bool skippedRest() const { return skippedRest_; }
 
  private:
   World(const SceneDef& scene, GrainModel model, GrainState state, std::unique_ptr<Backend> b);
+  static Result<std::unique_ptr<World>> build(const SceneDef& scene, GrainModel model,
+                                              GrainState state);
   bool atRest() const;
   /// The field sample velocity Verlet uses at t: c averaged over [t - dt/2, t + dt/2], so the
   /// trapezoid rule integrates the quake's step function exactly.

@@ -1,4 +1,5 @@
 #include "render/plot/plot.h"
+#include "sim/io/atomic_file.h"
 
 #include <plplot.h>
 
@@ -276,7 +277,7 @@ sim::Status savePlot(const Figure& fig, const std::string& path) {
   if (!deviceAvailable(device))
     return sim::Error{std::string("plot: the PLplot driver '") + device +
                       "' is missing (install plplot-driver-cairo)"};
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = sim::temporaryPathFor(path);
   PLINT stream = 0;
   plmkstrm(&stream);
   plsdev(device);

@@ -50,4 +50,11 @@ RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows) {
   return a;
 }
 
+const ExponentialFit& shownFit(const RunAnalysis& a) {
+  const ExponentialFit& paper = a.fit;
+  const ExponentialFit& offset = a.offsetFit;
+  if (offset.ok() && (!paper.ok() || std::abs(offset.psi0) > 3.0 * offset.psi0Error)) return offset;
+  return paper;
+}
+
 }  // namespace rubble::sim

@@ -1,6 +1,6 @@
 #pragma once
-// What a run's series says about the paper's questions (docs/OBSERVABLES.md): the Ψ fit, the mobility
-// over the first τ quakes, the sliding fraction and the lobes.
+// What a run's series says about the paper's questions (docs/OBSERVABLES.md): the Ψ fit, the
+// mobility over the first τ quakes, the sliding fraction and the lobes.
 
 #include <vector>
 
@@ -31,5 +31,11 @@ struct RunAnalysis {
 
 /// Analyses a series (rows in quake order, row 0 first).
 RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows);
+
+/// The fit a plot, summary, report or comparison shows (the one policy; docs/OBSERVABLES.md):
+/// the form with a free Ψ0 when it holds and Ψ0 differs from 0 by more than 3 standard errors
+/// (the collapsed pile is not at Ψ = 0: the paper's form would bend through 0 and misplace Ψ∞),
+/// or when the paper's form fails; else the paper's form. Check ok() before using its numbers.
+const ExponentialFit& shownFit(const RunAnalysis& analysis);
 
 }  // namespace rubble::sim

@@ -1,16 +1,29 @@
 # rubble_io: everything that reads or writes files (docs/FORMATS.md): scene TOML, checkpoints,
 # trajectories, series.csv, summaries, exports, and the run directory with the run loop.
 find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 add_library(rubble_io STATIC
-  analysis_json.cpp
   atomic_file.cpp
+  binary_codec.cpp
   checkpoint.cpp
+  compare_files.cpp
+  comparison.cpp
   export_formats.cpp
-  json_writer.cpp
+  frame_plan.cpp
+  frame_recorder.cpp
+  frame_select.cpp
+  json.cpp
+  number_format.cpp
+  report_files.cpp
+  run_directory.cpp
+  run_loop.cpp
   scene_io.cpp
   scene_params.cpp
   series_csv.cpp
+  summary.cpp
   trajectory.cpp
 )
 rubble_expose_headers(rubble_io sim/io)
-target_link_libraries(rubble_io PUBLIC rubble_analysis PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(rubble_io PUBLIC rubble_analysis nlohmann_json::nlohmann_json
+                      PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(rubble_io PRIVATE RUBBLE_VERSION="${PROJECT_VERSION}")

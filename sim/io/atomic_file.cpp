@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -11,40 +12,58 @@
 
 namespace rubble::sim {
 
-Status writeFileAtomic(const std::string& path, std::string_view bytes) {
+std::string temporaryPathFor(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+Result<AtomicFile> AtomicFile::open(const std::string& path) {
   // The rename would replace whatever `path` is: never let it replace a device, FIFO or
   // directory (writing to /dev/null must not turn /dev/null into a file).
   struct stat st;
   if (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
     return Error{"refusing to replace '" + path + "': it exists and is not a regular file"};
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return Error{"cannot write '" + tmp + "': " + std::strerror(errno)};
-  const char* p = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      return Error{"cannot write '" + tmp + "': " + why};
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
+  AtomicFile f;
+  f.path_ = path;
+  f.tmp_ = temporaryPathFor(path);
+  f.fd_.reset(::open(f.tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
+  if (!f.fd_.valid()) return Error{"cannot write '" + f.tmp_ + "': " + std::strerror(errno)};
+  return f;
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_.valid()) {
+    fd_.reset();
+    ::unlink(tmp_.c_str());
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+}
+
+Status AtomicFile::write(std::string_view bytes) {
+  if (!writeAll(fd_.get(), bytes.data(), bytes.size()))
+    return Error{"cannot write '" + tmp_ + "': " + std::strerror(errno)};
+  return okStatus();
+}
+
+Status AtomicFile::commit() {
+  if (::fsync(fd_.get()) != 0 || ::close(fd_.get()) != 0) {
     const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return Error{"cannot flush '" + tmp + "': " + why};
+    fd_.release();
+    ::unlink(tmp_.c_str());
+    return Error{"cannot flush '" + tmp_ + "': " + why};
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  fd_.release();
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return Error{"cannot replace '" + path + "': " + why};
+    ::unlink(tmp_.c_str());
+    return Error{"cannot replace '" + path_ + "': " + why};
   }
   return okStatus();
+}
+
+Status writeFileAtomic(const std::string& path, std::string_view bytes) {
+  auto file = AtomicFile::open(path);
+  if (!file) return file.error();
+  if (Status s = file->write(bytes); !s) return s;
+  return file->commit();
 }
 
 Result<std::string> readFile(const std::string& path) {

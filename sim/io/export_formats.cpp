@@ -4,14 +4,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/io/atomic_file.h"
+
 namespace rubble::sim {
 namespace {
 
 // Half the side of a square centred on O holding every grain, rounded up to a whole metre.
-double boxHalf(const Snapshot& s) {
+double boxHalf(const PileModel& m, const Snapshot& s) {
   double h = 1.0;
   for (std::size_t i = 0; i < s.size(); ++i)
-    h = std::max(h, std::max(std::abs(s.x[i]), std::abs(s.y[i])) + s.radius[i]);
+    h = std::max(h, std::max(std::abs(s.x[i]), std::abs(s.y[i])) + m.radius[i]);
   return std::ceil(h);
 }
 
@@ -23,9 +25,9 @@ void append(std::string& out, const char* fmt, auto... args) {
 
 }  // namespace
 
-std::string toExtendedXyz(const Snapshot& s) {
+std::string toExtendedXyz(const PileModel& m, const Snapshot& s) {
   std::string out;
-  const double h = boxHalf(s);
+  const double h = boxHalf(m, s);
   append(out, "%zu\n", s.size());
   append(out,
          "Lattice=\"%.17g 0 0 0 %.17g 0 0 0 1\" Origin=\"%.17g %.17g -0.5\" "
@@ -33,21 +35,42 @@ std::string toExtendedXyz(const Snapshot& s) {
          "Psi=%.17g pbc=\"F F F\"\n",
          2 * h, 2 * h, -h, -h, s.time, static_cast<long long>(s.quake), s.bigPsi);
   for (std::size_t i = 0; i < s.size(); ++i)
-    append(out, "%s %.9g %.9g 0 %.9g %.9g\n", s.large[i] ? "L" : "S", s.x[i], s.y[i], s.radius[i],
+    append(out, "%s %.9g %.9g 0 %.9g %.9g\n", m.large[i] ? "L" : "S", s.x[i], s.y[i], m.radius[i],
            s.angle[i]);
   return out;
 }
 
-std::string toLammpsDump(const Snapshot& s, long long timestep) {
+std::string toLammpsDump(const PileModel& m, const Snapshot& s, long long timestep) {
   std::string out;
-  const double h = boxHalf(s);
+  const double h = boxHalf(m, s);
   append(out, "ITEM: TIMESTEP\n%lld\nITEM: NUMBER OF ATOMS\n%zu\n", timestep, s.size());
   append(out, "ITEM: BOX BOUNDS ff ff pp\n%.17g %.17g\n%.17g %.17g\n-0.5 0.5\n", -h, h, -h, h);
   out += "ITEM: ATOMS id type x y z radius angle\n";
   for (std::size_t i = 0; i < s.size(); ++i)
-    append(out, "%zu %d %.9g %.9g 0 %.9g %.9g\n", i + 1, s.large[i] ? 2 : 1, s.x[i], s.y[i],
-           s.radius[i], s.angle[i]);
+    append(out, "%zu %d %.9g %.9g 0 %.9g %.9g\n", i + 1, m.large[i] ? 2 : 1, s.x[i], s.y[i],
+           m.radius[i], s.angle[i]);
   return out;
+}
+
+Status exportFrames(const TrajectoryReader& run, const std::vector<std::size_t>& frames,
+                    ExportFormat format, const std::string& path,
+                    const std::function<void(std::size_t, std::size_t)>& progress) {
+  auto file = AtomicFile::open(path);
+  if (!file) return file.error();
+  const PileModel& model = run.header().pile;
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    auto snap = run.read(frames[n]);
+    if (!snap) return snap.error();
+    // LAMMPS wants an integer timestep per frame: quake × 10⁶ + steps into the period orders the
+    // frames (periods hold far fewer than 10⁶ steps at any sensible dt).
+    const long long step = static_cast<long long>(snap->quake) * 1000000LL +
+                           static_cast<long long>(snap->stepInPeriod);
+    const std::string text = format == ExportFormat::Xyz ? toExtendedXyz(model, *snap)
+                                                         : toLammpsDump(model, *snap, step);
+    if (Status s = file->write(text); !s) return s;
+    if (progress) progress(n + 1, frames.size());
+  }
+  return file->commit();
 }
 
 }  // namespace rubble::sim

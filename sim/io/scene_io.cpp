@@ -1,5 +1,7 @@
 #include "sim/io/scene_io.h"
 
+#include <cstdio>
+
 #include <toml++/toml.h>
 #include <charconv>
 #include <cmath>
@@ -255,6 +257,27 @@ std::vector<std::string> sceneKeys() {
   std::vector<std::string> keys;
   for (const Param& p : sceneParams()) keys.emplace_back(p.key);
   return keys;
+}
+
+std::string sceneKeysMarkdown() {
+  SceneDef defaults;
+  std::string md = "| key | default | unit | range | meaning |\n|---|---|---|---|---|\n";
+  for (const Param& p : sceneParams()) {
+    const std::string value = formatParamValue(p, defaults);
+    std::string range;
+    if (p.kind == ParamKind::Double || p.kind == ParamKind::Int) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "[%g, %g]", p.lo, p.hi);
+      range = buf;
+    } else if (p.choices) {
+      range = p.choices;
+      for (char& c : range)
+        if (c == '|') c = '/';  // a bare pipe would split the markdown cell
+    }
+    md += std::string("| `") + p.key + "` | " + value + " | " + p.unit + " | " + range + " | " +
+          p.doc + " |\n";
+  }
+  return md;
 }
 
 }  // namespace rubble::sim

@@ -27,5 +27,7 @@ struct Param;
 std::string formatParamValue(const Param& p, SceneDef& scene);
 /// Every key a scene file may hold, in file order ("section.key").
 std::vector<std::string> sceneKeys();
+/// The key table as markdown (key, default, unit, range, meaning): docs/SCENE.md.
+std::string sceneKeysMarkdown();
 
 }  // namespace rubble::sim

@@ -68,4 +68,11 @@ std::string formatSeriesRow(const SeriesRow& row) {
   return line + "\n";
 }
 
+std::string seriesColumnsMarkdown() {
+  std::string md = "| column | unit | meaning |\n|---|---|---|\n";
+  for (const SeriesColumn& c : seriesColumns())
+    md += std::string("| `") + c.name + "` | " + c.unit + " | " + c.doc + " |\n";
+  return md;
+}
+
 }  // namespace rubble::sim

@@ -17,5 +17,7 @@ std::string formatSeriesRow(const SeriesRow& row);
 /// Parses a series.csv written by formatSeriesRow (columns matched by header name, so older
 /// files with fewer columns still read); errors name the file and line.
 Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source);
+/// The columns as markdown (column, unit, meaning): docs/FORMATS.md.
+std::string seriesColumnsMarkdown();
 
 }  // namespace rubble::sim

@@ -5,120 +5,74 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <bit>
 #include <cerrno>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <utility>
 
 #include "sim/io/atomic_file.h"
+#include "sim/io/binary_codec.h"
 #include "sim/state_hash.h"
 #include "sim/world.h"
 
 namespace rubble::sim {
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "the trajectory format is little-endian");
-
 constexpr char kMagic[8] = {'R', 'U', 'B', 'B', 'L', 'E', 'T', 'J'};
 constexpr std::uint32_t kFrameTag = 0x314D5246;  // "FRM1" in file byte order
-constexpr std::uint64_t kFrameHead = 64;         // fixed part of a frame payload
-constexpr std::uint64_t kRecordFraming = 16;     // tag + length + checksum
 constexpr double kTurn = 6.283185307179586476925;
 
 enum FrameFlags : std::uint8_t { kPeriodEnd = 1, kHasContacts = 2 };
 
-template <class T>
-void put(std::string& out, const T& v) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-
-void putString(std::string& out, const std::string& s) {
-  put<std::uint32_t>(out, static_cast<std::uint32_t>(s.size()));
-  out.append(s);
-}
-
-// Bounds-checked little reader over a byte range.
-class Cursor {
- public:
-  Cursor(const char* p, std::size_t n) : p_(p), n_(n) {}
-  template <class T>
-  bool get(T& v) {
-    if (pos_ + sizeof v > n_) return false;
-    std::memcpy(&v, p_ + pos_, sizeof v);
-    pos_ += sizeof v;
-    return true;
-  }
-  bool getString(std::string& s) {
-    std::uint32_t len = 0;
-    if (!get(len) || len > n_ - pos_) return false;
-    s.assign(p_ + pos_, len);
-    pos_ += len;
-    return true;
-  }
-  const char* take(std::size_t len) {
-    if (len > n_ - pos_) return nullptr;
-    const char* at = p_ + pos_;
-    pos_ += len;
-    return at;
-  }
-  std::size_t remaining() const { return n_ - pos_; }
-
- private:
-  const char* p_;
-  std::size_t n_;
-  std::size_t pos_ = 0;
+// The fixed start of every frame record, as it lies in the file (docs/FORMATS.md): framing (tag,
+// length), the clock, Ψ, flags, the contact count and the square the positions are quantised on.
+// The grains (3 × u16 each), the contacts (u32, u32, f32 each) and the checksum follow.
+struct FrameRecordHead {
+  std::uint32_t tag;
+  std::uint32_t length;  // payload bytes: after tag and length, before the checksum
+  std::int64_t quake;
+  std::int64_t stepInPeriod;
+  double time;
+  double bigPsi;
+  std::uint8_t flags;
+  std::uint8_t reserved[3];
+  std::uint32_t contacts;
+  double x0, y0, scale;
 };
+static_assert(std::is_trivially_copyable_v<FrameRecordHead>);
+static_assert(offsetof(FrameRecordHead, quake) == 8 && offsetof(FrameRecordHead, flags) == 40 &&
+              offsetof(FrameRecordHead, contacts) == 44 && offsetof(FrameRecordHead, x0) == 48 &&
+              sizeof(FrameRecordHead) == 72);
+constexpr std::uint64_t kRecordFraming = 16;                       // tag + length + checksum
+constexpr std::uint64_t kFrameHead = sizeof(FrameRecordHead) - 8;  // fixed part of the payload
 
 std::string sysError(const std::string& what, const std::string& path) {
   return "cannot " + what + " '" + path + "': " + std::strerror(errno);
 }
 
-bool preadAll(int fd, void* buf, std::size_t n, std::uint64_t offset) {
-  auto* p = static_cast<char*>(buf);
-  while (n > 0) {
-    const ssize_t got = ::pread(fd, p, n, static_cast<off_t>(offset));
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) return false;
-    p += got;
-    n -= static_cast<std::size_t>(got);
-    offset += static_cast<std::uint64_t>(got);
-  }
-  return true;
-}
-
-bool writeAll(int fd, const char* p, std::size_t n) {
-  while (n > 0) {
-    const ssize_t put = ::write(fd, p, n);
-    if (put < 0 && errno == EINTR) continue;
-    if (put <= 0) return false;
-    p += put;
-    n -= static_cast<std::size_t>(put);
-  }
-  return true;
-}
-
 std::string encodeHeader(const TrajectoryHeader& h) {
-  std::string body;
-  put<std::uint32_t>(body, static_cast<std::uint32_t>(h.size()));
-  put<std::uint32_t>(body, 0);  // reserved
-  put(body, h.rAst);
-  put(body, h.quakePeriod);
-  put(body, h.quakeDuration);
-  put(body, h.dt);
-  put(body, h.stepsPerPeriod);
-  putString(body, h.scene);
-  putString(body, h.backend);
-  putString(body, h.plan);
-  for (double r : h.radius) put(body, static_cast<float>(r));
-  body.append(reinterpret_cast<const char*>(h.large.data()), h.large.size());
-  std::string out(kMagic, sizeof kMagic);
-  put(out, kTrajectoryVersion);
-  put<std::uint32_t>(out, static_cast<std::uint32_t>(body.size()));
-  out += body;
-  put(out, fnv1a(out.data(), out.size()));
-  return out;
+  const PileModel& m = h.pile;
+  ByteWriter body;
+  body.put<std::uint32_t>(static_cast<std::uint32_t>(h.size()));
+  body.put<std::uint32_t>(0);  // reserved
+  body.put(m.rAst);
+  body.put(m.quakePeriod);
+  body.put(m.quakeDuration);
+  body.put(h.dt);
+  body.put(h.stepsPerPeriod);
+  body.putString32(m.scene);
+  body.putString32(m.backend);
+  body.putString32(h.plan.format());
+  for (double r : m.radius) body.put(static_cast<float>(r));
+  body.putRaw(m.large.data(), m.large.size());
+  ByteWriter out;
+  out.putRaw(kMagic, sizeof kMagic);
+  out.put(kTrajectoryVersion);
+  out.put<std::uint32_t>(static_cast<std::uint32_t>(body.size()));
+  out.putRaw(body.bytes().data(), body.size());
+  out.putChecksum();
+  return std::move(out.bytes());
 }
 
 // Reads and checks the header; returns the offset of the first frame record.
@@ -139,22 +93,27 @@ Result<std::uint64_t> decodeHeader(int fd, const std::string& path, TrajectoryHe
   std::memcpy(&stored, all.data() + all.size() - 8, 8);
   if (fnv1a(all.data(), all.size() - 8) != stored)
     return bad("has a damaged header (checksum mismatch)");
-  Cursor c(all.data() + sizeof head, bodyLen);
+  ByteReader c(all.data() + sizeof head, bodyLen);
+  PileModel& m = h.pile;
   std::uint32_t n = 0, reserved = 0;
-  if (!c.get(n) || !c.get(reserved) || !c.get(h.rAst) || !c.get(h.quakePeriod) ||
-      !c.get(h.quakeDuration) || !c.get(h.dt) || !c.get(h.stepsPerPeriod) ||
-      !c.getString(h.scene) || !c.getString(h.backend) || !c.getString(h.plan))
+  std::string plan;
+  if (!c.get(n) || !c.get(reserved) || !c.get(m.rAst) || !c.get(m.quakePeriod) ||
+      !c.get(m.quakeDuration) || !c.get(h.dt) || !c.get(h.stepsPerPeriod) ||
+      !c.getString32(m.scene) || !c.getString32(m.backend) || !c.getString32(plan))
     return bad("has a truncated header");
   const char* radii = c.take(std::size_t{n} * 4);
   const char* large = c.take(n);
   if (!radii || !large) return bad("has a truncated header");
-  h.radius.resize(n);
+  auto parsed = FramePlan::parse(plan);
+  if (!parsed) return bad("has a bad recording plan: " + parsed.error().message);
+  h.plan = *parsed;
+  m.radius.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     float r;
     std::memcpy(&r, radii + 4 * i, 4);
-    h.radius[i] = r;
+    m.radius[i] = r;
   }
-  h.large.assign(large, large + n);
+  m.large.assign(large, large + n);
   return static_cast<std::uint64_t>(all.size());
 }
 
@@ -162,28 +121,25 @@ Result<std::uint64_t> decodeHeader(int fd, const std::string& path, TrajectoryHe
 void scanFrames(int fd, std::uint64_t offset, std::uint64_t fileSize, std::uint64_t n,
                 std::vector<FrameInfo>& frames, std::uint64_t& validEnd) {
   validEnd = offset;
-  char head[8 + kFrameHead];
-  while (offset + sizeof head <= fileSize && preadAll(fd, head, sizeof head, offset)) {
-    std::uint32_t tag = 0, length = 0, contacts = 0;
-    std::memcpy(&tag, head, 4);
-    std::memcpy(&length, head + 4, 4);
-    std::memcpy(&contacts, head + 8 + 36, 4);
-    const std::uint64_t recordBytes = length + kRecordFraming;
-    if (tag != kFrameTag || recordBytes != trajectoryFrameBytes(n, contacts) ||
+  FrameRecordHead head;
+  while (offset + sizeof head <= fileSize && preadAll(fd, &head, sizeof head, offset)) {
+    const std::uint64_t recordBytes = head.length + kRecordFraming;
+    if (head.tag != kFrameTag || recordBytes != trajectoryFrameBytes(n, head.contacts) ||
         offset + recordBytes > fileSize)
       break;
     FrameInfo f;
-    std::uint8_t flags = 0;
-    std::memcpy(&f.quake, head + 8, 8);
-    std::memcpy(&f.stepInPeriod, head + 16, 8);
-    std::memcpy(&f.time, head + 24, 8);
-    std::memcpy(&f.bigPsi, head + 32, 8);
-    std::memcpy(&flags, head + 40, 1);
-    f.periodEnd = (flags & kPeriodEnd) != 0;
-    f.hasContacts = (flags & kHasContacts) != 0;
-    f.contacts = contacts;
+    f.quake = head.quake;
+    f.stepInPeriod = head.stepInPeriod;
+    f.time = head.time;
+    f.bigPsi = head.bigPsi;
+    f.periodEnd = (head.flags & kPeriodEnd) != 0;
+    f.hasContacts = (head.flags & kHasContacts) != 0;
+    f.contacts = head.contacts;
     f.offset = offset;
     f.recordBytes = static_cast<std::uint32_t>(recordBytes);
+    f.x0 = head.x0;
+    f.y0 = head.y0;
+    f.side = 65535.0 * head.scale;
     frames.push_back(f);
     offset += recordBytes;
     validEnd = offset;
@@ -207,69 +163,39 @@ std::string frameName(const std::string& path, std::size_t index, const FrameInf
          ", t = " + std::to_string(f.time) + " s) of trajectory '" + path + "'";
 }
 
-std::uint64_t fileSizeOf(int fd) {
-  struct stat st {};
-  return ::fstat(fd, &st) == 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
-}
-
 }  // namespace
 
 std::uint64_t trajectoryFrameBytes(std::uint64_t n, std::uint64_t c) {
   return kRecordFraming + kFrameHead + 6 * n + 12 * c;
 }
 
-TrajectoryHeader trajectoryHeaderFor(const World& world, const std::string& plan) {
+double FrameInfo::extent() const {
+  return std::max({std::abs(x0), std::abs(x0 + side), std::abs(y0), std::abs(y0 + side)});
+}
+
+TrajectoryHeader trajectoryHeaderFor(const World& world, const FramePlan& plan) {
   TrajectoryHeader h;
-  h.scene = world.scene().name;
-  h.backend = world.scene().backend;
+  h.pile = pileModelOf(world);
   h.plan = plan;
-  h.rAst = world.rAst();
-  h.quakePeriod = world.scene().quake.period;
-  h.quakeDuration = world.scene().quake.duration;
   h.dt = world.dt();
   h.stepsPerPeriod = world.stepsPerPeriod();
-  h.radius = world.model().radius;
-  h.large = world.model().large;
   return h;
 }
 
 // ---- writer ----
 
-TrajectoryWriter::TrajectoryWriter(std::string path, int fd, TrajectoryHeader header,
+TrajectoryWriter::TrajectoryWriter(std::string path, UniqueFd fd, TrajectoryHeader header,
                                    std::int64_t frames)
-    : path_(std::move(path)), fd_(fd), header_(std::move(header)), frames_(frames) {}
-
-TrajectoryWriter::TrajectoryWriter(TrajectoryWriter&& o) noexcept
-    : path_(std::move(o.path_)),
-      fd_(std::exchange(o.fd_, -1)),
-      header_(std::move(o.header_)),
-      frames_(o.frames_),
-      buffer_(std::move(o.buffer_)) {}
-
-TrajectoryWriter& TrajectoryWriter::operator=(TrajectoryWriter&& o) noexcept {
-  if (this != &o) {
-    if (fd_ >= 0) ::close(fd_);
-    path_ = std::move(o.path_);
-    fd_ = std::exchange(o.fd_, -1);
-    header_ = std::move(o.header_);
-    frames_ = o.frames_;
-    buffer_ = std::move(o.buffer_);
-  }
-  return *this;
-}
-
-TrajectoryWriter::~TrajectoryWriter() {
-  if (fd_ >= 0) ::close(fd_);
-}
+    : path_(std::move(path)), fd_(std::move(fd)), header_(std::move(header)), frames_(frames) {}
 
 Result<TrajectoryWriter> TrajectoryWriter::create(const std::string& path,
                                                   const TrajectoryHeader& header) {
-  if (header.size() == 0 || header.large.size() != header.size())
+  if (header.size() == 0 || header.pile.large.size() != header.size())
     return Error{"trajectory '" + path + "': the header needs radii and flags for every grain"};
   if (Status s = writeFileAtomic(path, encodeHeader(header)); !s) return s.error();
-  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd < 0) return Error{sysError("append to", path)};
-  return TrajectoryWriter(path, fd, header, 0);
+  UniqueFd fd(::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC));
+  if (!fd.valid()) return Error{sysError("append to", path)};
+  return TrajectoryWriter(path, std::move(fd), header, 0);
 }
 
 Result<TrajectoryWriter> TrajectoryWriter::resume(const std::string& path, std::int64_t quake,
@@ -287,14 +213,10 @@ Result<TrajectoryWriter> TrajectoryWriter::resume(const std::string& path, std::
       return Error{s.error().message + "; cannot resume its recording"};
   const std::uint64_t end =
       keep == 0 ? reader->headerBytes() : frames[keep - 1].offset + frames[keep - 1].recordBytes;
-  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd < 0) return Error{sysError("append to", path)};
-  if (::ftruncate(fd, static_cast<off_t>(end)) != 0) {
-    const std::string why = sysError("truncate", path);
-    ::close(fd);
-    return Error{why};
-  }
-  return TrajectoryWriter(path, fd, reader->header(), static_cast<std::int64_t>(keep));
+  UniqueFd fd(::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC));
+  if (!fd.valid()) return Error{sysError("append to", path)};
+  if (::ftruncate(fd.get(), static_cast<off_t>(end)) != 0) return Error{sysError("truncate", path)};
+  return TrajectoryWriter(path, std::move(fd), reader->header(), static_cast<std::int64_t>(keep));
 }
 
 Status TrajectoryWriter::append(const Snapshot& s) {
@@ -317,93 +239,67 @@ Status TrajectoryWriter::append(const Snapshot& s) {
   const double inv = scale > 0.0 ? 1.0 / scale : 0.0;
   const std::uint32_t contacts = s.hasContacts ? static_cast<std::uint32_t>(s.contacts.size()) : 0;
   const std::uint64_t bytes = trajectoryFrameBytes(n, contacts);
+  FrameRecordHead head{};
+  head.tag = kFrameTag;
+  head.length = static_cast<std::uint32_t>(bytes - kRecordFraming);
+  head.quake = s.quake;
+  head.stepInPeriod = s.stepInPeriod;
+  head.time = s.time;
+  head.bigPsi = s.bigPsi;
+  head.flags = (s.periodEnd ? kPeriodEnd : 0) | (s.hasContacts ? kHasContacts : 0);
+  head.contacts = contacts;
+  head.x0 = x0;
+  head.y0 = y0;
+  head.scale = scale;
   buffer_.clear();
   buffer_.reserve(bytes);
-  put(buffer_, kFrameTag);
-  put<std::uint32_t>(buffer_, static_cast<std::uint32_t>(bytes - kRecordFraming));
-  put(buffer_, s.quake);
-  put(buffer_, s.stepInPeriod);
-  put(buffer_, s.time);
-  put(buffer_, s.bigPsi);
-  const std::uint8_t flags = (s.periodEnd ? kPeriodEnd : 0) | (s.hasContacts ? kHasContacts : 0);
-  put(buffer_, flags);
-  buffer_.append(3, '\0');
-  put(buffer_, contacts);
-  put(buffer_, x0);
-  put(buffer_, y0);
-  put(buffer_, scale);
+  buffer_.put(head);
   auto quantise = [](double v) {
     return static_cast<std::uint16_t>(std::clamp(std::lround(v), 0L, 65535L));
   };
-  for (std::size_t i = 0; i < n; ++i) put(buffer_, quantise((s.x[i] - x0) * inv));
-  for (std::size_t i = 0; i < n; ++i) put(buffer_, quantise((s.y[i] - y0) * inv));
+  for (std::size_t i = 0; i < n; ++i) buffer_.put(quantise((s.x[i] - x0) * inv));
+  for (std::size_t i = 0; i < n; ++i) buffer_.put(quantise((s.y[i] - y0) * inv));
   for (std::size_t i = 0; i < n; ++i) {
     const double turns = s.angle[i] / kTurn - std::floor(s.angle[i] / kTurn);
-    put(buffer_, static_cast<std::uint16_t>(std::lround(turns * 65536.0) & 0xFFFF));
+    buffer_.put(static_cast<std::uint16_t>(std::lround(turns * 65536.0) & 0xFFFF));
   }
   for (std::uint32_t k = 0; k < contacts; ++k) {
     const SnapshotContact& c = s.contacts[k];
     if (c.i >= n || c.j >= n)
       return Error{"trajectory '" + path_ + "': contact " + std::to_string(k) +
                    " names a grain past " + std::to_string(n)};
-    put(buffer_, c.i);
-    put(buffer_, c.j);
-    put(buffer_, static_cast<float>(c.fn));
+    buffer_.put(c.i);
+    buffer_.put(c.j);
+    buffer_.put(static_cast<float>(c.fn));
   }
-  put(buffer_, fnv1a(buffer_.data(), buffer_.size()));
-  if (!writeAll(fd_, buffer_.data(), buffer_.size())) return Error{sysError("append to", path_)};
+  buffer_.putChecksum();
+  if (!writeAll(fd_.get(), buffer_.bytes().data(), buffer_.size()))
+    return Error{sysError("append to", path_)};
   ++frames_;
   return okStatus();
 }
 
 Status TrajectoryWriter::sync() {
-  if (::fsync(fd_) != 0) return Error{sysError("flush", path_)};
+  if (::fsync(fd_.get()) != 0) return Error{sysError("flush", path_)};
   return okStatus();
 }
 
 // ---- reader ----
 
-TrajectoryReader::TrajectoryReader(TrajectoryReader&& o) noexcept
-    : path_(std::move(o.path_)),
-      fd_(std::exchange(o.fd_, -1)),
-      header_(std::move(o.header_)),
-      frames_(std::move(o.frames_)),
-      droppedTail_(o.droppedTail_),
-      validBytes_(o.validBytes_),
-      headerBytes_(o.headerBytes_) {}
-
-TrajectoryReader& TrajectoryReader::operator=(TrajectoryReader&& o) noexcept {
-  if (this != &o) {
-    if (fd_ >= 0) ::close(fd_);
-    path_ = std::move(o.path_);
-    fd_ = std::exchange(o.fd_, -1);
-    header_ = std::move(o.header_);
-    frames_ = std::move(o.frames_);
-    droppedTail_ = o.droppedTail_;
-    validBytes_ = o.validBytes_;
-    headerBytes_ = o.headerBytes_;
-  }
-  return *this;
-}
-
-TrajectoryReader::~TrajectoryReader() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
 Result<TrajectoryReader> TrajectoryReader::open(const std::string& path) {
   TrajectoryReader r;
   r.path_ = path;
-  r.fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (r.fd_ < 0) return Error{sysError("read trajectory", path)};
-  auto first = decodeHeader(r.fd_, path, r.header_);
+  r.fd_.reset(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  if (!r.fd_.valid()) return Error{sysError("read trajectory", path)};
+  auto first = decodeHeader(r.fd_.get(), path, r.header_);
   if (!first) return first.error();
   r.headerBytes_ = *first;
-  const std::uint64_t size = fileSizeOf(r.fd_);
-  scanFrames(r.fd_, r.headerBytes_, size, r.header_.size(), r.frames_, r.validBytes_);
+  const std::uint64_t size = fileSizeOf(r.fd_.get());
+  scanFrames(r.fd_.get(), r.headerBytes_, size, r.header_.size(), r.frames_, r.validBytes_);
   // A kill leaves at worst one torn record; one whose bytes never reached the disk whole
   // fails its checksum and is dropped the same way.
   std::string bytes;
-  if (!r.frames_.empty() && !readRecord(r.fd_, r.frames_.back(), bytes, "last frame")) {
+  if (!r.frames_.empty() && !readRecord(r.fd_.get(), r.frames_.back(), bytes, "last frame")) {
     r.validBytes_ = r.frames_.back().offset;
     r.frames_.pop_back();
   }
@@ -417,29 +313,21 @@ Result<Snapshot> TrajectoryReader::read(std::size_t index) const {
                  " frames; no frame " + std::to_string(index)};
   const FrameInfo& f = frames_[index];
   std::string bytes;
-  if (Status s = readRecord(fd_, f, bytes, frameName(path_, index, f)); !s) return s.error();
+  if (Status s = readRecord(fd_.get(), f, bytes, frameName(path_, index, f)); !s) return s.error();
   const std::size_t n = header_.size();
-  Cursor c(bytes.data() + 48, bytes.size() - 48 - 8);  // after the clock, Ψ, flags, count
-  double x0 = 0, y0 = 0, scale = 0;
-  c.get(x0);
-  c.get(y0);
-  c.get(scale);
+  FrameRecordHead head;
+  std::memcpy(&head, bytes.data(), sizeof head);  // scanFrames checked the length for n grains
+  const double x0 = head.x0, y0 = head.y0, scale = head.scale;
+  ByteReader c(bytes.data() + sizeof head, bytes.size() - sizeof head - 8);
   const char* qx = c.take(2 * n);
   const char* qy = c.take(2 * n);
   const char* qa = c.take(2 * n);
   Snapshot s;
-  s.scene = header_.scene;
-  s.backend = header_.backend;
   s.quake = f.quake;
   s.stepInPeriod = f.stepInPeriod;
   s.periodEnd = f.periodEnd;
   s.time = f.time;
   s.bigPsi = f.bigPsi;
-  s.rAst = header_.rAst;
-  s.quakePeriod = header_.quakePeriod;
-  s.quakeDuration = header_.quakeDuration;
-  s.radius = header_.radius;
-  s.large = header_.large;
   s.x.resize(n);
   s.y.resize(n);
   s.angle.resize(n);
@@ -466,7 +354,7 @@ Result<Snapshot> TrajectoryReader::read(std::size_t index) const {
 
 Status TrajectoryReader::verify(std::size_t index) const {
   std::string bytes;
-  return readRecord(fd_, frames_.at(index), bytes, frameName(path_, index, frames_[index]));
+  return readRecord(fd_.get(), frames_.at(index), bytes, frameName(path_, index, frames_[index]));
 }
 
 std::int64_t TrajectoryReader::findPeriodEnd(std::int64_t quake) const {

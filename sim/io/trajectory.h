@@ -1,6 +1,7 @@
 #pragma once
 // Trajectory files (trajectory.bin in a run directory; format in docs/FORMATS.md, "Trajectory"):
-// the frames a run's pictures and movies need. Radii and population flags are written once;
+// the frames a run's pictures and movies need. The PileModel (radii, populations, names, R_ast,
+// T, T_S) is written once in the header;
 // each frame holds its clock, Ψ, positions quantised to 16 bits on the frame's own bounding
 // square, angles quantised to 16 bits of a turn and, when asked, the contact list (i, j, f_n).
 // 80 + 6 n bytes per frame (+ 12 per contact): 6 080 B for the paper's 1000 grains.
@@ -13,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/io/binary_codec.h"
+#include "sim/io/frame_plan.h"
 #include "sim/result.h"
 #include "sim/snapshot.h"
 
@@ -25,22 +28,16 @@ inline constexpr std::uint32_t kTrajectoryVersion = 1;
 
 /// What a trajectory holds once, ahead of its frames.
 struct TrajectoryHeader {
-  std::string scene;                ///< scene name
-  std::string backend;              ///< backend name
-  std::string plan;                 ///< the recording plan, as text (app/frame_recorder.h)
-  double rAst = 0.0;                ///< R_ast [m]
-  double quakePeriod = 12.5;        ///< T [s]
-  double quakeDuration = 1.25;      ///< T_S [s]
-  double dt = 5e-4;                 ///< step [s]
+  PileModel pile;    ///< names, radii (stored as float32), populations, R_ast, T, T_S
+  FramePlan plan;    ///< what the run records
+  double dt = 5e-4;  ///< step [s]
   std::int64_t stepsPerPeriod = 0;  ///< steps per period, T / dt
-  std::vector<double> radius;       ///< R_i [m], length n (stored as float32)
-  std::vector<std::uint8_t> large;  ///< 1 for the large population, length n
 
-  std::size_t size() const { return radius.size(); }
+  std::size_t size() const { return pile.size(); }
 };
 
 /// The header for a run of this world, with its recording plan.
-TrajectoryHeader trajectoryHeaderFor(const World& world, const std::string& plan);
+TrajectoryHeader trajectoryHeaderFor(const World& world, const FramePlan& plan);
 
 /// One frame as listed by a reader (from its record head, without decoding the grains).
 struct FrameInfo {
@@ -53,6 +50,10 @@ struct FrameInfo {
   bool hasContacts = false;       ///< whether the frame stores a contact list
   std::uint64_t offset = 0;       ///< byte offset of the record in the file
   std::uint32_t recordBytes = 0;  ///< record length, framing included
+  double x0 = 0.0, y0 = 0.0;      ///< lower-left corner of the square holding every centre [m]
+  double side = 0.0;              ///< its side [m] (the positions' 16-bit grid spans it)
+  /// Largest |x| or |y| of a grain centre in this frame [m] (within the 16-bit grid).
+  double extent() const;
 };
 
 /// Bytes one frame record takes for n grains and c contacts: 80 + 6 n + 12 c.
@@ -68,12 +69,6 @@ class TrajectoryWriter {
   static Result<TrajectoryWriter> resume(const std::string& path, std::int64_t quake,
                                          std::int64_t stepInPeriod);
 
-  TrajectoryWriter(TrajectoryWriter&& other) noexcept;
-  TrajectoryWriter& operator=(TrajectoryWriter&& other) noexcept;
-  TrajectoryWriter(const TrajectoryWriter&) = delete;
-  TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
-  ~TrajectoryWriter();
-
   /// Appends one frame (one write call); its grain count must match the header's.
   Status append(const Snapshot& snapshot);
   /// Flushes written frames to disk (called before each checkpoint).
@@ -86,12 +81,12 @@ class TrajectoryWriter {
   const std::string& path() const { return path_; }
 
  private:
-  TrajectoryWriter(std::string path, int fd, TrajectoryHeader header, std::int64_t frames);
+  TrajectoryWriter(std::string path, UniqueFd fd, TrajectoryHeader header, std::int64_t frames);
   std::string path_;
-  int fd_ = -1;
+  UniqueFd fd_;
   TrajectoryHeader header_;
   std::int64_t frames_ = 0;
-  std::string buffer_;  // one record, reused
+  ByteWriter buffer_;  // one record, reused
 };
 
 /// Reads a trajectory file: lists its frames on open, decodes one on request.
@@ -100,12 +95,6 @@ class TrajectoryReader {
   /// Opens `path` and lists its frames. A torn or damaged last record (a killed run) is left
   /// out and reported by droppedTail(); a damaged header is an error.
   static Result<TrajectoryReader> open(const std::string& path);
-
-  TrajectoryReader(TrajectoryReader&& other) noexcept;
-  TrajectoryReader& operator=(TrajectoryReader&& other) noexcept;
-  TrajectoryReader(const TrajectoryReader&) = delete;
-  TrajectoryReader& operator=(const TrajectoryReader&) = delete;
-  ~TrajectoryReader();
 
   const TrajectoryHeader& header() const { return header_; }
   /// Every complete frame, in the order written (time order).
@@ -120,7 +109,7 @@ class TrajectoryReader {
   Result<Snapshot> read(std::size_t index) const;
   /// Checks frame `index`'s checksum without decoding it.
   Status verify(std::size_t index) const;
-  /// Index of the period-end frame of `quake`, or -1.
+  /// Index of the period-end frame of `quake`, or -1. (Nearest-frame queries: frame_select.h.)
   std::int64_t findPeriodEnd(std::int64_t quake) const;
   /// Path read.
   const std::string& path() const { return path_; }
@@ -128,7 +117,7 @@ class TrajectoryReader {
  private:
   TrajectoryReader() = default;
   std::string path_;
-  int fd_ = -1;
+  UniqueFd fd_;
   TrajectoryHeader header_;
   std::vector<FrameInfo> frames_;
   std::uint64_t droppedTail_ = 0;

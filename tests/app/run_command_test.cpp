@@ -66,7 +66,8 @@ TEST_F(RunCommand, BadInputGivesMessageAndExitCode) {
   EXPECT_NE(r.output.find("/no/such/scene.toml"), std::string::npos);
   r = rubble("run " + scene + " --quakes lots");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("--quakes lots"), std::string::npos);
+  EXPECT_NE(r.output.find("--quakes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'lots' is not a whole number"), std::string::npos) << r.output;
   r = rubble("run --resume --out " + (dir / "none").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("no checkpoint"), std::string::npos) << r.output;

@@ -15,11 +15,11 @@ TEST(Figure, PanelsShareOneViewAndOneColourScale) {
   auto map = Colormap::load(kDefaultColormap, kAssets);
   ASSERT_TRUE(map);
   // The same grain radius in two snapshots of different extents.
-  const sim::Snapshot a = testing::makeSnapshot({{0, 0, 0.5, false}, {2, 0, 1.0, true}});
-  const sim::Snapshot b = testing::makeSnapshot({{0, 0, 0.5, false}, {10, 0, 1.0, true}});
+  const testing::TestPile a = testing::makeSnapshot({{0, 0, 0.5, false}, {2, 0, 1.0, true}});
+  const testing::TestPile b = testing::makeSnapshot({{0, 0, 0.5, false}, {10, 0, 1.0, true}});
   FigureStyle style;
   style.panelSize = 200;
-  auto list = buildFigure({&a, &b}, {"(a)", "(b)"}, *map, style);
+  auto list = buildFigure({a, b}, {"(a)", "(b)"}, *map, style);
   ASSERT_TRUE(list) << list.error().message;
   ASSERT_EQ(list->disks.size(), 4u);
   EXPECT_FLOAT_EQ(list->disks[0].r, list->disks[2].r);  // same scale in both panels
@@ -36,14 +36,14 @@ TEST(Figure, PanelsShareOneViewAndOneColourScale) {
 
 TEST(Figure, BadRequestsAreErrors) {
   auto map = Colormap::load(kDefaultColormap, kAssets);
-  const sim::Snapshot a = testing::paperExtremes();
+  const testing::TestPile a = testing::paperExtremes();
   FigureStyle style;
   EXPECT_FALSE(buildFigure({}, {}, *map, style));
-  auto wrong = buildFigure({&a, &a}, {"(a)"}, *map, style);
+  auto wrong = buildFigure({a, a}, {"(a)"}, *map, style);
   ASSERT_FALSE(wrong);
   EXPECT_NE(wrong.error().message.find("2 panels got 1 labels"), std::string::npos);
   style.panelSize = 9000;
-  auto huge = buildFigure({&a, &a, &a}, {"", "", ""}, *map, style);
+  auto huge = buildFigure({a, a, a}, {"", "", ""}, *map, style);
   ASSERT_FALSE(huge);
   EXPECT_NE(huge.error().message.find("larger than 16384"), std::string::npos);
 }

@@ -1,6 +1,7 @@
 // Movies decode back (libavformat + libavcodec) with the frame count, size and colours written.
 
 #include "render/movie_writer.h"
+#include "sim/io/atomic_file.h"
 
 #include <gtest/gtest.h>
 
@@ -127,7 +128,7 @@ TEST_F(Movie, DecodesBackWithTheFramesSizeAndColoursWritten) {
     EXPECT_NEAR(got.g, want.g, 6) << "frame " << k;
     EXPECT_NEAR(got.b, want.b, 6) << "frame " << k;
   }
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(fs::exists(sim::temporaryPathFor(path)));
 }
 
 TEST_F(Movie, ClearErrors) {
@@ -167,7 +168,7 @@ TEST_F(Movie, AnAbandonedMovieLeavesNoFile) {
     ASSERT_TRUE((*movie)->addFrame(flat(32, 32, {9, 9, 9, 255})));
   }
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(fs::exists(sim::temporaryPathFor(path)));
 }
 
 }  // namespace

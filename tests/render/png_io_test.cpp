@@ -1,6 +1,7 @@
 // PNG: what is written reads back pixel for pixel at every compression setting.
 
 #include "render/png_io.h"
+#include "sim/io/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -32,7 +33,7 @@ TEST(Png, RoundTripKeepsEveryPixel) {
        {PngOptions{0, false}, PngOptions{1, false}, PngOptions{3, true}, PngOptions{9, true}}) {
     const std::string path = (dir / ("t" + std::to_string(o.level) + ".png")).string();
     ASSERT_TRUE(writePng(path, in, o));
-    EXPECT_FALSE(fs::exists(path + ".tmp"));
+    EXPECT_FALSE(fs::exists(sim::temporaryPathFor(path)));
     auto out = readPng(path);
     ASSERT_TRUE(out) << out.error().message;
     EXPECT_EQ(out->width, 37);

@@ -66,7 +66,7 @@ TEST_F(RendererTest, DiskCentreHasItsColormapColourAndTheBackgroundIsTheBackgrou
   auto cm = Colormap::load(kDefaultColormap, kAssets);
   ASSERT_TRUE(cm);
   // A small grain (R = 0.5) at O, seen through a 10 m window on a 64 px panel.
-  const sim::Snapshot s = testing::makeSnapshot({{0, 0, 0.5, false}, {2.5, 2.5, 1.1, true}});
+  const testing::TestPile s = testing::makeSnapshot({{0, 0, 0.5, false}, {2.5, 2.5, 1.1, true}});
   const PanelMapping map{{0, 0, 64, 64}, {0, 0, 5}};
   const ColorScale scale{0.2, 1.2};
   DrawList list;
@@ -122,7 +122,7 @@ TEST_F(RendererTest, AGrainsOrientationMarkTurnsWhenItsAngleTurns) {
   PanelStyle style;
   style.marks = true;
   auto render = [&](double angle) {
-    const sim::Snapshot s = testing::makeSnapshot({{0, 0, 1.0, true, angle}});
+    const testing::TestPile s = testing::makeSnapshot({{0, 0, 1.0, true, angle}});
     DrawList list;
     list.width = list.height = 80;
     addGrains(list, s, map, *cm, scale, style);

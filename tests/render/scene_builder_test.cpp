@@ -30,28 +30,28 @@ TEST(SceneBuilder, MapsTheWorldIntoThePanelWithYUp) {
 }
 
 TEST(SceneBuilder, FitViewHoldsEveryGrain) {
-  const sim::Snapshot s = testing::makeSnapshot({{-8, 1, 0.5, false}, {3, 9, 1.2, true}});
-  const View v = fitView({&s}, 0.0);
+  const testing::TestPile s = testing::makeSnapshot({{-8, 1, 0.5, false}, {3, 9, 1.2, true}});
+  const View v = fitView({s}, 0.0);
   EXPECT_DOUBLE_EQ(v.halfWidth, 10.2);  // 9 + 1.2
-  EXPECT_DOUBLE_EQ(fitView({&s}, 0.1).halfWidth, 10.2 * 1.1);
+  EXPECT_DOUBLE_EQ(fitView({s}, 0.1).halfWidth, 10.2 * 1.1);
 }
 
 TEST(SceneBuilder, RadiusScaleCentresDivergingMapsOnThePopulationGap) {
-  const sim::Snapshot s = testing::paperExtremes();
-  const ColorScale d = radiusScale(ColormapKind::Diverging, {&s});
+  const testing::TestPile s = testing::paperExtremes();
+  const ColorScale d = radiusScale(ColormapKind::Diverging, {&s.model});
   EXPECT_DOUBLE_EQ(d.lo, 0.2);  // centre (0.6 + 0.8) / 2 = 0.7, half-width 1.2 - 0.7
   EXPECT_DOUBLE_EQ(d.hi, 1.2);
   EXPECT_LT(d.unit(0.6), 0.5);  // every small grain on the red side
   EXPECT_GT(d.unit(0.8), 0.5);  // every large grain on the blue side
-  const ColorScale q = radiusScale(ColormapKind::Sequential, {&s});
+  const ColorScale q = radiusScale(ColormapKind::Sequential, {&s.model});
   EXPECT_DOUBLE_EQ(q.lo, 0.4);
   EXPECT_DOUBLE_EQ(q.hi, 1.2);
 }
 
 TEST(SceneBuilder, GrainsTakeTheirColormapColourSizeAndMark) {
   const Colormap cm = defaultMap();
-  sim::Snapshot s = testing::paperExtremes();
-  s.angle = {0.0, M_PI / 2, 1.0, -2.0};
+  testing::TestPile s = testing::paperExtremes();
+  s.frame.angle = {0.0, M_PI / 2, 1.0, -2.0};
   const PanelMapping map{{0, 0, 200, 200}, {0, 0, 5}};
   const ColorScale scale{0.2, 1.2};
   DrawList list;
@@ -61,12 +61,12 @@ TEST(SceneBuilder, GrainsTakeTheirColormapColourSizeAndMark) {
   ASSERT_EQ(list.disks.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
     const DiskItem& d = list.disks[i];
-    EXPECT_EQ(toRgba8(d.fill), toRgba8(cm.sample((s.radius[i] - 0.2) / 1.0))) << i;
-    EXPECT_FLOAT_EQ(d.r, static_cast<float>(s.radius[i] * 20.0));
-    EXPECT_FLOAT_EQ(d.x, map.px(s.x[i]));
+    EXPECT_EQ(toRgba8(d.fill), toRgba8(cm.sample((s.model.radius[i] - 0.2) / 1.0))) << i;
+    EXPECT_FLOAT_EQ(d.r, static_cast<float>(s.model.radius[i] * 20.0));
+    EXPECT_FLOAT_EQ(d.x, map.px(s.frame.x[i]));
     EXPECT_TRUE(d.mark);
     // World counter-clockwise is image clockwise (y down): the mark of angle π/2 points up.
-    EXPECT_FLOAT_EQ(d.markAngle, -static_cast<float>(s.angle[i]));
+    EXPECT_FLOAT_EQ(d.markAngle, -static_cast<float>(s.frame.angle[i]));
   }
   EXPECT_LT(std::sin(list.disks[1].markAngle), -0.99f);
   const Color smallest = list.disks[0].fill, largest = list.disks[3].fill;
@@ -75,7 +75,7 @@ TEST(SceneBuilder, GrainsTakeTheirColormapColourSizeAndMark) {
 }
 
 TEST(SceneBuilder, ForceChainsScaleWithTheNormalForce) {
-  sim::Snapshot s = testing::makeSnapshot(
+  testing::TestPile s = testing::makeSnapshot(
       {{0, 0, 0.5, false}, {1, 0, 0.5, false}, {2, 0, 0.5, false}, {3, 0, 0.5, false}});
   const PanelMapping map{{0, 0, 100, 100}, {0, 0, 5}};  // 10 px per metre
   PanelStyle style;
@@ -83,8 +83,8 @@ TEST(SceneBuilder, ForceChainsScaleWithTheNormalForce) {
   DrawList none;
   addForceChains(none, s, map, style);
   EXPECT_TRUE(none.lines.empty());  // no contacts recorded: nothing drawn
-  s.hasContacts = true;
-  s.contacts = {{0, 1, 1.0}, {1, 2, 3.0}, {2, 3, 0.0}};  // mean of the pushing ones: 2
+  s.frame.hasContacts = true;
+  s.frame.contacts = {{0, 1, 1.0}, {1, 2, 3.0}, {2, 3, 0.0}};  // mean of the pushing ones: 2
   DrawList list;
   addForceChains(list, s, map, style);
   ASSERT_EQ(list.lines.size(), 2u);  // f_n = 0 is no chain
@@ -100,11 +100,11 @@ TEST(SceneBuilder, ForceChainsScaleWithTheNormalForce) {
 }
 
 TEST(SceneBuilder, OverlaysSayQuakeTimePsiSceneAndBackend) {
-  sim::Snapshot s = testing::paperExtremes();
-  EXPECT_EQ(quakeLabel(s), "quake 500");
-  EXPECT_EQ(timeLabel(s), "t = 6262.5 s");
-  EXPECT_EQ(psiLabel(s), "Ψ = 0.418");
-  EXPECT_EQ(sourceLabel(s), "reference · soft");
+  testing::TestPile s = testing::paperExtremes();
+  EXPECT_EQ(quakeLabel(s.frame), "quake 500");
+  EXPECT_EQ(timeLabel(s.frame), "t = 6262.5 s");
+  EXPECT_EQ(psiLabel(s.frame), "Ψ = 0.418");
+  EXPECT_EQ(sourceLabel(s.model), "reference · soft");
   DrawList list;
   addOverlays(list, s, {0, 0, 600, 600}, "(b)", PanelStyle{});
   std::vector<std::string> texts;
@@ -113,8 +113,8 @@ TEST(SceneBuilder, OverlaysSayQuakeTimePsiSceneAndBackend) {
                                              "Ψ = 0.418"}));
   EXPECT_TRUE(list.texts[0].bold);
   // During a quake the frame says so; without overlays only the label remains.
-  s.periodEnd = false;
-  s.time = 12.5 * 500 + 0.6;
+  s.frame.periodEnd = false;
+  s.frame.time = 12.5 * 500 + 0.6;
   DrawList shaking;
   addOverlays(shaking, s, {0, 0, 600, 600}, "", PanelStyle{});
   bool said = false;

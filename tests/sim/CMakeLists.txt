@@ -11,9 +11,11 @@ rubble_test(sim_unit_tests
     contact_restitution_test.cpp
     analysis/angular_modes_test.cpp
     analysis/segregation_fit_test.cpp
+    analysis/compare_table_test.cpp
     io/series_test.cpp
     snapshot_test.cpp
     io/trajectory_test.cpp
+    io/frame_recorder_test.cpp
   LIBS rubble_io)
 
 # Physics against analytic values (paper model), and determinism/restart.

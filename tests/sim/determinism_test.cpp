@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/io/checkpoint.h"
+#include "sim/state_hash.h"
 #include "test_worlds.h"
 
 namespace rubble::sim {

@@ -41,7 +41,7 @@ TEST(EnergyConservation, DensePileWithoutDissipationOver1e5Steps) {
     if (k % 500 == 0) {
       const Energies e = w->energies();
       worst = std::max(worst, std::abs(e.total() - e0.total()));
-      moving = std::max(moving, e.kinetic + e.rotational + e.contact);
+      moving = std::max(moving, e.kinetic() + e.contact);
       contactSteps += w->backend().totals().contacts;
     }
   }

@@ -66,7 +66,7 @@ TEST(FieldMotion, QuakeInjectsTheEnergyTheFieldPredicts) {
   const double expected = sumMr2 * omega2 * sinh2;
   auto energy = [&] {  // in the normal field: kinetic + ½ ω² Σ m r²
     const Energies e = w->energies();
-    return e.kinetic + e.rotational + e.field;
+    return e.kinetic() + e.field;
   };
   const double before = 0.5 * omega2 * sumMr2;
   while (w->time() < scene.quake.period + scene.quake.duration + 2.0) w->step();

@@ -18,15 +18,18 @@ TEST(Snapshot, CopiesTheWorldAndItsContactsWhenAsked) {
   while (world->step() != StepOutcome::PeriodEnd) {
   }
   const Snapshot s = takeSnapshot(*world, true);
-  EXPECT_EQ(s.scene, "pile");
-  EXPECT_EQ(s.backend, "soft");
+  const PileModel m = pileModelOf(*world);
+  EXPECT_EQ(m.scene, "pile");
+  EXPECT_EQ(m.backend, "soft");
+  EXPECT_EQ(m.radius, world->model().radius);
+  EXPECT_EQ(m.large, world->model().large);
+  EXPECT_DOUBLE_EQ(m.rAst, world->rAst());
   EXPECT_EQ(s.quake, 0);
   EXPECT_TRUE(s.periodEnd);
   EXPECT_DOUBLE_EQ(s.time, scene.quake.period);
   EXPECT_DOUBLE_EQ(s.bigPsi, normalizedPsi(world->model(), world->state()));
   EXPECT_EQ(s.x, world->state().x);
   EXPECT_EQ(s.angle, world->state().angle);
-  EXPECT_EQ(s.radius, world->model().radius);
   EXPECT_TRUE(s.hasContacts);
   std::vector<ContactSample> contacts;
   world->backend().contacts(world->model(), world->state(), contacts);
@@ -37,19 +40,13 @@ TEST(Snapshot, CopiesTheWorldAndItsContactsWhenAsked) {
 }
 
 TEST(Snapshot, ShakingOnlyInsideAQuake) {
-  Snapshot s;
-  s.quakePeriod = 12.5;
-  s.quakeDuration = 1.25;
-  s.periodEnd = false;
-  s.time = 5.0;  // initial collapse: no quake yet
-  EXPECT_FALSE(s.shaking());
-  s.time = 25.6;  // quake 2 runs over [25, 26.25)
-  EXPECT_TRUE(s.shaking());
-  s.time = 26.3;
-  EXPECT_FALSE(s.shaking());
-  s.time = 25.0;  // the period end of period 1 is the instant before quake 2
-  s.periodEnd = true;
-  EXPECT_FALSE(s.shaking());
+  PileModel m;
+  m.quakePeriod = 12.5;
+  m.quakeDuration = 1.25;
+  EXPECT_FALSE(m.shaking(5.0, false));  // initial collapse: no quake yet
+  EXPECT_TRUE(m.shaking(25.6, false));  // quake 2 runs over [25, 26.25)
+  EXPECT_FALSE(m.shaking(26.3, false));
+  EXPECT_FALSE(m.shaking(25.0, true));  // the period end of period 1 is the instant before quake 2
 }
 
 }  // namespace

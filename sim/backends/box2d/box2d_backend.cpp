@@ -59,8 +59,10 @@ class Box2dBackend final : public Backend {
   void resetCounters() override;
   void beginPeriod(const GrainModel& model, GrainState& state) override { build(model, state); }
   double contactEnergy(const GrainModel&, const GrainState&) const override { return 0.0; }
-  std::vector<std::uint8_t> saveHistory() const override { return {}; }
-  Status restoreHistory(const std::vector<std::uint8_t>& bytes) override;
+  void saveContacts(std::vector<ContactHistoryEntry>& out) const override { out.clear(); }
+  Status restore(const GrainModel& model, const GrainState& state,
+                 const std::vector<ContactHistoryEntry>& contacts,
+                 const ContactTotals& counters) override;
 
  private:
   void build(const GrainModel& model, const GrainState& state);
@@ -245,10 +247,17 @@ void Box2dBackend::resetCounters() {
   totals_.maxOverlapRatio = 0.0;
 }
 
-Status Box2dBackend::restoreHistory(const std::vector<std::uint8_t>& bytes) {
-  if (!bytes.empty())
-    return Error{"the box2d backend keeps no contact history, but the checkpoint holds " +
-                 std::to_string(bytes.size()) + " bytes of it"};
+Status Box2dBackend::restore(const GrainModel& model, const GrainState& state,
+                             const std::vector<ContactHistoryEntry>& contacts,
+                             const ContactTotals& counters) {
+  // Box2D's contacts and warm-start impulses are rebuilt from the grains at every period start
+  // (beginPeriod), so only a period-end state continues bit for bit; nothing else is kept.
+  if (!contacts.empty())
+    return Error{"the box2d backend keeps no contact history, but the saved state holds " +
+                 std::to_string(contacts.size()) + " contacts of it"};
+  build(model, state);
+  samples_.clear();  // as after attach: the next step samples the contacts again
+  totals_ = counters;
   return okStatus();
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "sim/central_field.h"
 
@@ -132,6 +131,11 @@ SoftBackend::SoftBackend(const SceneDef& scene) {
 }
 
 void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
+  prepare(model, state);
+  computeForces(model, state, c, 0.0);  // no slip accumulates at attach
+}
+
+void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   const std::size_t n = model.size();
   invRadius_.resize(n);
   for (std::size_t i = 0; i < n; ++i) invRadius_[i] = 1.0 / model.radius[i];
@@ -145,7 +149,6 @@ void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
   list_.build(model, state);
-  computeForces(model, state, c, 0.0);  // no slip accumulates at attach
 }
 
 void SoftBackend::computeForces(const GrainModel& model, GrainState& state, double c, double dt) {
@@ -264,40 +267,32 @@ double SoftBackend::contactEnergy(const GrainModel& model, const GrainState& s) 
   return e;
 }
 
-std::vector<std::uint8_t> SoftBackend::saveHistory() const {
-  // Records (i, j, ξ) for every touching pair, as raw little-endian bytes.
-  std::vector<std::uint8_t> bytes;
+void SoftBackend::saveContacts(std::vector<ContactHistoryEntry>& out) const {
+  out.clear();
   const double* hist = list_.history();
-  for (std::size_t k = 0; k < list_.size(); ++k) {
-    if (!list_.touching()[k]) continue;
-    const std::uint32_t ij[2] = {list_.first()[k], list_.second()[k]};
-    const std::size_t at = bytes.size();
-    bytes.resize(at + sizeof ij + sizeof(double));
-    std::memcpy(bytes.data() + at, ij, sizeof ij);
-    std::memcpy(bytes.data() + at + sizeof ij, &hist[k], sizeof(double));
-  }
-  return bytes;
+  for (std::size_t k = 0; k < list_.size(); ++k)
+    if (list_.touching()[k]) out.push_back({list_.first()[k], list_.second()[k], hist[k]});
 }
 
-Status SoftBackend::restoreHistory(const std::vector<std::uint8_t>& bytes) {
-  constexpr std::size_t kRecord = 2 * sizeof(std::uint32_t) + sizeof(double);
-  if (bytes.size() % kRecord != 0) return Error{"soft contact history has a truncated record"};
+Status SoftBackend::restore(const GrainModel& model, const GrainState& state,
+                            const std::vector<ContactHistoryEntry>& contacts,
+                            const ContactTotals& counters) {
+  // The touching flags and ξ are exactly what the saved list held: a pair touched at the last
+  // force evaluation iff it overlapped at the saved positions, which are the positions here.
+  prepare(model, state);
   double* hist = list_.history();
   std::size_t k = 0;
-  for (std::size_t at = 0; at < bytes.size(); at += kRecord) {
-    std::uint32_t ij[2];
-    double xi;
-    std::memcpy(ij, bytes.data() + at, sizeof ij);
-    std::memcpy(&xi, bytes.data() + at + sizeof ij, sizeof xi);
+  for (const ContactHistoryEntry& c : contacts) {
     while (k < list_.size() &&
-           (list_.first()[k] < ij[0] || (list_.first()[k] == ij[0] && list_.second()[k] < ij[1])))
+           (list_.first()[k] < c.i || (list_.first()[k] == c.i && list_.second()[k] < c.j)))
       ++k;
-    if (k == list_.size() || list_.first()[k] != ij[0] || list_.second()[k] != ij[1])
-      return Error{"soft contact history names pair (" + std::to_string(ij[0]) + ", " +
-                   std::to_string(ij[1]) + ") that is not near in the saved state"};
-    hist[k] = xi;
+    if (k == list_.size() || list_.first()[k] != c.i || list_.second()[k] != c.j)
+      return Error{"soft contact history names pair (" + std::to_string(c.i) + ", " +
+                   std::to_string(c.j) + "), which is not near in the saved state"};
+    hist[k] = c.xi;
     list_.touching()[k] = 1;
   }
+  totals_ = counters;
   return okStatus();
 }
 

@@ -21,8 +21,10 @@ class SoftBackend final : public Backend {
   ContactTotals totals() const override { return totals_; }
   void resetCounters() override;
   double contactEnergy(const GrainModel& model, const GrainState& state) const override;
-  std::vector<std::uint8_t> saveHistory() const override;
-  Status restoreHistory(const std::vector<std::uint8_t>& bytes) override;
+  void saveContacts(std::vector<ContactHistoryEntry>& out) const override;
+  Status restore(const GrainModel& model, const GrainState& state,
+                 const std::vector<ContactHistoryEntry>& contacts,
+                 const ContactTotals& counters) override;
 
   /// Neighbour-list rebuilds so far (benchmarks, tests).
   std::int64_t listBuilds() const { return list_.builds(); }
@@ -34,6 +36,8 @@ class SoftBackend final : public Backend {
   template <class Normal, bool kRotation, bool kSliding>
   friend void contactForces(SoftBackend&, const GrainModel&, GrainState&, double);
   void computeForces(const GrainModel& model, GrainState& state, double c, double dt);
+  /// What attach() and restore() both derive from the grains: radii, kernel, neighbour list.
+  void prepare(const GrainModel& model, const GrainState& state);
 
   ContactParams params_;
   bool attractive_ = false;

@@ -18,7 +18,7 @@ TEST(AtomicFile, WritesAndReplaces) {
   ASSERT_TRUE(writeFileAtomic(path, "one"));
   ASSERT_TRUE(writeFileAtomic(path, "two"));
   EXPECT_EQ(*readFile(path), "two");
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_FALSE(fs::exists(sim::temporaryPathFor(path)));
   fs::remove_all(dir);
 }
 

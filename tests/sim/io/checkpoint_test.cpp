@@ -2,6 +2,7 @@
 // bit-identically to the uninterrupted one. Damaged checkpoints are refused with a message.
 
 #include "sim/io/checkpoint.h"
+#include "sim/state_hash.h"
 
 #include <gtest/gtest.h>
 

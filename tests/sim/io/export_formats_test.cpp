@@ -7,17 +7,22 @@
 namespace rubble::sim {
 namespace {
 
-Snapshot twoGrains() {
-  Snapshot s;
-  s.time = 25.0;
-  s.quake = 2;
-  s.bigPsi = 0.25;
-  s.radius = {1.0, 0.5};
-  s.large = {1, 0};
-  s.x = {3.25, -10.5};
-  s.y = {-4.0, 0.125};
-  s.angle = {0.5, 6.0};
-  return s;
+struct Pile {
+  PileModel model;
+  Snapshot frame;
+};
+
+Pile twoGrains() {
+  Pile p;
+  p.frame.time = 25.0;
+  p.frame.quake = 2;
+  p.frame.bigPsi = 0.25;
+  p.model.radius = {1.0, 0.5};
+  p.model.large = {1, 0};
+  p.frame.x = {3.25, -10.5};
+  p.frame.y = {-4.0, 0.125};
+  p.frame.angle = {0.5, 6.0};
+  return p;
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -28,7 +33,7 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 TEST(ExportFormats, ExtendedXyzHasCountHeaderAndOneLinePerGrain) {
-  const auto l = lines(toExtendedXyz(twoGrains()));
+  const auto l = lines(toExtendedXyz(twoGrains().model, twoGrains().frame));
   ASSERT_EQ(l.size(), 4u);
   EXPECT_EQ(l[0], "2");
   EXPECT_NE(l[1].find("Properties=species:S:1:pos:R:3:radius:R:1:orientation:R:1"),
@@ -50,7 +55,7 @@ TEST(ExportFormats, ExtendedXyzHasCountHeaderAndOneLinePerGrain) {
 }
 
 TEST(ExportFormats, LammpsDumpHasItemsAndTypedAtoms) {
-  const auto l = lines(toLammpsDump(twoGrains(), 12345));
+  const auto l = lines(toLammpsDump(twoGrains().model, twoGrains().frame, 12345));
   ASSERT_EQ(l.size(), 11u);
   EXPECT_EQ(l[0], "ITEM: TIMESTEP");
   EXPECT_EQ(l[1], "12345");

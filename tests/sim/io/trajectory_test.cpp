@@ -31,16 +31,17 @@ class Trajectory : public ::testing::Test {
 
   TrajectoryHeader header(std::size_t n) const {
     TrajectoryHeader h;
-    h.scene = "test";
-    h.backend = "soft";
-    h.plan = "every=0 quakes= contacts=0";
-    h.rAst = 7.5;
+    h.pile.scene = "test";
+    h.pile.backend = "soft";
+    h.plan.everySeconds = 0.05;
+    h.plan.quakes = {1, 3};
+    h.pile.rAst = 7.5;
     h.stepsPerPeriod = 25000;
     std::mt19937_64 bits(3);
     for (std::size_t i = 0; i < n; ++i) {
-      h.large.push_back(i % 5 == 0);
-      h.radius.push_back(h.large.back() ? 1.0 + 0.01 * static_cast<double>(i % 7)
-                                        : 0.5 - 0.01 * static_cast<double>(i % 9));
+      h.pile.large.push_back(i % 5 == 0);
+      h.pile.radius.push_back(h.pile.large.back() ? 1.0 + 0.01 * static_cast<double>(i % 7)
+                                                  : 0.5 - 0.01 * static_cast<double>(i % 9));
     }
     return h;
   }
@@ -54,8 +55,6 @@ class Trajectory : public ::testing::Test {
     s.periodEnd = step == h.stepsPerPeriod;
     s.time = 12.5 * static_cast<double>(quake) + 5e-4 * static_cast<double>(step);
     s.bigPsi = 0.01 * static_cast<double>(quake);
-    s.radius = h.radius;
-    s.large = h.large;
     std::mt19937_64 bits(static_cast<std::uint64_t>(quake * 100000 + step));
     std::uniform_real_distribution<double> pos(-30.0, 30.0), ang(-40.0, 40.0);
     for (std::size_t i = 0; i < h.size(); ++i) {
@@ -85,13 +84,15 @@ TEST_F(Trajectory, RoundTripWithinTheQuantisation) {
   }
   auto r = TrajectoryReader::open(path);
   ASSERT_TRUE(r) << r.error().message;
-  EXPECT_EQ(r->header().scene, "test");
-  EXPECT_EQ(r->header().backend, "soft");
+  EXPECT_EQ(r->header().pile.scene, "test");
+  EXPECT_EQ(r->header().pile.backend, "soft");
   EXPECT_EQ(r->header().plan, h.plan);
   EXPECT_EQ(r->header().stepsPerPeriod, 25000);
-  EXPECT_EQ(r->header().large, h.large);
+  EXPECT_EQ(r->header().pile.large, h.pile.large);
+  EXPECT_EQ(r->header().pile.rAst, 7.5);
   for (std::size_t i = 0; i < h.size(); ++i)
-    EXPECT_EQ(r->header().radius[i], static_cast<double>(static_cast<float>(h.radius[i])));
+    EXPECT_EQ(r->header().pile.radius[i],
+              static_cast<double>(static_cast<float>(h.pile.radius[i])));
   ASSERT_EQ(r->frames().size(), 3u);
   EXPECT_EQ(r->droppedTail(), 0u);
   for (std::size_t k = 0; k < written.size(); ++k) {
@@ -103,7 +104,6 @@ TEST_F(Trajectory, RoundTripWithinTheQuantisation) {
     EXPECT_EQ(out->periodEnd, in.periodEnd);
     EXPECT_EQ(out->time, in.time);
     EXPECT_EQ(out->bigPsi, in.bigPsi);
-    EXPECT_EQ(out->scene, "test");
     // Positions on a 16-bit grid over the frame's bounding square: error <= span / 65535 / 2.
     const double span = 60.0;
     for (std::size_t i = 0; i < h.size(); ++i) {
@@ -126,6 +126,14 @@ TEST_F(Trajectory, RoundTripWithinTheQuantisation) {
   }
   EXPECT_EQ(r->findPeriodEnd(1), 2);
   EXPECT_EQ(r->findPeriodEnd(5), -1);
+  // Each frame's square holds its centres: the record head's bounds need no decoding.
+  for (std::size_t k = 0; k < written.size(); ++k) {
+    double extent = 0.0;
+    for (std::size_t i = 0; i < h.size(); ++i)
+      extent = std::max({extent, std::abs(written[k].x[i]), std::abs(written[k].y[i])});
+    EXPECT_GE(r->frames()[k].extent(), extent - 1e-9);
+    EXPECT_LE(r->frames()[k].extent(), extent + r->frames()[k].side);
+  }
 }
 
 TEST_F(Trajectory, FramesTakeTheStatedBytes) {

@@ -13,6 +13,7 @@
 
 #include "../../test_worlds.h"
 #include "sim/io/checkpoint.h"
+#include "sim/state_hash.h"
 #include "sim/world.h"
 
 namespace rubble::sim::box2d {

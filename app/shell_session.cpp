@@ -1,0 +1,97 @@
+#include "app/shell_session.h"
+
+#include "app/options.h"
+#include "sim/io/scene_io.h"
+
+namespace rubble::app {
+namespace {
+
+// Keys fixed once the grains exist: their counts, radii and placement.
+bool grainsDiffer(const sim::SceneDef& a, const sim::SceneDef& b) {
+  const sim::GrainsDef &x = a.grains, &y = b.grains;
+  return x.nLarge != y.nLarge || x.nSmall != y.nSmall || x.largeMin != y.largeMin ||
+         x.largeMax != y.largeMax || x.smallMin != y.smallMin || x.smallMax != y.smallMax ||
+         a.init.seed != b.init.seed || a.init.gap != b.init.gap ||
+         a.init.relaxOverlap != b.init.relaxOverlap;
+}
+
+// The same grains with the new scene's mass and inertia scales (m*, J*).
+sim::GrainModel rescaled(const sim::GrainModel& m, const sim::SceneDef& scene) {
+  sim::GrainModel out;
+  for (std::size_t i = 0; i < m.size(); ++i)
+    out.add(m.radius[i], m.large[i] != 0, scene.grains.massScale, scene.grains.inertiaScale);
+  return out;
+}
+
+}  // namespace
+
+sim::Status ShellSession::load(const std::string& path) {
+  auto scene = loadScene(SceneArgs{path, {}, ""});
+  if (!scene) return scene.error();
+  auto w = sim::World::create(*scene);
+  if (!w) return w.error();
+  world_ = std::move(*w);
+  series_.clear();
+  return sim::okStatus();
+}
+
+sim::Status ShellSession::set(const std::string& assignment) {
+  if (!world_) return sim::Error{"no world: load a scene first"};
+  const sim::SceneDef& before = world_->scene();
+  sim::SceneDef scene = before;
+  if (sim::Status s = sim::applyOverride(scene, assignment); !s) return s;
+  if (grainsDiffer(before, scene))
+    return sim::Error{"'" + assignment +
+                      "' changes the grains or their placement, which this pile has already "
+                      "chosen: load the scene again with the change"};
+  sim::WorldState state = world_->save();
+  if (scene.backend != before.backend) {
+    state.contacts.clear();  // each backend keeps its own contact state
+    state.counters = {};
+  }
+  const sim::GrainModel model = rescaled(world_->model(), scene);
+  auto probe = sim::World::create(scene, model, state.grains);  // its steps per period
+  if (!probe) return probe.error();
+  const std::int64_t oldSteps = world_->stepsPerPeriod(), newSteps = (*probe)->stepsPerPeriod();
+  if (newSteps != oldSteps) {
+    if (state.clock.stepInPeriod == oldSteps)
+      state.clock.stepInPeriod = newSteps;
+    else if (state.clock.stepInPeriod != 0)
+      return sim::Error{"'" + assignment + "' changes the steps per period (" +
+                        std::to_string(oldSteps) + " -> " + std::to_string(newSteps) +
+                        "): change it at a period end (run 1 first)"};
+    state.clock.integratedInPeriod = std::min(state.clock.integratedInPeriod, newSteps);
+  }
+  auto w = sim::World::fromState(scene, model, state);
+  if (!w) return w.error();
+  world_ = std::move(*w);
+  return sim::okStatus();
+}
+
+sim::Status ShellSession::runQuakes(long n, const std::atomic<bool>* stop,
+                                    const std::function<void(const sim::SeriesRow&)>& onRow) {
+  if (!world_) return sim::Error{"no world: load a scene first"};
+  for (long q = 0; q < n;) {
+    if (stop && stop->load()) return sim::Error{"interrupted; the pile is as it was then"};
+    const sim::StepOutcome r = world_->step();
+    if (r == sim::StepOutcome::Failed) return sim::Error{world_->failure()};
+    if (r != sim::StepOutcome::PeriodEnd) continue;
+    const sim::SeriesRow& row = series_.observe(*world_);
+    ++q;
+    if (onRow) onRow(row);
+  }
+  return sim::okStatus();
+}
+
+sim::Status ShellSession::steps(long n, const std::atomic<bool>* stop) {
+  if (!world_) return sim::Error{"no world: load a scene first"};
+  for (long k = 0; k < n; ++k) {
+    if (stop && stop->load()) return sim::Error{"interrupted; the pile is as it was then"};
+    const sim::StepOutcome r = world_->step();
+    if (r == sim::StepOutcome::Failed) return sim::Error{world_->failure()};
+    if (r == sim::StepOutcome::PeriodEnd) series_.observe(*world_);
+  }
+  return sim::okStatus();
+}
+
+}  // namespace rubble::app

@@ -1,0 +1,189 @@
+#include "render/plot/paper_figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "sim/analysis/segregation_fit.h"
+#include "sim/io/number_format.h"
+
+namespace rubble::render::plot {
+namespace {
+
+double strength(const sim::RunRecord& r) {
+  return r.scene.quake.duration * std::sqrt(r.scene.field.g);
+}
+
+std::string fmt(double v, const char* f = "%.3g") { return sim::formatNumber(v, f); }
+
+// Groups runs by a key (e.g. μ) into one series per group, ordered by x.
+template <class KeyFn, class XFn, class YFn>
+std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
+                            const std::string& keyName, KeyFn key, XFn x, YFn y, Marker marker) {
+  std::map<double, Series> groups;
+  for (const sim::RunRecord* r : runs) {
+    const double k = key(*r), xv = x(*r), yv = y(*r);
+    if (!std::isfinite(xv) || !std::isfinite(yv)) continue;
+    Series& s = groups[k];
+    s.label = keyName.empty() ? "" : keyName + " = " + fmt(k);
+    s.x.push_back(xv);
+    s.y.push_back(yv);
+    s.marker = marker;
+  }
+  std::vector<Series> out;
+  int colour = 0;
+  for (auto& [k, s] : groups) {
+    std::vector<std::size_t> order(s.x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return s.x[a] < s.x[b]; });
+    Series sorted = s;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      sorted.x[i] = s.x[order[i]];
+      sorted.y[i] = s.y[order[i]];
+    }
+    sorted.colour = colour++;
+    out.push_back(sorted);
+  }
+  return out;
+}
+
+Panel panel(const std::string& title, const std::string& xl, const std::string& yl) {
+  Panel p;
+  p.title = title;
+  p.xLabel = xl;
+  p.yLabel = yl;
+  return p;
+}
+
+std::size_t distinct(const std::vector<sim::RunRecord>& runs,
+                     double (*get)(const sim::RunRecord&)) {
+  std::set<double> v;
+  for (const sim::RunRecord& r : runs) v.insert(get(r));
+  return v.size();
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::RunRecord>& runs) {
+  std::vector<const sim::RunRecord*> fitted, all;
+  for (const sim::RunRecord& r : runs) {
+    all.push_back(&r);
+    if (sim::shownFit(r.analysis).ok()) fitted.push_back(&r);
+  }
+  auto mu = [](const sim::RunRecord& r) { return r.scene.contact.mu; };
+  auto ts = [](const sim::RunRecord& r) { return r.scene.quake.duration; };
+  auto js = [](const sim::RunRecord& r) { return r.scene.grains.inertiaScale; };
+  auto psiInf = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).psiInf; };
+  auto tau = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).tau; };
+  const auto& m = [](const sim::RunRecord& r) -> const sim::Mobility& {
+    return r.analysis.mobility;
+  };
+
+  std::vector<std::pair<std::string, Figure>> figures;
+  const bool strengthVaries =
+      distinct(runs, [](const sim::RunRecord& r) { return strength(r); }) > 1;
+  const bool muVaries =
+      distinct(runs, [](const sim::RunRecord& r) { return r.scene.contact.mu; }) > 1;
+  const bool inertiaVaries =
+      distinct(runs, [](const sim::RunRecord& r) { return r.scene.grains.inertiaScale; }) > 1;
+  if (strengthVaries) {  // Fig. 4
+    Figure f;
+    Panel a = panel("Fig. 4: segregation quality", "T#dS#u √g [m#u1/2#d]", "Ψ∞");
+    a.series = grouped(fitted, "μ", mu, strength, psiInf, Marker::Circle);
+    Panel b = panel("segregation time", "T#dS#u √g [m#u1/2#d]", "τ [quakes]");
+    b.yLog = true;
+    b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle);
+    f.panels = {a, b};
+    gridLayout(f, 2, 1);
+    figures.emplace_back("fig4_strength.png", f);
+  }
+  if (muVaries) {  // Figs. 5 and 8
+    Figure f;
+    f.height = 1100;
+    Panel a = panel("Fig. 5: mobility over the first τ quakes", "μ", "d̄#dl#u [m]");
+    a.series = grouped(
+        all, "T#dS#u", ts, mu, [&](const sim::RunRecord& r) { return m(r).dLarge; },
+        Marker::Circle);
+    Panel b = panel("", "μ", "d̄#ds#u [m]");
+    b.series = grouped(
+        all, "T#dS#u", ts, mu, [&](const sim::RunRecord& r) { return m(r).dSmall; },
+        Marker::Square);
+    Panel c = panel("", "μ", "d̄#dl#u − d̄#ds#u [m]");
+    c.series = grouped(
+        all, "T#dS#u", ts, mu, [&](const sim::RunRecord& r) { return m(r).dLarge - m(r).dSmall; },
+        Marker::Diamond);
+    f.panels = {a, b, c};
+    gridLayout(f, 3, 1);
+    figures.emplace_back("fig5_mobility_vs_mu.png", f);
+
+    Figure g;
+    Panel s = panel("Fig. 8: sliding contacts", "μ", "α#dS#u");
+    s.series = grouped(
+        all, "", [](const sim::RunRecord&) { return 0.0; }, mu,
+        [](const sim::RunRecord& r) { return r.analysis.alphaS; }, Marker::Circle);
+    s.series[0].line = false;
+    s.series[0].label = "α#dS#u over the first τ quakes' contact-steps";
+    std::vector<double> mus, alphas;
+    for (const sim::RunRecord& r : runs) {
+      mus.push_back(r.scene.contact.mu);
+      alphas.push_back(r.analysis.alphaS);
+    }
+    const sim::SlidingLineFit line = sim::fitSlidingLine(mus, alphas);
+    if (line.ok) {
+      Series fitLine;
+      fitLine.label = "1 − μ/μ0, μ0 = " + fmt(line.mu0) + " ± " + fmt(line.mu0Error, "%.2g");
+      fitLine.dashed = true;
+      fitLine.colour = 1;
+      const double hi = *std::max_element(mus.begin(), mus.end());
+      for (int k = 0; k <= 20; ++k) {
+        fitLine.x.push_back(hi * k / 20.0);
+        fitLine.y.push_back(1.0 - hi * k / 20.0 / line.mu0);
+      }
+      s.series.push_back(fitLine);
+    }
+    g.panels = {s};
+    figures.emplace_back("fig8_sliding_vs_mu.png", g);
+  }
+  if (runs.size() > 1) {  // Figs. 6 and 7
+    Figure f6;
+    Panel p6 = panel("Fig. 6: segregation time against mobility", "1/d̄ [1/m]", "τ [quakes]");
+    p6.yLog = true;
+    p6.series = grouped(
+        fitted, "μ", mu, [&](const sim::RunRecord& r) { return 1.0 / m(r).dAll; }, tau,
+        Marker::Circle);
+    for (auto& s : p6.series) s.line = false;
+    f6.panels = {p6};
+    figures.emplace_back("fig6_tau_vs_inverse_mobility.png", f6);
+    Figure f7;
+    Panel p7 = panel("Fig. 7: quality against mobility difference", "d̄#dl#u − d̄#ds#u [m]", "Ψ∞");
+    p7.series = grouped(
+        fitted, "μ", mu, [&](const sim::RunRecord& r) { return m(r).dLarge - m(r).dSmall; }, psiInf,
+        Marker::Circle);
+    for (auto& s : p7.series) s.line = false;
+    f7.panels = {p7};
+    figures.emplace_back("fig7_quality_vs_mobility_difference.png", f7);
+  }
+  if (inertiaVaries) {  // Figs. 9 and 10
+    std::vector<const sim::RunRecord*> finite, frozen;
+    for (const sim::RunRecord* r : fitted) (std::isinf(js(*r)) ? frozen : finite).push_back(r);
+    Figure f;
+    Panel a = panel("Figs. 9-10: rotational inertia", "J*", "Ψ∞");
+    a.xLog = true;
+    a.series = grouped(finite, "μ", mu, js, psiInf, Marker::Circle);
+    Panel b = panel("", "J*", "τ [quakes]");
+    b.xLog = true;
+    b.series = grouped(finite, "μ", mu, js, tau, Marker::Circle);
+    for (const sim::RunRecord* r : frozen) {
+      a.references.push_back({psiInf(*r), "J* = ∞ (rotation frozen), μ = " + fmt(mu(*r)), 6});
+      b.references.push_back({tau(*r), "J* = ∞, μ = " + fmt(mu(*r)), 6});
+    }
+    f.panels = {a, b};
+    gridLayout(f, 2, 1);
+    figures.emplace_back("fig9_10_inertia.png", f);
+  }
+
+  return figures;
+}
+
+}  // namespace rubble::render::plot

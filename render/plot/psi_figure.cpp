@@ -1,0 +1,96 @@
+#include "render/plot/psi_figure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace rubble::render::plot {
+
+std::string fitLabel(const sim::RunRecord& r) {
+  const sim::ExponentialFit& f = sim::shownFit(r.analysis);
+  if (!f.ok()) return r.label + " (fit: " + f.status + ", " + f.reason + ")";
+  char buf[256];
+  if (f.withOffset)
+    std::snprintf(buf, sizeof buf, "%s: Ψ₀ = %.3f, Ψ∞ = %.3f ± %.3f, τ = %.0f ± %.0f",
+                  r.label.c_str(), f.psi0, f.psiInf, f.psiInfError, f.tau, f.tauError);
+  else
+    std::snprintf(buf, sizeof buf, "%s: Ψ∞ = %.3f ± %.3f, τ = %.0f ± %.0f", r.label.c_str(),
+                  f.psiInf, f.psiInfError, f.tau, f.tauError);
+  return buf;
+}
+
+Figure psiFigure(const std::vector<sim::RunRecord>& runs, bool inset, int width, int height) {
+  Figure fig;
+  fig.width = width;
+  fig.height = height;
+  Panel main;
+  main.xLabel = "quakes n";
+  main.yLabel = "segregation Ψ";
+  main.title = runs.size() == 1 ? "Ψ(n) of " + runs[0].label : "Ψ(n)";
+  main.legendTopLeft = true;
+  main.left = 0.12;
+  main.right = 0.97;
+  main.bottom = 0.11;
+  main.top = 0.92;
+  Panel semilog;
+  semilog.xLabel = "n";
+  semilog.yLabel = "Ψ∞ − Ψ";
+  semilog.yLog = true;
+  semilog.legend = false;
+  semilog.textScale = 0.7;
+  semilog.left = 0.64;
+  semilog.right = 0.95;
+  semilog.bottom = 0.2;
+  semilog.top = 0.5;
+  int colour = 0;
+  for (const sim::RunRecord& r : runs) {
+    Series data;
+    data.label = fitLabel(r);
+    data.colour = colour;
+    data.line = r.series.size() > 200;
+    data.marker = r.series.size() > 200 ? Marker::None : Marker::Circle;
+    data.width = 1.5;
+    for (const sim::SeriesRow& row : r.series) {
+      data.x.push_back(static_cast<double>(row.quake));
+      data.y.push_back(row.bigPsi);
+    }
+    main.series.push_back(data);
+    const sim::ExponentialFit& f = sim::shownFit(r.analysis);
+    if (f.ok()) {
+      Series fit;
+      fit.colour = colour;
+      fit.dashed = true;
+      fit.width = 2.5;
+      Series tail, tailFit;
+      tail.colour = tailFit.colour = colour;
+      tail.line = false;
+      tail.marker = Marker::Circle;
+      tailFit.dashed = true;
+      const double last = data.x.back();
+      for (int k = 0; k <= 200; ++k) {
+        const double n = last * k / 200.0;
+        fit.x.push_back(n);
+        fit.y.push_back(f.at(n));
+        tailFit.x.push_back(n);
+        tailFit.y.push_back((f.psiInf - f.psi0) * std::exp(-n / f.tau));  // Ψ∞ - Ψ_fit
+      }
+      main.series.push_back(fit);
+      const std::size_t stride = std::max<std::size_t>(1, data.x.size() / 60);
+      for (std::size_t i = 0; i < data.x.size(); i += stride) {
+        const double gap = f.psiInf - data.y[i];
+        if (gap > 0) {
+          tail.x.push_back(data.x[i]);
+          tail.y.push_back(gap);
+        }
+      }
+      if (!tail.x.empty()) semilog.series.push_back(tail);
+      semilog.series.push_back(tailFit);
+    }
+    ++colour;
+  }
+  fig.panels.push_back(main);
+  if (inset && !semilog.series.empty()) fig.panels.push_back(semilog);
+  return fig;
+}
+
+}  // namespace rubble::render::plot
