@@ -7,6 +7,7 @@ add_library(rubble_sim STATIC
   backend_registry.cpp
   contact_restitution.cpp
   grains.cpp
+  neighbor_list.cpp
   observables.cpp
   placement.cpp
   quake_schedule.cpp
@@ -15,13 +16,12 @@ add_library(rubble_sim STATIC
   stability.cpp
   state_hash.cpp
   world.cpp
-  backends/soft/neighbor_list.cpp
   backends/soft/soft_backend.cpp
 )
 rubble_expose_headers(rubble_sim sim EXCLUDE io analysis)
 # The stepping hot path at -O3 so its O(n) sweeps vectorise (GCC 12's -O2 cost model refuses
 # loops that need an epilogue). Element-wise IEEE operations only: the bits do not change.
-set_source_files_properties(backends/soft/soft_backend.cpp backends/soft/neighbor_list.cpp
+set_source_files_properties(backends/soft/soft_backend.cpp neighbor_list.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 
 if(RUBBLE_WITH_BOX2D)

@@ -4,14 +4,14 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/backends/soft/neighbor_list.h"
+#include "sim/neighbor_list.h"
 
 namespace rubble::sim {
 namespace {
 
 // Pairs within contact distance, from a neighbour list with no skin.
 struct Overlaps {
-  soft::NeighborList list;
+  NeighborList list;
   void rebuild(const GrainModel& m, const GrainState& s) {
     const double rMax = *std::max_element(m.radius.begin(), m.radius.end());
     list.configure(1e-9, rMax, m.size());

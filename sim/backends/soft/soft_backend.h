@@ -6,7 +6,7 @@
 
 #include "sim/backend.h"
 #include "sim/backends/soft/contact_law.h"
-#include "sim/backends/soft/neighbor_list.h"
+#include "sim/neighbor_list.h"
 
 namespace rubble::sim::soft {
 

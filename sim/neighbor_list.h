@@ -3,14 +3,15 @@
 // hash of square cells, rebuilt when some grain has moved half the skin since the last build.
 // Pairs are kept sorted by (i, j), i < j, so the order in which contact forces are summed does not
 // depend on when the list was built: results are bit-identical across rebuild schedules (and
-// thus across checkpoint restarts).
+// thus across checkpoint restarts). Users: the soft backend (contact pairs with their history)
+// and the overlap relaxation (sim/relax.cpp, with no skin).
 
 #include <cstdint>
 #include <vector>
 
 #include "sim/grains.h"
 
-namespace rubble::sim::soft {
+namespace rubble::sim {
 
 class NeighborList {
  public:
@@ -58,4 +59,4 @@ class NeighborList {
   unsigned shift_ = 60;                      // 64 - log2(bucket count)
 };
 
-}  // namespace rubble::sim::soft
+}  // namespace rubble::sim

@@ -1,9 +1,9 @@
-#include "sim/backends/soft/neighbor_list.h"
+#include "sim/neighbor_list.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace rubble::sim::soft {
+namespace rubble::sim {
 namespace {
 
 std::int64_t cellIndex(double v, double cell) {
@@ -115,4 +115,4 @@ void NeighborList::build(const GrainModel& model, const GrainState& state) {
   }
 }
 
-}  // namespace rubble::sim::soft
+}  // namespace rubble::sim
