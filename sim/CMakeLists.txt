@@ -15,13 +15,16 @@ add_library(rubble_sim STATIC
   snapshot.cpp
   stability.cpp
   state_hash.cpp
+  step_profile.cpp
   world.cpp
+  backends/soft/contact_forces.cpp
   backends/soft/soft_backend.cpp
 )
 rubble_expose_headers(rubble_sim sim EXCLUDE io analysis)
 # The stepping hot path at -O3 so its O(n) sweeps vectorise (GCC 12's -O2 cost model refuses
 # loops that need an epilogue). Element-wise IEEE operations only: the bits do not change.
-set_source_files_properties(backends/soft/soft_backend.cpp neighbor_list.cpp
+set_source_files_properties(backends/soft/soft_backend.cpp backends/soft/contact_forces.cpp
+  neighbor_list.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 
 if(RUBBLE_WITH_BOX2D)

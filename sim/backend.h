@@ -11,6 +11,8 @@
 #include "sim/grains.h"
 #include "sim/result.h"
 #include "sim/scene.h"
+#include "sim/stability.h"
+#include "sim/step_profile.h"
 
 namespace rubble::sim {
 
@@ -65,6 +67,9 @@ class Backend {
     (void)model;
     (void)state;
   }
+  /// Where to add the stage times of each step (StepProfile's neighbour, contact and integration
+  /// fields), or nullptr: then no clock is read. The World sets it (World::setProfiling).
+  virtual void setProfile(StepProfile* profile) = 0;
   /// Elastic energy stored in the contacts now [J] (0 for rigid backends).
   virtual double contactEnergy(const GrainModel& model, const GrainState& state) const = 0;
   /// Contact history, for checkpoints; restoreHistory() after attach() brings it back.
@@ -78,7 +83,10 @@ struct BackendInfo {
   const char* summary;                                        ///< one line for --help
   std::unique_ptr<Backend> (*create)(const SceneDef& scene);  ///< nullptr if not built
   double (*timeStep)(const SceneDef& scene);                  ///< the step this backend uses
-  const char* missingReason;                                  ///< why create is nullptr
+  /// The time-step limits of its integrator for a scene (sim/stability.h); nullptr for a
+  /// backend with no stiffness limit (rigid contacts).
+  StabilityReport (*stability)(const SceneDef& scene, const GrainModel& model, double rAst);
+  const char* missingReason;  ///< why create is nullptr
 };
 
 /// The explicit name → factory table (no static self-registration).

@@ -13,13 +13,13 @@ namespace rubble::sim {
 const std::vector<BackendInfo>& backendTable() {
   static const std::vector<BackendInfo> table = {
       {"soft", "soft-sphere DEM, the paper's model (velocity Verlet at dt)",
-       &soft::createSoftBackend, [](const SceneDef& s) { return s.dt; }, ""},
+       &soft::createSoftBackend, [](const SceneDef& s) { return s.dt; }, &velocityVerletLimits, ""},
 #ifdef RUBBLE_HAVE_BOX2D
       {"box2d", "Box2D 2.4 rigid contacts, cross-check (step box2d.dt)", &box2d::createBox2dBackend,
-       [](const SceneDef& s) { return s.box2d.dt; }, ""},
+       [](const SceneDef& s) { return s.box2d.dt; }, nullptr, ""},
 #else
       {"box2d", "Box2D 2.4 rigid contacts, cross-check (step box2d.dt)", nullptr,
-       [](const SceneDef& s) { return s.box2d.dt; },
+       [](const SceneDef& s) { return s.box2d.dt; }, nullptr,
        "this rubble was built without Box2D (install libbox2d-dev and rebuild with "
        "-DRUBBLE_WITH_BOX2D=ON)"},
 #endif

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "sim/backend.h"
 #include "sim/contact_restitution.h"
 
 namespace rubble::sim {
@@ -15,9 +16,17 @@ double dampedCentralDifferenceLimit(double omega, double zeta) {
 }
 
 StabilityReport analyzeStability(const SceneDef& scene, const GrainModel& model, double rAst) {
+  const BackendInfo* backend = findBackend(scene.backend);
+  if (backend && backend->stability) return backend->stability(scene, model, rAst);
+  StabilityReport none;
+  none.dt = scene.dt;
+  return none;
+}
+
+StabilityReport velocityVerletLimits(const SceneDef& scene, const GrainModel& model, double rAst) {
   StabilityReport r;
   r.dt = scene.dt;
-  if (scene.backend != "soft" || model.size() == 0) return r;
+  if (model.size() == 0) return r;
   // The stiffest grains: the lightest one (smallest radius) and, for rotation, the one with the
   // largest R²/J (every grain has R²/J = 2/(J* m), so again the lightest).
   std::size_t light = 0;

@@ -40,8 +40,14 @@ inline constexpr double kWarnFraction = 0.8;
 /// Contacts per grain assumed for the dense-packing bounds (hexagonal packing).
 inline constexpr int kDenseContacts = 6;
 
-/// Limits for the soft backend (rigid backends have no stiffness limit: empty modes).
+/// Limits for the scene's backend, from its row of the backend table (BackendInfo::stability);
+/// a backend without a stiffness limit (rigid contacts) gives an empty list of modes.
 StabilityReport analyzeStability(const SceneDef& scene, const GrainModel& model, double rAst);
+
+/// Limits of velocity Verlet with the linear spring-dashpot and the Cundall spring at dt (the
+/// soft backend's integrator): pair and dense bounds of the normal and tangential modes, the
+/// field. The soft backend's stability column.
+StabilityReport velocityVerletLimits(const SceneDef& scene, const GrainModel& model, double rAst);
 
 /// (2/ω)(√(1+ζ²) - ζ): the central-difference limit of a damped oscillator.
 double dampedCentralDifferenceLimit(double omega, double zeta);

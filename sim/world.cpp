@@ -102,7 +102,14 @@ void World::setClock(std::int64_t period, std::int64_t stepInPeriod, std::int64_
   energyCheckArmed_ = false;
 }
 
+void World::setProfiling(bool on) {
+  profiling_ = on;
+  profile_ = StepProfile{};
+  backend_->setProfile(on ? &profile_ : nullptr);
+}
+
 StepOutcome World::step() {
+  const StageTimer whole(profiling_ ? &profile_.stepSeconds : nullptr);
   if (stepInPeriod_ >= stepsPerPeriod_) {  // (1) open the next period
     ++period_;
     stepInPeriod_ = 0;
@@ -123,7 +130,8 @@ StepOutcome World::step() {
   in.fieldEnd = fieldSample(t + dt_);
   in.fieldMean = -schedule_.meanSign(t, t + dt_) * gain_;
   backend_->step(in, model_, state_);  // (4)
-  ++stepInPeriod_;                     // (5)
+  if (profiling_) ++profile_.steps;
+  ++stepInPeriod_;  // (5)
   ++stepsTaken_;
   ++integratedInPeriod_;
   if (stepsTaken_ % kHealthEvery == 0 || stepInPeriod_ == stepsPerPeriod_) {  // (6)

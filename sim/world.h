@@ -12,6 +12,7 @@
 #include "sim/relax.h"
 #include "sim/result.h"
 #include "sim/scene.h"
+#include "sim/step_profile.h"
 
 namespace rubble::sim {
 
@@ -33,6 +34,8 @@ struct Energies {
 
 class World {
  public:
+  World(const World&) = delete;  // the backend holds pointers into it (profile)
+  World& operator=(const World&) = delete;
   /// Builds the scene's grains on rings (paper §II) and its backend.
   static Result<std::unique_ptr<World>> create(const SceneDef& scene);
   /// Uses the given grains instead of the ring placement (tests, checkpoints).
@@ -90,6 +93,18 @@ class World {
   /// True once a rest skip ended the current period early.
   bool skippedRest() const { return skippedRest_; }
 
+  /// Turns the per-stage timing of step() on (from zero) or off; off by default, and then no
+  /// clock is read. Profiling never changes the results.
+  void setProfiling(bool on);
+  bool profiling() const { return profiling_; }
+  /// Stage times summed since profiling was turned on (sim/step_profile.h).
+  const StepProfile& profile() const { return profile_; }
+  /// Adds the caller's observation time between steps (series rows, frames, checkpoints) to
+  /// profile().observeSeconds [s]; does nothing while profiling is off.
+  void addObserveTime(double seconds) {
+    if (profiling_) profile_.observeSeconds += seconds;
+  }
+
  private:
   World(const SceneDef& scene, GrainModel model, GrainState state, std::unique_ptr<Backend> b);
   bool atRest() const;
@@ -117,6 +132,8 @@ class World {
   double scaleAtCheck_ = 0.0;   // kinetic + contact energy then
   bool energyCheckArmed_ = false;
   std::string failure_;
+  bool profiling_ = false;
+  StepProfile profile_;
 };
 
 /// R_ast by the auto rule: the radius of a disk whose area, at packing fraction φ, holds all

@@ -58,6 +58,7 @@ class Box2dBackend final : public Backend {
   ContactTotals totals() const override { return totals_; }
   void resetCounters() override;
   void beginPeriod(const GrainModel& model, GrainState& state) override { build(model, state); }
+  void setProfile(StepProfile* profile) override { profile_ = profile; }
   double contactEnergy(const GrainModel&, const GrainState&) const override { return 0.0; }
   std::vector<std::uint8_t> saveHistory() const override { return {}; }
   Status restoreHistory(const std::vector<std::uint8_t>& bytes) override;
@@ -74,6 +75,7 @@ class Box2dBackend final : public Backend {
   std::vector<float> lastAngle_;        // Box2D's angle of grain i after the last step [rad]
   std::vector<ContactSample> samples_;  // touching contacts after the last step
   ContactTotals totals_;
+  StepProfile* profile_ = nullptr;  // stage times go here when profiling is on
 };
 
 // At creation and whenever the state was edited: a fresh b2World, forces and counters.
@@ -147,39 +149,59 @@ void Box2dBackend::build(const GrainModel& model, const GrainState& state) {
 // velocities and angle increments back into the canonical state; (4) contact statistics.
 void Box2dBackend::step(const StepInput& in, const GrainModel& model, GrainState& s) {
   const std::size_t n = model.size();
-  std::fill(s.fx.begin(), s.fx.end(), 0.0);
-  std::fill(s.fy.begin(), s.fy.end(), 0.0);
-  addCentralField(model, s, in.fieldMean);  // (1)
-  for (std::size_t i = 0; i < n; ++i)
-    bodies_[i]->ApplyForceToCenter(b2Vec2(static_cast<float>(s.fx[i]), static_cast<float>(s.fy[i])),
-                                   false);
-  world_->Step(static_cast<float>(in.dt), scene_.box2d.velocityIterations,  // (2)
-               scene_.box2d.positionIterations);
-  for (std::size_t i = 0; i < n; ++i) {  // (3)
-    b2Body* b = bodies_[i];
-    const b2Vec2 p = b->GetPosition();
-    const b2Vec2 v = b->GetLinearVelocity();
-    s.x[i] = p.x;
-    s.y[i] = p.y;
-    s.vx[i] = v.x;
-    s.vy[i] = v.y;
-    s.omega[i] = b->GetAngularVelocity();
-    const float a = b->GetAngle();
-    s.angle[i] += static_cast<double>(a) - static_cast<double>(lastAngle_[i]);
-    if (std::abs(a) > std::numbers::pi_v<float>) {
-      // Rewind Box2D's angle by whole turns so its float keeps ~1e-7 rad resolution; for a
-      // circle this moves nothing (AABB and contacts unchanged).
-      b->SetTransform(p, static_cast<float>(wrapAngle(a)));
-      lastAngle_[i] = b->GetAngle();
-    } else {
-      lastAngle_[i] = a;
+  const bool timed = profile_ != nullptr;
+  {
+    StageTimer t(timed ? &profile_->integrateSeconds : nullptr);
+    std::fill(s.fx.begin(), s.fx.end(), 0.0);
+    std::fill(s.fy.begin(), s.fy.end(), 0.0);
+    addCentralField(model, s, in.fieldMean);  // (1)
+    for (std::size_t i = 0; i < n; ++i)
+      bodies_[i]->ApplyForceToCenter(
+          b2Vec2(static_cast<float>(s.fx[i]), static_cast<float>(s.fy[i])), false);
+  }
+  {
+    double solver = 0.0;
+    {
+      StageTimer t(timed ? &solver : nullptr);
+      world_->Step(static_cast<float>(in.dt), scene_.box2d.velocityIterations,  // (2)
+                   scene_.box2d.positionIterations);
+    }
+    if (timed) {  // Box2D's own profile [ms] splits its step: pair finding, then the solver
+      const b2Profile& p = world_->GetProfile();
+      const double pairs = std::min(solver, 1e-3 * (p.collide + p.broadphase));
+      profile_->neighborSeconds += pairs;
+      profile_->contactSeconds += solver - pairs;
     }
   }
-  std::fill(s.fx.begin(), s.fx.end(), 0.0);
-  std::fill(s.fy.begin(), s.fy.end(), 0.0);
-  std::fill(s.torque.begin(), s.torque.end(), 0.0);
-  addCentralField(model, s, in.fieldEnd);  // the field at the new positions, as state.fx means
-  readContacts(model, s, in.dt);           // (4), adds the contact forces
+  {
+    StageTimer t(timed ? &profile_->integrateSeconds : nullptr);
+    for (std::size_t i = 0; i < n; ++i) {  // (3)
+      b2Body* b = bodies_[i];
+      const b2Vec2 p = b->GetPosition();
+      const b2Vec2 v = b->GetLinearVelocity();
+      s.x[i] = p.x;
+      s.y[i] = p.y;
+      s.vx[i] = v.x;
+      s.vy[i] = v.y;
+      s.omega[i] = b->GetAngularVelocity();
+      const float a = b->GetAngle();
+      s.angle[i] += static_cast<double>(a) - static_cast<double>(lastAngle_[i]);
+      if (std::abs(a) > std::numbers::pi_v<float>) {
+        // Rewind Box2D's angle by whole turns so its float keeps ~1e-7 rad resolution; for a
+        // circle this moves nothing (AABB and contacts unchanged).
+        b->SetTransform(p, static_cast<float>(wrapAngle(a)));
+        lastAngle_[i] = b->GetAngle();
+      } else {
+        lastAngle_[i] = a;
+      }
+    }
+    std::fill(s.fx.begin(), s.fx.end(), 0.0);
+    std::fill(s.fy.begin(), s.fy.end(), 0.0);
+    std::fill(s.torque.begin(), s.torque.end(), 0.0);
+    addCentralField(model, s, in.fieldEnd);  // the field at the new positions, as state.fx means
+  }
+  StageTimer t(timed ? &profile_->contactSeconds : nullptr);
+  readContacts(model, s, in.dt);  // (4), adds the contact forces
 }
 
 // Contact statistics from Box2D's own contact data after the step. Only touching contacts

@@ -1,6 +1,8 @@
 #pragma once
-// Contact laws of the soft backend as small stateless kernels (cf. LAMMPS src/GRANULAR), chosen
-// once per scene from one explicit table (kNormalLaws) rather than branched on per contact.
+// Contact laws of the soft backend as small stateless kernels (cf. LAMMPS src/GRANULAR). The normal
+// law is a template parameter of the pair loop: contactKernel() (contact_forces.h) picks one
+// instance per scene from its table (normal law × rotation × sliding bookkeeping) at attach, so
+// no choice is branched on per contact.
 
 #include <cmath>
 

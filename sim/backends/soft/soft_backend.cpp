@@ -4,122 +4,10 @@
 #include <cmath>
 #include <cstring>
 
+#include "sim/backends/soft/verlet.h"
 #include "sim/central_field.h"
 
 namespace rubble::sim::soft {
-
-// Contact forces over the neighbour list, added to state.fx/fy/torque. dt = 0 at attach (no
-// slip accumulates, contacts found then count as established).
-//
-// Geometry: n = (r_j - r_i)/|r_j - r_i|, t̂ = (-n_y, n_x), overlap δ = R_i + R_j - |r_j - r_i|.
-// Normal: approach speed v_n = (v_i - v_j)·n from the predicted velocities v(t+dt) ≈
-// v(t+dt/2) + a(t) dt/2 (second-order accurate, where the half-step velocity would lag the
-// dashpot by dt/2). Tangential: relative contact-point velocity
-// v_t = (v_i - v_j)·t̂ + ω_i R_i + ω_j R_j at the half step, the velocity that moved the grains,
-// so ξ += v_t dt is the slip over the step. Forces on i: -f_n n + F_t t̂; on j the opposite;
-// torques R_i F_t on i and R_j F_t on j (both signs follow from r × F with levers ±R n).
-// Contact start and (attractive law) end are sampled impulse-exactly: see onsetTime().
-template <class Normal, bool kRotation, bool kSliding>
-void contactForces(SoftBackend& b, const GrainModel& model, GrainState& s, double dt) {
-  const ContactParams p = b.params_;
-  const std::size_t pairs = b.list_.size();
-  const std::uint32_t* first = b.list_.first();
-  const std::uint32_t* second = b.list_.second();
-  double* hist = b.list_.history();
-  std::uint8_t* touch = b.list_.touching();
-  const double* x = s.x.data();
-  const double* y = s.y.data();
-  const double* vx = s.vx.data();
-  const double* vy = s.vy.data();
-  const double* w = s.omega.data();
-  const double* vpx = b.vpx_.data();
-  const double* vpy = b.vpy_.data();
-  const double* rad = model.radius.data();
-  const double* invR = b.invRadius_.data();
-  double* fx = s.fx.data();
-  double* fy = s.fy.data();
-  double* tq = s.torque.data();
-  const bool stepping = dt > 0.0;
-  const double invDt = stepping ? 1.0 / dt : 0.0;
-  std::int64_t touching = 0, sliding = 0;
-  double maxRatio = b.totals_.maxOverlapRatio;
-  for (std::size_t k = 0; k < pairs; ++k) {
-    const std::uint32_t i = first[k], j = second[k];
-    const double dx = x[j] - x[i], dy = y[j] - y[i];
-    const double rsum = rad[i] + rad[j];
-    const double d2 = dx * dx + dy * dy;
-    if (d2 >= rsum * rsum) {
-      if constexpr (Normal::kAttractive) {
-        if (touch[k] && stepping) {  // just parted: the rest of the dashpot's pull
-          const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
-          const double vn = (vpx[i] - vpx[j]) * nx + (vpy[i] - vpy[j]) * ny;
-          const double after = onsetTime(d - rsum, -vn, dt);
-          const double fn = p.gamma * vn * (0.5 - after * invDt);
-          fx[i] -= fn * nx;
-          fy[i] -= fn * ny;
-          fx[j] += fn * nx;
-          fy[j] += fn * ny;
-        }
-      }
-      hist[k] = 0.0;  // contact over: the history dies with it
-      touch[k] = 0;
-      continue;
-    }
-    const double d = std::sqrt(d2);
-    const double inv = 1.0 / d;
-    const double nx = dx * inv, ny = dy * inv;
-    const double delta = rsum - d;
-    const double vn = (vpx[i] - vpx[j]) * nx + (vpy[i] - vpy[j]) * ny;
-    double slipTime = dt, dashWeight = 1.0;
-    if (!touch[k] && stepping) {  // fresh contact, began τ ago
-      slipTime = onsetTime(delta, vn, dt);
-      dashWeight = slipTime * invDt + 0.5;
-    }
-    touch[k] = 1;
-    const double fn = Normal::force(p, delta, dashWeight * vn);
-    double vt = (vy[i] - vy[j]) * nx - (vx[i] - vx[j]) * ny;
-    if constexpr (kRotation) vt += w[i] * rad[i] + w[j] * rad[j];
-    const Tangential t = cundall(p, hist[k] + vt * slipTime, fn);
-    hist[k] = t.xi;
-    const double fxk = -fn * nx - t.force * ny;
-    const double fyk = -fn * ny + t.force * nx;
-    fx[i] += fxk;
-    fy[i] += fyk;
-    fx[j] -= fxk;
-    fy[j] -= fyk;
-    if constexpr (kRotation) {
-      tq[i] += rad[i] * t.force;
-      tq[j] += rad[j] * t.force;
-    }
-    ++touching;
-    if constexpr (kSliding) sliding += t.sliding;
-    const double ratio = delta * std::max(invR[i], invR[j]);
-    if (ratio > maxRatio) {  // rarely taken: the running maximum only grows
-      maxRatio = ratio;
-      b.totals_.worstI = i;
-      b.totals_.worstJ = j;
-    }
-  }
-  b.totals_.contacts = touching;
-  b.totals_.contactSteps += touching;
-  if constexpr (kSliding) {
-    b.totals_.sliding = sliding;
-    b.totals_.slidingSteps += sliding;
-  }
-  b.totals_.maxOverlapRatio = maxRatio;
-}
-
-namespace {
-
-// The kernel table: normal law × rotation on/off × sliding bookkeeping on/off.
-template <class Normal>
-SoftBackend::ForceKernel pick(bool rotation, bool sliding) {
-  if (rotation)
-    return sliding ? &contactForces<Normal, true, true> : &contactForces<Normal, true, false>;
-  return sliding ? &contactForces<Normal, false, true> : &contactForces<Normal, false, false>;
-}
-
-}  // namespace
 
 SoftBackend::SoftBackend(const SceneDef& scene) {
   params_.kn = scene.contact.kn;
@@ -131,97 +19,63 @@ SoftBackend::SoftBackend(const SceneDef& scene) {
   skin_ = scene.soft.skin;
 }
 
+PairArrays SoftBackend::pairs() {
+  return {list_.size(), list_.first(), list_.second(), list_.history(), list_.touching()};
+}
+
+GrainArrays SoftBackend::grains(const GrainModel& model, GrainState& s) const {
+  return {s.x.data(),        s.y.data(),  s.vx.data(), s.vy.data(),
+          s.omega.data(),    vpx_.data(), vpy_.data(), model.radius.data(),
+          invRadius_.data(), s.fx.data(), s.fy.data(), s.torque.data()};
+}
+
 void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
   const std::size_t n = model.size();
   invRadius_.resize(n);
   for (std::size_t i = 0; i < n; ++i) invRadius_[i] = 1.0 / model.radius[i];
   const bool rotation =
       std::any_of(model.invInertia.begin(), model.invInertia.end(), [](double v) { return v > 0; });
-  kernel_ = attractive_ ? pick<Attractive>(rotation, trackSliding_)
-                        : pick<NeverAttractive>(rotation, trackSliding_);
+  kernel_ = contactKernel(attractive_, rotation, trackSliding_);
   vpx_ = state.vx;
   vpy_ = state.vy;
-  vpw_ = state.omega;
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
   list_.build(model, state);
-  computeForces(model, state, c, 0.0);  // no slip accumulates at attach
-}
-
-void SoftBackend::computeForces(const GrainModel& model, GrainState& state, double c, double dt) {
+  // Forces at the current positions; dt = 0: no slip accumulates at attach.
   std::fill(state.fx.begin(), state.fx.end(), 0.0);
   std::fill(state.fy.begin(), state.fy.end(), 0.0);
   std::fill(state.torque.begin(), state.torque.end(), 0.0);
   addCentralField(model, state, c);
-  kernel_(*this, model, state, dt);
+  kernel_(params_, pairs(), grains(model, state), 0.0, totals_);
 }
 
-namespace {
-
-// The O(n) sweeps of one velocity Verlet step, as functions of restrict-qualified arrays so the
-// compiler vectorises them (GCC honours restrict reliably on parameters, not on locals).
-
-// Kick by dt/2, drift by dt, predicted velocity v + a dt for the dashpot, and the field force
-// c m r at the new positions that starts the new force sum. Returns whether a grain has moved
-// more than the list's skin/2 (an OR reduction vectorises; a max over doubles would not).
-int kickDriftField(std::size_t n, double dt, double c, double limit2, const double* __restrict im,
-                   const double* __restrict ij, const double* __restrict mass,
-                   const double* __restrict xb, const double* __restrict yb, double* __restrict x,
-                   double* __restrict y, double* __restrict th, double* __restrict vx,
-                   double* __restrict vy, double* __restrict w, double* __restrict fx,
-                   double* __restrict fy, double* __restrict tq, double* __restrict vpx,
-                   double* __restrict vpy, double* __restrict vpw) {
-  const double h = 0.5 * dt;
-  int stale = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double ax = fx[i] * im[i], ay = fy[i] * im[i], al = tq[i] * ij[i];
-    vpx[i] = vx[i] + dt * ax;
-    vpy[i] = vy[i] + dt * ay;
-    vpw[i] = w[i] + dt * al;
-    const double ux = vx[i] + h * ax, uy = vy[i] + h * ay, uw = w[i] + h * al;
-    vx[i] = ux;
-    vy[i] = uy;
-    w[i] = uw;
-    const double nx = x[i] + dt * ux, ny = y[i] + dt * uy;
-    x[i] = nx;
-    y[i] = ny;
-    th[i] += dt * uw;
-    const double ex = nx - xb[i], ey = ny - yb[i];
-    stale |= ex * ex + ey * ey > limit2;
-    fx[i] = centralFieldForce(c, mass[i], nx);
-    fy[i] = centralFieldForce(c, mass[i], ny);
-    tq[i] = 0.0;
-  }
-  return stale;
-}
-
-// Closing kick by dt/2 with the new forces.
-void closingKick(std::size_t n, double h, const double* __restrict im, const double* __restrict ij,
-                 const double* __restrict fx, const double* __restrict fy,
-                 const double* __restrict tq, double* __restrict vx, double* __restrict vy,
-                 double* __restrict w) {
-  for (std::size_t i = 0; i < n; ++i) {
-    vx[i] += h * fx[i] * im[i];
-    vy[i] += h * fy[i] * im[i];
-    w[i] += h * tq[i] * ij[i];
-  }
-}
-
-}  // namespace
-
-// Velocity Verlet (paper §II): v(t+dt/2) = v + a dt/2; r(t+dt) = r + v(t+dt/2) dt; forces at
-// r(t+dt); v(t+dt) = v(t+dt/2) + a(t+dt) dt/2. Rotation likewise with α = τ/J.
+// One velocity Verlet step (verlet.h), in its four stages.
 void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState& s) {
   const std::size_t n = model.size();
-  const int stale = kickDriftField(
-      n, in.dt, in.fieldEnd, list_.staleLimit2(), model.invMass.data(), model.invInertia.data(),
-      model.mass.data(), list_.xBuild(), list_.yBuild(), s.x.data(), s.y.data(), s.angle.data(),
-      s.vx.data(), s.vy.data(), s.omega.data(), s.fx.data(), s.fy.data(), s.torque.data(),
-      vpx_.data(), vpy_.data(), vpw_.data());
-  if (stale) list_.build(model, s);
-  kernel_(*this, model, s, in.dt);
-  closingKick(n, 0.5 * in.dt, model.invMass.data(), model.invInertia.data(), s.fx.data(),
-              s.fy.data(), s.torque.data(), s.vx.data(), s.vy.data(), s.omega.data());
+  const bool timed = profile_ != nullptr;
+  int stale = 0;
+  {  // (1) opening kick, drift, the field force at the new positions
+    StageTimer t(timed ? &profile_->integrateSeconds : nullptr);
+    stale = kickDriftField(n, in.dt, in.fieldEnd, list_.staleLimit2(), model.invMass.data(),
+                           model.invInertia.data(), model.mass.data(), list_.xBuild(),
+                           list_.yBuild(), s.x.data(), s.y.data(), s.angle.data(), s.vx.data(),
+                           s.vy.data(), s.omega.data(), s.fx.data(), s.fy.data(), s.torque.data(),
+                           vpx_.data(), vpy_.data());
+  }
+  if (stale) {  // (2) rebuild the pairs once a grain has moved skin/2 since the last build
+    StageTimer t(timed ? &profile_->neighborSeconds : nullptr);
+    list_.build(model, s);
+    if (timed) ++profile_->neighborBuilds;
+  }
+  {  // (3) contact forces over the listed pairs
+    StageTimer t(timed ? &profile_->contactSeconds : nullptr);
+    kernel_(params_, pairs(), grains(model, s), in.dt, totals_);
+  }
+  {  // (4) closing kick with the forces at t + dt
+    StageTimer t(timed ? &profile_->integrateSeconds : nullptr);
+    closingKick(n, 0.5 * in.dt, model.invMass.data(), model.invInertia.data(), s.fx.data(),
+                s.fy.data(), s.torque.data(), s.vx.data(), s.vy.data(), s.omega.data());
+  }
 }
 
 void SoftBackend::resetCounters() {

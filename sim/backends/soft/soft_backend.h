@@ -1,10 +1,12 @@
 #pragma once
-// The soft-sphere backend: exactly the paper's model (DESIGN.md §2), velocity Verlet at dt,
-// Verlet neighbour lists, struct-of-arrays, no allocation inside a step.
+// The soft-sphere backend: exactly the paper's model (docs/PHYSICS.md), velocity Verlet at dt
+// (verlet.h), the pair kernel over a Verlet neighbour list (contact_forces.h, sim/neighbor_list.h),
+// struct-of-arrays, no allocation inside a step.
 
 #include <memory>
 
 #include "sim/backend.h"
+#include "sim/backends/soft/contact_forces.h"
 #include "sim/backends/soft/contact_law.h"
 #include "sim/neighbor_list.h"
 
@@ -23,27 +25,27 @@ class SoftBackend final : public Backend {
   double contactEnergy(const GrainModel& model, const GrainState& state) const override;
   std::vector<std::uint8_t> saveHistory() const override;
   Status restoreHistory(const std::vector<std::uint8_t>& bytes) override;
+  void setProfile(StepProfile* profile) override { profile_ = profile; }
 
   /// Neighbour-list rebuilds so far (benchmarks, tests).
   std::int64_t listBuilds() const { return list_.builds(); }
 
-  /// Which kernel variant the scene selected (one row of the kernel table).
-  using ForceKernel = void (*)(SoftBackend&, const GrainModel&, GrainState&, double dt);
-
  private:
-  template <class Normal, bool kRotation, bool kSliding>
-  friend void contactForces(SoftBackend&, const GrainModel&, GrainState&, double);
-  void computeForces(const GrainModel& model, GrainState& state, double c, double dt);
+  /// The pair kernel's view of the neighbour list.
+  PairArrays pairs();
+  /// The pair kernel's view of the grain arrays.
+  GrainArrays grains(const GrainModel& model, GrainState& state) const;
 
   ContactParams params_;
   bool attractive_ = false;
   bool trackSliding_ = true;
   double skin_ = 0.3;
-  ForceKernel kernel_ = nullptr;
+  ContactKernel kernel_ = nullptr;
   NeighborList list_;
   ContactTotals totals_;
-  std::vector<double> invRadius_;        // 1/R_i [1/m]; length n
-  std::vector<double> vpx_, vpy_, vpw_;  // predicted v(t+dt) for the dashpot; length n
+  StepProfile* profile_ = nullptr;  // stage times go here when profiling is on
+  std::vector<double> invRadius_;   // 1/R_i [1/m]; length n
+  std::vector<double> vpx_, vpy_;   // predicted v(t+dt) for the dashpot [m/s]; length n
 };
 
 /// Factory used by the backend table.

@@ -1,0 +1,71 @@
+#pragma once
+// The velocity Verlet integrator of the soft backend (paper §II), as its two O(n) sweeps.
+//
+// One step from t to t + dt, with a(t) = F(t)/m from the previous step's force sum:
+//   v(t + dt/2) = v(t) + a(t) dt/2                     (opening kick)
+//   r(t + dt)   = r(t) + v(t + dt/2) dt                (drift)
+//   F(t + dt)   = c m r(t + dt) + contact forces        (field here, contacts by the pair kernel)
+//   v(t + dt)   = v(t + dt/2) + a(t + dt) dt/2          (closing kick)
+// and likewise for rotation with α = τ/J (J = ∞, 1/J = 0, freezes it). The dashpot needs the
+// velocity at t + dt, which is not known yet: the sweep also writes the prediction
+// v(t) + a(t) dt, second-order accurate (sim/backends/soft/contact_forces.h says why the
+// half-step velocity would not do). The tangential slip uses the half-step ω, so no predicted ω
+// is kept.
+//
+// The sweeps take restrict-qualified arrays so that the compiler vectorises them (GCC honours
+// restrict reliably on parameters, not on locals); they are element-wise IEEE operations, so
+// vectorising does not change a bit.
+
+#include <cstddef>
+
+#include "sim/central_field.h"
+
+namespace rubble::sim::soft {
+
+/// Opening kick by dt/2, drift by dt, the predicted velocity v + a dt for the dashpot, and the
+/// field force c m r at the new positions, which starts the new force sum (torque zeroed).
+/// Returns nonzero if a grain is now more than √limit2 [m] from its position at the last list
+/// build (xb, yb): then the neighbour list is stale. An OR reduction vectorises; a max would not.
+inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
+                          const double* __restrict im, const double* __restrict ij,
+                          const double* __restrict mass, const double* __restrict xb,
+                          const double* __restrict yb, double* __restrict x, double* __restrict y,
+                          double* __restrict th, double* __restrict vx, double* __restrict vy,
+                          double* __restrict w, double* __restrict fx, double* __restrict fy,
+                          double* __restrict tq, double* __restrict vpx, double* __restrict vpy) {
+  const double h = 0.5 * dt;
+  int stale = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ax = fx[i] * im[i], ay = fy[i] * im[i], al = tq[i] * ij[i];
+    vpx[i] = vx[i] + dt * ax;
+    vpy[i] = vy[i] + dt * ay;
+    const double ux = vx[i] + h * ax, uy = vy[i] + h * ay, uw = w[i] + h * al;
+    vx[i] = ux;
+    vy[i] = uy;
+    w[i] = uw;
+    const double nx = x[i] + dt * ux, ny = y[i] + dt * uy;
+    x[i] = nx;
+    y[i] = ny;
+    th[i] += dt * uw;
+    const double ex = nx - xb[i], ey = ny - yb[i];
+    stale |= ex * ex + ey * ey > limit2;
+    fx[i] = centralFieldForce(c, mass[i], nx);
+    fy[i] = centralFieldForce(c, mass[i], ny);
+    tq[i] = 0.0;
+  }
+  return stale;
+}
+
+/// Closing kick by h = dt/2 with the forces and torques at t + dt.
+inline void closingKick(std::size_t n, double h, const double* __restrict im,
+                        const double* __restrict ij, const double* __restrict fx,
+                        const double* __restrict fy, const double* __restrict tq,
+                        double* __restrict vx, double* __restrict vy, double* __restrict w) {
+  for (std::size_t i = 0; i < n; ++i) {
+    vx[i] += h * fx[i] * im[i];
+    vy[i] += h * fy[i] * im[i];
+    w[i] += h * tq[i] * ij[i];
+  }
+}
+
+}  // namespace rubble::sim::soft
