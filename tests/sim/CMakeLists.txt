@@ -14,6 +14,9 @@ rubble_test(sim_unit_tests
     io/series_test.cpp
     snapshot_test.cpp
     io/trajectory_test.cpp
+    neighbor_list_test.cpp
+    backends/soft/contact_law_test.cpp
+    backends/soft/contact_forces_test.cpp
   LIBS rubble_io)
 
 # Physics against analytic values (paper model), and determinism/restart.

@@ -7,12 +7,13 @@
 namespace rubble::sim {
 namespace {
 
-// C++ [rand.predef]: the 10000th output of a default-constructed mt19937_64 is
-// 9981545732273789042. Our Rng must draw those same bits (identical grains on every machine).
-TEST(Rng, UsesStandardMt19937_64Bits) {
-  std::mt19937_64 reference;  // default seed 5489
-  for (int i = 1; i < 10000; ++i) reference();
-  EXPECT_EQ(reference(), 9981545732273789042ULL);
+// C++ [rand.predef]: the 10000th output of mt19937_64 from its default seed 5489 is
+// 9981545732273789042. Rng must draw those same bits (identical grains on every machine): its
+// 10000th uniform() is their top 53 bits scaled by 2^-53.
+TEST(Rng, DrawsTheStandardMt19937_64Bits) {
+  Rng rng(5489);
+  for (int i = 1; i < 10000; ++i) rng.uniform();
+  EXPECT_EQ(rng.uniform(), static_cast<double>(9981545732273789042ULL >> 11) * 0x1.0p-53);
 }
 
 TEST(Rng, UniformIsTop53BitsScaled) {
