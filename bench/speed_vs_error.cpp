@@ -1,6 +1,6 @@
-// Speed against error (issue 6): for each configuration, its cost and four errors against a
-// reference (the soft backend at dt = 5e-5 s), measured side by side in one run, written to
-// docs/SPEED_VS_ERROR.md with a Pareto plot docs/img/speed_vs_error.png.
+// Speed against error (docs/SPEED_VS_ERROR.md): for each configuration, its cost and four errors
+// against a reference (the soft backend at dt = 5e-5 s), measured side by side in one run, written
+// to docs/SPEED_VS_ERROR.md with a Pareto plot docs/img/speed_vs_error.png.
 //
 // Run: build/bench/speed_vs_error [--quick] [--docs DIR] [--threads N]
 //   --quick: 6 quakes instead of 50 and 2 seeds (a smoke test of the pipeline, not a result).
@@ -24,11 +24,13 @@
 #include <vector>
 
 #include "render/plot/plot.h"
-#include "sim/io/atomic_file.h"
+#include "scenes/piles.h"
+#include "scenes/two_grains.h"
 #include "sim/backend.h"
 #include "sim/contact_restitution.h"
-#include "sim/observables.h"
+#include "sim/io/atomic_file.h"
 #include "sim/io/scene_io.h"
+#include "sim/observables.h"
 #include "sim/world.h"
 
 namespace {
@@ -75,31 +77,21 @@ double wallSeconds(const std::function<void()>& f) {
 }
 
 // (a) Mean relative error of e for two R = 0.4 grains over 8 phases of the contact start.
-double restitutionError(const SceneDef& cfg) {
-  SceneDef s = cfg;
-  s.field.g = 0.0;
-  s.field.rAst = 1.0;
-  s.quake.duration = 0.0;
+double restitutionError(const SceneDef& s) {
   const double exact = linearContact(s.contact.kn, s.contact.gamma, effectiveMass(0.16, 0.16),
                                      s.contact.attractiveDashpot)
                            .restitution;
+  const double dtUsed = findBackend(s.backend)->timeStep(s);
   double sum = 0.0;
   const int phases = 8;
   for (int p = 0; p < phases; ++p) {
-    GrainModel m;
-    m.add(0.4, false, 1.0, INFINITY);
-    m.add(0.4, false, 1.0, INFINITY);
-    GrainState st;
-    st.resize(2);
-    const double dtUsed = findBackend(s.backend)->timeStep(s);
-    st.x = {-0.4 - 0.01 - 0.5 * dtUsed * p / phases, 0.4};
-    st.vx = {0.5, 0.0};
-    auto w = World::create(s, m, st);
-    if (!w) return NAN;
-    for (int k = 0; k < 200000 && (*w)->state().x[1] - (*w)->state().x[0] < 0.8 + 0.02; ++k)
-      (*w)->step();
-    const double e = ((*w)->state().vx[1] - (*w)->state().vx[0]) / 0.5;
-    sum += std::abs(e / exact - 1.0);
+    rubble::scenes::HeadOn h;
+    h.ri = h.rj = 0.4;
+    h.shift = 0.5 * dtUsed * p / phases;
+    h.inertiaScale = INFINITY;
+    const rubble::scenes::Rebound r = rubble::scenes::measureRestitution(s, h);
+    if (!r.failure.empty()) return NAN;
+    sum += std::abs(r.restitution / exact - 1.0);
   }
   return sum / phases;
 }
@@ -112,10 +104,13 @@ struct Settled {
 };
 
 Settled settle(const SceneDef& ref) {
-  auto w = std::move(*World::create(ref));
-  while (w->step() != StepOutcome::PeriodEnd) {
+  auto settled = rubble::scenes::settledPile(ref);
+  if (!settled) {
+    std::fprintf(stderr, "settling the reference pile: %s\n", settled.error().message.c_str());
+    std::exit(1);
   }
-  return {w->model(), w->state(), w->backend().saveHistory()};
+  const World& w = **settled;
+  return {w.model(), w.state(), w.backend().saveHistory()};
 }
 
 // Runs one full period starting at quake 1 from the settled state; returns positions, and the

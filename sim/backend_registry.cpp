@@ -1,4 +1,4 @@
-// The explicit backend table (DESIGN.md §1): name → factory. No static self-registration.
+// The explicit backend table: name → factory. No static self-registration.
 
 #include <string>
 

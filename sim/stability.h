@@ -1,8 +1,8 @@
 #pragma once
-// Time-step limits of a scene, computed before it runs (issue 6, DESIGN.md §2 "Stability").
-// Derivations in docs/STABILITY.md. Velocity Verlet with the dashpot taken from the predicted
-// velocity is a central-difference scheme; for ẍ = -ω² x - 2ζω ẋ it is stable for
-// dt < (2/ω)(√(1+ζ²) - ζ) (Belytschko, Liu & Moran, Nonlinear Finite Elements, §6.3).
+// Time-step limits of a scene, computed before it runs; derivations in docs/STABILITY.md.
+// Velocity Verlet with the dashpot taken from the predicted velocity is a central-difference
+// scheme; for ẍ = -ω² x - 2ζω ẋ it is stable for dt < (2/ω)(√(1+ζ²) - ζ) (Belytschko, Liu &
+// Moran, Nonlinear Finite Elements, §6.3).
 
 #include <string>
 #include <vector>

@@ -104,7 +104,7 @@ void World::setClock(std::int64_t period, std::int64_t stepInPeriod, std::int64_
 
 void World::setProfiling(bool on) {
   profiling_ = on;
-  profile_ = StepProfile{};
+  if (on) profile_ = StepProfile{};
   backend_->setProfile(on ? &profile_ : nullptr);
 }
 

@@ -93,8 +93,8 @@ class World {
   /// True once a rest skip ended the current period early.
   bool skippedRest() const { return skippedRest_; }
 
-  /// Turns the per-stage timing of step() on (from zero) or off; off by default, and then no
-  /// clock is read. Profiling never changes the results.
+  /// Turns the per-stage timing of step() on (from zero) or off (profile() keeps what it has);
+  /// off by default, and then no clock is read. Profiling never changes the results.
   void setProfiling(bool on);
   bool profiling() const { return profiling_; }
   /// Stage times summed since profiling was turned on (sim/step_profile.h).

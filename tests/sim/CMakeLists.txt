@@ -17,7 +17,8 @@ rubble_test(sim_unit_tests
     neighbor_list_test.cpp
     backends/soft/contact_law_test.cpp
     backends/soft/contact_forces_test.cpp
-  LIBS rubble_io)
+    step_profile_test.cpp
+  LIBS rubble_io rubble_scenes)
 
 # Physics against analytic values (paper model), and determinism/restart.
 rubble_test(sim_physics_tests
@@ -28,26 +29,26 @@ rubble_test(sim_physics_tests
     energy_conservation_test.cpp
     determinism_test.cpp
     io/checkpoint_test.cpp
-  LIBS rubble_io
+  LIBS rubble_io rubble_scenes
   LABELS physics)
 
 # Hard cases: stability limits, extreme parameters, pathological initial states.
 rubble_test(sim_hard_tests
   SOURCES hard_cases_test.cpp
-  LIBS rubble_io
+  LIBS rubble_io rubble_scenes
   LABELS hard)
 
-# --- Backend cross-checks (issue 4): the same test bodies over every backend (a backend that is
-# not built is skipped), and Box2D's own mapping and traps when it is built.
+# Backend cross-checks: the same test bodies over every backend this build has (a backend that is
+# not built has no instances: compiled out, never skipped), and Box2D's own mapping and traps
+# when it is built.
 rubble_test(sim_backend_tests
   SOURCES backend_invariants_test.cpp
-  LIBS rubble_io
+  LIBS rubble_io rubble_scenes
   LABELS physics)
 get_property(rubble_have_box2d GLOBAL PROPERTY RUBBLE_HAVE_BOX2D)
 if(rubble_have_box2d)
   rubble_test(sim_box2d_tests
     SOURCES backends/box2d/box2d_backend_test.cpp
-    LIBS rubble_io
+    LIBS rubble_io rubble_scenes
     LABELS physics)
 endif()
-# --- end of backend cross-checks

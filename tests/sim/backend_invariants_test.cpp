@@ -1,5 +1,5 @@
-// Invariants every backend must keep (issue 4): the same test bodies run over `soft` and
-// `box2d`. A backend that is not built is skipped with the table's reason.
+// Invariants every backend must keep: the same test bodies run over `soft` and `box2d`. A backend
+// that is not built has no instance of these tests (it is compiled out, not skipped).
 
 #include <gtest/gtest.h>
 
@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "scenes/piles.h"
+#include "scenes/two_grains.h"
 #include "sim/backend.h"
 #include "sim/contact_restitution.h"
 #include "sim/observables.h"
@@ -31,23 +33,14 @@ class BackendInvariants : public ::testing::TestWithParam<const char*> {
     s.backend = GetParam();
     return s;
   }
+  // scenes::smallPileScene(100): small enough for a test, large enough to form a pile with a
+  // core; with the paper's periods, so that the pile comes to rest within each.
+  SceneDef pile() const {
+    SceneDef s = scenes::smallPileScene(100, GetParam());
+    s.quake = QuakeDef{};
+    return s;
+  }
 };
-
-// 100 grains (20 large), the paper's contact law, free rotation (J* = 1): small enough for a
-// test, large enough to form a pile with a core.
-SceneDef smallPile(SceneDef s) {
-  s.grains.nLarge = 20;
-  s.grains.nSmall = 80;
-  s.grains.inertiaScale = 1.0;
-  s.contact.mu = 0.5;
-  return s;
-}
-
-std::unique_ptr<World> makeWorld(const SceneDef& s) {
-  auto w = World::create(s);
-  EXPECT_TRUE(w) << (w ? "" : w.error().message);
-  return w ? std::move(*w) : nullptr;
-}
 
 double outerRadius(const GrainModel& m, const GrainState& s) {
   double r = 0.0;
@@ -78,7 +71,7 @@ void stepToPeriodEnd(World& w, const std::function<void()>& eachStep = {}) {
 }
 
 TEST_P(BackendInvariants, PileCollapsesAndComesToRestUnderTheField) {
-  auto w = makeWorld(smallPile(scene()));
+  auto w = testing::makeWorld(pile());
   ASSERT_TRUE(w);
   const double rAst = w->rAst();
   // The rings are loose (<r> ≈ 0.95 R_ast, outer edge ≈ 1.5 R_ast); a collapsed pile is a disk
@@ -102,7 +95,7 @@ TEST_P(BackendInvariants, PileCollapsesAndComesToRestUnderTheField) {
 }
 
 TEST_P(BackendInvariants, NoGrainEscapesAndTheCentreOfMassStaysAtO) {
-  auto w = makeWorld(smallPile(scene()));
+  auto w = testing::makeWorld(pile());
   ASSERT_TRUE(w);
   const double rAst = w->rAst();
   double maxR = 0.0, maxOffset = 0.0;
@@ -124,9 +117,9 @@ TEST_P(BackendInvariants, NoGrainEscapesAndTheCentreOfMassStaysAtO) {
 }
 
 TEST_P(BackendInvariants, WithoutFrictionThereIsNoTangentialForce) {
-  SceneDef s = smallPile(scene());
+  SceneDef s = pile();
   s.contact.mu = 0.0;
-  auto w = makeWorld(s);
+  auto w = testing::makeWorld(s);
   ASSERT_TRUE(w);
   std::vector<ContactSample> samples;
   std::size_t seen = 0;
@@ -150,19 +143,14 @@ TEST_P(BackendInvariants, WithoutFrictionThereIsNoTangentialForce) {
 double collide(const SceneDef& base, double ri, double rj, bool attractive, double gap) {
   SceneDef s = base;
   s.contact.attractiveDashpot = attractive;
-  const double v0 = 0.5;
-  auto created = testing::headOnPair(s, ri, rj, gap, v0);
-  if (!created) return NAN;
-  World& w = *created;
-  bool touched = false;
-  for (int k = 0; k < 20000; ++k) {
-    EXPECT_NE(w.step(), StepOutcome::Failed) << w.failure();
-    const double d = w.state().x[1] - w.state().x[0];
-    touched = touched || d < ri + rj;
-    if (touched && d > ri + rj + 0.01) break;
-  }
-  EXPECT_TRUE(touched);
-  return (w.state().vx[1] - w.state().vx[0]) / v0;
+  scenes::HeadOn h;
+  h.ri = ri;
+  h.rj = rj;
+  h.gap = gap;
+  const scenes::Rebound got = scenes::measureRestitution(s, h);
+  EXPECT_EQ(got.failure, "");
+  EXPECT_TRUE(got.touched);
+  return got.restitution;
 }
 
 // Every backend bounces two grains as the contact law says, to 10 %. The soft backend's e at the

@@ -6,14 +6,22 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/io/checkpoint.h"
+#include <cmath>
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "scenes/piles.h"
+#include "scenes/two_grains.h"
+#include "sim/state_hash.h"
 #include "test_worlds.h"
 
 namespace rubble::sim {
 namespace {
 
 std::uint64_t runAndHash() {
-  auto w = testing::makeWorld(testing::smallPileScene(200));
+  auto w = testing::made(scenes::smallPile(200));
   for (int k = 0; k < 6000; ++k) w->step();  // collapse, quake 1 at t = 2 s, resettling
   return stateHash(w->state());
 }
@@ -25,12 +33,86 @@ TEST(Determinism, MatchesPinnedHash) {
 }
 
 TEST(Determinism, SeedChangesTheOutcome) {
-  SceneDef other = testing::smallPileScene(200);
+  SceneDef other = scenes::smallPileScene(200);
   other.init.seed = 2;
   auto w = testing::makeWorld(other);
   for (int k = 0; k < 6000; ++k) w->step();
   EXPECT_NE(stateHash(w->state()), runAndHash());
 }
+
+// One pinned hash per shared scene (tests/scenes) and backend, after a fixed number of steps
+// that covers what the scene is for (a collision, a collapse, a quake). Obtained by running the
+// code, as MatchesPinnedHash's. The soft backend computes in double with explicit operations
+// only, so its pins hold on any x86-64 machine with the same libm. Box2D 2.4 computes in float
+// inside Debian's libbox2d: its pins hold for this build of that library and this compiler's
+// float-to-double conversions (Box2D promises determinism for one binary on one platform, not
+// across builds), so a changed libbox2d-dev may move them without any change to rubble.
+struct PinnedScene {
+  const char* scene;
+  const char* backend;
+  int steps;
+  std::uint64_t hash;
+};
+
+Result<std::unique_ptr<World>> sharedScene(const std::string& name, const std::string& backend) {
+  SceneDef base;
+  base.backend = backend;
+  if (name == "small_pile") return scenes::smallPile(200, backend);
+  if (name == "reference_pile") return scenes::referencePile(backend);
+  if (name == "squeezed_rings") return scenes::squeezedRings(1000, 0.995, backend);
+  if (name == "head_on_pair") {
+    scenes::HeadOn h;
+    h.ri = 0.4;
+    h.rj = 1.2;
+    return scenes::headOnPair(base, h);
+  }
+  if (name == "resting_pair") {
+    scenes::RestingPair pair;
+    pair.pushSpeed = 0.05;
+    return scenes::restingPair(base, pair);
+  }
+  if (name == "lone_grain") {
+    base.field.rAst = 20.0;
+    return scenes::loneGrain(base, 15.0, 1.0);
+  }
+  return Error{"no shared scene " + name};
+}
+
+void PrintTo(const PinnedScene& p, std::ostream* os) {
+  *os << p.scene << " on " << p.backend << ", " << p.steps << " steps";
+}
+
+class SceneHashes : public ::testing::TestWithParam<PinnedScene> {};
+
+TEST_P(SceneHashes, MatchPinnedHash) {
+  const PinnedScene& p = GetParam();
+  auto w = testing::made(sharedScene(p.scene, p.backend));
+  ASSERT_TRUE(w);
+  for (int k = 0; k < p.steps; ++k) ASSERT_NE(w->step(), StepOutcome::Failed) << w->failure();
+  EXPECT_EQ(stateHash(w->state()), p.hash) << std::hex << "got 0x" << stateHash(w->state());
+}
+
+const PinnedScene kPinned[] = {
+    {"small_pile", "soft", 6000, 0xe0fce5025d9696d8ULL},  // = MatchesPinnedHash
+    {"reference_pile", "soft", 3000, 0xc0bb8ce49930f163ULL},
+    {"squeezed_rings", "soft", 2000, 0x21e1a5f59e5fb631ULL},
+    {"head_on_pair", "soft", 200, 0xc44404ba453027c5ULL},
+    {"resting_pair", "soft", 2000, 0x668ba0158ed916f7ULL},
+    {"lone_grain", "soft", 4000, 0xdceb19db37c5e9cbULL},
+#if RUBBLE_TEST_HAVE_BOX2D
+    {"small_pile", "box2d", 720, 0xd932ec9bce08929cULL},
+    {"reference_pile", "box2d", 300, 0x5b6c1c489e723c64ULL},
+    {"squeezed_rings", "box2d", 120, 0x80a875bdb3cac1d8ULL},
+    {"head_on_pair", "box2d", 30, 0xabe1fcecc1cd7e9dULL},
+    {"resting_pair", "box2d", 240, 0x993598780ce5ebb8ULL},
+    {"lone_grain", "box2d", 240, 0x30b56f70295e3217ULL},
+#endif
+};
+
+INSTANTIATE_TEST_SUITE_P(Shared, SceneHashes, ::testing::ValuesIn(kPinned),
+                         [](const ::testing::TestParamInfo<PinnedScene>& p) {
+                           return std::string(p.param.scene) + "_" + p.param.backend;
+                         });
 
 }  // namespace
 }  // namespace rubble::sim

@@ -1,10 +1,11 @@
 // With γ = 0, μ = 0 and no quake the model is conservative: kinetic + contact + field energy
-// must stay constant up to velocity Verlet's bounded fluctuation (DESIGN.md §2, issue 2).
+// must stay constant up to velocity Verlet's bounded fluctuation (docs/PHYSICS.md).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "scenes/piles.h"
 #include "sim/observables.h"
 #include "sim/random.h"
 #include "test_worlds.h"
@@ -18,9 +19,8 @@ TEST(EnergyConservation, DensePileWithoutDissipationOver1e5Steps) {
   scene.grains.inertiaScale = 1.0;
   scene.quake.duration = 0.0;
   scene.contact.mu = 0.0;
-  auto settle = testing::makeWorld(scene);
-  while (settle->step() != StepOutcome::PeriodEnd) {
-  }
+  auto settle = testing::made(scenes::settledPile(scene));
+  ASSERT_TRUE(settle);
   // Then switch dissipation off and stir it: random velocities of ~0.1 m/s keep contacts busy.
   SceneDef conservative = scene;
   conservative.contact.gamma = 0.0;

@@ -1,11 +1,12 @@
 // Grains out of contact in the central field of paper eq. (1): harmonic motion with period
-// 2π√(R_ast/g), and the energy one quake injects (DESIGN.md §2).
+// 2π√(R_ast/g), and the energy one quake injects (docs/PHYSICS.md).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "scenes/two_grains.h"
 #include "sim/central_field.h"
 #include "test_worlds.h"
 
@@ -16,13 +17,7 @@ TEST(FieldMotion, LoneGrainKeepsHarmonicPeriod) {
   SceneDef scene;
   scene.field.g = 1.0;
   scene.field.rAst = 20.0;
-  scene.quake.duration = 0.0;
-  GrainModel m;
-  m.add(0.5, false, 1.0, 1.0);
-  GrainState s;
-  s.resize(1);
-  s.x = {15.0};
-  auto w = testing::makeWorld(scene, m, s);
+  auto w = testing::made(scenes::loneGrain(scene, 15.0));
   const double period = 2.0 * std::numbers::pi * std::sqrt(20.0 / 1.0);
   // Upward zero crossings of x located by linear interpolation; 10 periods ≈ 281 s.
   std::vector<double> crossings;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scenes/piles.h"
 #include "sim/observables.h"
 #include "test_worlds.h"
 
@@ -11,7 +12,7 @@ namespace rubble::sim {
 namespace {
 
 TEST(Snapshot, CopiesTheWorldAndItsContactsWhenAsked) {
-  SceneDef scene = testing::smallPileScene(60);
+  SceneDef scene = scenes::smallPileScene(60);
   scene.name = "pile";
   auto world = testing::makeWorld(scene);
   ASSERT_TRUE(world);

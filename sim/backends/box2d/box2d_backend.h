@@ -1,5 +1,5 @@
 #pragma once
-// The Box2D 2.4 cross-check backend (DESIGN.md §4, docs/BACKENDS.md): the scene's grains as
+// The Box2D 2.4 cross-check backend (docs/BACKENDS.md): the scene's grains as
 // rigid Box2D circles, the World's central field applied as a force every step, restitution
 // mapped per pair from the soft contact law. This header is Box2D-free: <box2d/box2d.h> is
 // included only by box2d_backend.cpp.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "../test_worlds.h"
+#include "scenes/piles.h"
 
 namespace rubble::sim {
 namespace {
@@ -16,7 +17,7 @@ void runPeriods(World& w, int periods) {
 }
 
 TEST(Checkpoint, RestartIsBitIdentical) {
-  const SceneDef scene = testing::smallPileScene(200);
+  const SceneDef scene = scenes::smallPileScene(200);
   auto straight = testing::makeWorld(scene);
   runPeriods(*straight, 4);
 
@@ -33,7 +34,7 @@ TEST(Checkpoint, RestartIsBitIdentical) {
 }
 
 TEST(Checkpoint, MidPeriodRestartIsBitIdentical) {
-  const SceneDef scene = testing::smallPileScene(100);
+  const SceneDef scene = scenes::smallPileScene(100);
   auto straight = testing::makeWorld(scene);
   for (int k = 0; k < 7000; ++k) straight->step();
   auto first = testing::makeWorld(scene);
@@ -45,7 +46,7 @@ TEST(Checkpoint, MidPeriodRestartIsBitIdentical) {
 }
 
 TEST(Checkpoint, DamageIsDetected) {
-  auto w = testing::makeWorld(testing::smallPileScene(50));
+  auto w = testing::made(scenes::smallPile(50));
   std::string bytes = encodeCheckpoint(*w, 0);
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x10;

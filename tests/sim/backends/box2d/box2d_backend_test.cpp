@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "../../test_worlds.h"
+#include "scenes/piles.h"
+#include "scenes/two_grains.h"
 #include "sim/io/checkpoint.h"
 #include "sim/world.h"
 
@@ -34,11 +36,6 @@ class Box2dBackendTest : public ::testing::Test {
     s.quake.duration = 0.0;
     return s;
   }
-  static std::unique_ptr<World> make(const SceneDef& s, const GrainModel& m, const GrainState& st) {
-    auto w = World::create(s, m, st);
-    EXPECT_TRUE(w) << (w ? "" : w.error().message);
-    return w ? std::move(*w) : nullptr;
-  }
   static void steps(World& w, int n) {
     for (int k = 0; k < n; ++k) ASSERT_NE(w.step(), StepOutcome::Failed) << w.failure();
   }
@@ -57,7 +54,7 @@ TEST(Box2dMapping, PairRestitutionIsTheContactLawsRestitution) {
   SceneDef s;  // k_n = 1e4, γ = 30
   // Two R = 1 grains: m_eff = 0.5, ζ = 30 / (2 √(1e4 · 0.5)) = 0.21213.
   // Two R = 0.5 grains: m_eff = 0.125, ζ = 30 / (2 √(1e4 · 0.125)) = 0.42426.
-  s.contact.attractiveDashpot = true;  // e = exp(-πζ/√(1-ζ²)): DESIGN.md's 0.51 and 0.23
+  s.contact.attractiveDashpot = true;  // e = exp(-πζ/√(1-ζ²)): 0.51 and 0.23
   EXPECT_NEAR(pairRestitution(s, 1.0, 1.0), 0.5057, 5e-4);
   EXPECT_NEAR(pairRestitution(s, 0.25, 0.25), 0.2295, 5e-4);
   s.contact.attractiveDashpot = false;  // the default: the force ends early, e is higher
@@ -76,7 +73,7 @@ TEST_F(Box2dBackendTest, CountsOnlyTouchingContacts) {
   GrainState st;
   st.resize(3);
   st.x = {-0.4995, 0.4995, 1.5495};
-  auto w = make(scene(0.0, 1.0), m, st);
+  auto w = testing::makeWorld(scene(0.0, 1.0), m, st);
   ASSERT_TRUE(w);
   steps(*w, 10);
   EXPECT_EQ(w->backend().totals().contacts, 1);
@@ -140,11 +137,14 @@ double collide(double ri, double rj, bool attractive, double gap) {
   SceneDef s;
   s.backend = "box2d";
   s.contact.attractiveDashpot = attractive;
-  const double v0 = 0.5;
-  auto w = testing::headOnPair(s, ri, rj, gap, v0);
-  if (!w) return NAN;
-  for (int k = 0; k < 240; ++k) EXPECT_NE(w->step(), StepOutcome::Failed) << w->failure();
-  return (w->state().vx[1] - w->state().vx[0]) / v0;
+  scenes::HeadOn h;
+  h.ri = ri;
+  h.rj = rj;
+  h.gap = gap;
+  const scenes::Rebound got = scenes::measureRestitution(s, h);
+  EXPECT_EQ(got.failure, "");
+  EXPECT_TRUE(got.touched);
+  return got.restitution;
 }
 
 TEST_F(Box2dBackendTest, TwoGrainRestitutionIsTheMappedValue) {
@@ -183,7 +183,7 @@ TEST_F(Box2dBackendTest, SlidesWhenFrictionSaturatesAndSticksOtherwise) {
     st.resize(2);
     st.x = {0.0, 1.499};
     st.vy = {0.0, c.speed};
-    auto w = make(s, m, st);
+    auto w = testing::makeWorld(s, m, st);
     ASSERT_TRUE(w);
     steps(*w, 1);
     std::vector<ContactSample> samples;
@@ -202,12 +202,7 @@ TEST_F(Box2dBackendTest, SlidesWhenFrictionSaturatesAndSticksOtherwise) {
 TEST_F(Box2dBackendTest, AngleAccumulatesWithoutLosingPrecision) {
   // A lone grain spinning at 10 rad/s for 100 s turns 1000 rad. Box2D's float angle would be
   // ~1e3 with 6e-5 rad resolution and drift over 12000 additions; the World's angle must not.
-  GrainModel m;
-  m.add(0.5, false, 1.0, 1.0);
-  GrainState st;
-  st.resize(1);
-  st.omega = {10.0};
-  auto w = make(scene(0.0, 1.0), m, st);
+  auto w = testing::made(scenes::loneGrain(scene(0.0, 1.0), 0.0, 10.0));
   ASSERT_TRUE(w);
   steps(*w, 12000);
   EXPECT_NEAR(w->state().angle[0], 10.0 * w->time(), 1e-3);
@@ -218,12 +213,7 @@ TEST_F(Box2dBackendTest, SleepingIsOffSoAWeakFieldKeepsActing) {
   // A lone grain at x0 = 0.1 m in the field with g/R_ast = 0.1 s^-2 creeps (speed < 1 cm/s for
   // the first second): Box2D would put it to sleep after 0.5 s and drop the force. It must
   // follow the oscillation x0 cos(√(g/R_ast) t).
-  GrainModel m;
-  m.add(0.5, false, 1.0, 1.0);
-  GrainState st;
-  st.resize(1);
-  st.x = {0.1};
-  auto w = make(scene(1.0, 10.0), m, st);
+  auto w = testing::made(scenes::loneGrain(scene(1.0, 10.0), 0.1));
   ASSERT_TRUE(w);
   steps(*w, 360);  // 3 s
   // Kick-then-drift Euler visits the leapfrog positions of a start velocity h a(x0)/2, i.e.
@@ -235,12 +225,7 @@ TEST_F(Box2dBackendTest, SleepingIsOffSoAWeakFieldKeepsActing) {
 TEST_F(Box2dBackendTest, RestartFromAPeriodEndIsBitIdentical) {
   // Box2D keeps contacts and warm-start impulses a checkpoint does not hold; rebuilding its
   // world from the grains at every period start makes the resumed run the same run.
-  SceneDef s;
-  s.backend = "box2d";
-  s.grains.nLarge = 20;
-  s.grains.nSmall = 80;
-  s.quake.period = 2.0;
-  s.quake.duration = 0.2;
+  const SceneDef s = scenes::smallPileScene(100, "box2d");
   auto runPeriods = [](World& w, int periods) {
     for (int p = 0; p < periods;) {
       const StepOutcome r = w.step();

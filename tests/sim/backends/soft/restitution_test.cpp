@@ -13,48 +13,26 @@
 #include <cmath>
 #include <tuple>
 
-#include "../../test_worlds.h"
+#include "scenes/two_grains.h"
 #include "sim/contact_restitution.h"
 
 namespace rubble::sim {
 namespace {
 
-struct Measured {
-  double restitution;
-  double forceDuration;
-};
-
-// Grain 0 at x < 0 moving right at v0, grain 1 at rest; measures the relative speed after
-// they part and the force duration, with contact start (δ = 0) and force end (k δ + γ v_n = 0)
-// located by linear interpolation between steps.
-Measured collide(double r0, double r1, bool attractive, double dt) {
+// Grain 0 at x < 0 moving right at 0.5 m/s, grain 1 at rest (scenes::measureRestitution: the
+// relative speed after they part, and the force duration with contact start and force end
+// located by linear interpolation between steps).
+scenes::Rebound collide(double r0, double r1, bool attractive, double dt) {
   SceneDef scene;
   scene.contact.attractiveDashpot = attractive;
   scene.dt = dt;
-  const double v0 = 0.5;
-  auto w = testing::headOnPair(scene, r0, r1, 0.01, v0);
-  const double kn = scene.contact.kn, gamma = scene.contact.gamma;
-  auto gap = [&] { return w->state().x[1] - w->state().x[0] - r0 - r1; };  // -δ
-  auto force = [&] {
-    const double vn = w->state().vx[0] - w->state().vx[1];
-    return kn * -gap() + gamma * vn;
-  };
-  double tStart = -1, tEnd = -1;
-  double prevGap = gap(), prevForce = 0, prevT = 0;
-  for (int k = 0; k < 200000 && gap() < 0.02; ++k) {
-    w->step();
-    const double t = w->time(), g = gap(), f = force();
-    if (tStart < 0 && g < 0) tStart = prevT + (t - prevT) * prevGap / (prevGap - g);
-    if (tStart >= 0 && tEnd < 0 && prevGap < 0) {
-      if (attractive && g >= 0) tEnd = prevT + (t - prevT) * -prevGap / (g - prevGap);
-      if (!attractive && f <= 0) tEnd = prevT + (t - prevT) * prevForce / (prevForce - f);
-    }
-    prevGap = g;
-    prevForce = f;
-    prevT = t;
-  }
-  const double vRel = w->state().vx[1] - w->state().vx[0];
-  return {vRel / v0, tEnd - tStart};
+  scenes::HeadOn h;
+  h.ri = r0;
+  h.rj = r1;
+  const scenes::Rebound got = scenes::measureRestitution(scene, h);
+  EXPECT_EQ(got.failure, "");
+  EXPECT_TRUE(got.touched);
+  return got;
 }
 
 class Restitution : public ::testing::TestWithParam<std::tuple<double, double, bool>> {};
@@ -63,7 +41,7 @@ TEST_P(Restitution, MatchesExactLinearContact) {
   const auto [r0, r1, attractive] = GetParam();
   const double mEff = effectiveMass(r0 * r0, r1 * r1);
   const LinearContactSolution exact = linearContact(1e4, 30.0, mEff, attractive);
-  const Measured got = collide(r0, r1, attractive, 1e-4);
+  const scenes::Rebound got = collide(r0, r1, attractive, 1e-4);
   EXPECT_NEAR(got.restitution, exact.restitution, 0.005 * exact.restitution)
       << "e exact " << exact.restitution;
   EXPECT_NEAR(got.forceDuration, exact.forceDuration, 0.02 * exact.forceDuration)
@@ -74,7 +52,7 @@ TEST_P(Restitution, PaperDtErrorIsBounded) {
   const auto [r0, r1, attractive] = GetParam();
   const double mEff = effectiveMass(r0 * r0, r1 * r1);
   const LinearContactSolution exact = linearContact(1e4, 30.0, mEff, attractive);
-  const Measured got = collide(r0, r1, attractive, 5e-4);
+  const scenes::Rebound got = collide(r0, r1, attractive, 5e-4);
   const double bound = std::min(r0, r1) >= 1.0 ? 0.005 : 0.05;
   EXPECT_NEAR(got.restitution, exact.restitution, bound * exact.restitution);
   EXPECT_NEAR(got.forceDuration, exact.forceDuration, 0.05 * exact.forceDuration);
