@@ -138,21 +138,6 @@ TEST_P(BackendInvariants, WithoutFrictionThereIsNoTangentialForce) {
   EXPECT_LT(maxOmega, 1e-4);
 }
 
-// One head-on collision in an empty field; returns the rebound over the approach speed.
-// `gap` is the initial clearance: varying it moves the contact's start against the step grid.
-double collide(const SceneDef& base, double ri, double rj, bool attractive, double gap) {
-  SceneDef s = base;
-  s.contact.attractiveDashpot = attractive;
-  scenes::HeadOn h;
-  h.ri = ri;
-  h.rj = rj;
-  h.gap = gap;
-  const scenes::Rebound got = scenes::measureRestitution(s, h);
-  EXPECT_EQ(got.failure, "");
-  EXPECT_TRUE(got.touched);
-  return got.restitution;
-}
-
 // Every backend bounces two grains as the contact law says, to 10 %. The soft backend's e at the
 // paper's dt depends on where the contact starts within a step (±6 % for two R = 0.5 grains:
 // the first overlap jumps to up to v0 dt ≈ 14 % of the peak overlap); Box2D takes the mapped e
@@ -164,7 +149,10 @@ TEST_P(BackendInvariants, TwoGrainRestitutionFollowsTheContactLaw) {
     for (bool attractive : {false, true}) {
       const double expected =
           linearContact(1e4, 30.0, effectiveMass(p[0] * p[0], p[1] * p[1]), attractive).restitution;
-      EXPECT_NEAR(collide(scene(), p[0], p[1], attractive, 0.01), expected, 0.1 * expected)
+      SceneDef s = scene();
+      s.contact.attractiveDashpot = attractive;
+      EXPECT_NEAR(testing::rebound(s, {.ri = p[0], .rj = p[1]}).restitution, expected,
+                  0.1 * expected)
           << "R " << p[0] << ", " << p[1] << (attractive ? " attractive" : "");
     }
 }

@@ -1,10 +1,12 @@
 #pragma once
-// GoogleTest helpers around the shared scenes (tests/scenes): build a world or fail the test.
+// GoogleTest helpers around the shared scenes (tests/scenes): build a world, or measure, or fail
+// the test.
 
 #include <gtest/gtest.h>
 
 #include <memory>
 
+#include "scenes/two_grains.h"
 #include "sim/grains.h"
 #include "sim/result.h"
 #include "sim/scene.h"
@@ -35,6 +37,14 @@ inline std::unique_ptr<World> makeWorld(const SceneDef& scene, GrainModel model,
 /// Builds the scene's ring-placed world, failing the test if it cannot.
 inline std::unique_ptr<World> makeWorld(const SceneDef& scene) {
   return made(World::create(scene));
+}
+
+/// scenes::measureRestitution, failing the test if a step failed or the grains never touched.
+inline scenes::Rebound rebound(const SceneDef& base, const scenes::HeadOn& h) {
+  const scenes::Rebound got = scenes::measureRestitution(base, h);
+  EXPECT_EQ(got.failure, "");
+  EXPECT_TRUE(got.touched);
+  return got;
 }
 
 }  // namespace rubble::sim::testing

@@ -131,22 +131,6 @@ TEST_F(Box2dBackendTest, RestingOverlapSettlesAtTheLinearSlop) {
   EXPECT_NEAR(pairOverlap(*w), 0.005, 3e-4);
 }
 
-// Head-on collision in an empty field; rebound over approach speed. `gap` moves the contact's
-// start against the step grid.
-double collide(double ri, double rj, bool attractive, double gap) {
-  SceneDef s;
-  s.backend = "box2d";
-  s.contact.attractiveDashpot = attractive;
-  scenes::HeadOn h;
-  h.ri = ri;
-  h.rj = rj;
-  h.gap = gap;
-  const scenes::Rebound got = scenes::measureRestitution(s, h);
-  EXPECT_EQ(got.failure, "");
-  EXPECT_TRUE(got.touched);
-  return got.restitution;
-}
-
 TEST_F(Box2dBackendTest, TwoGrainRestitutionIsTheMappedValue) {
   // Within 2 % of the mapped e for every size pair, both contact-end rules and several contact
   // starts within a step (the rigid impulse takes e at once, whatever the penetration).
@@ -154,11 +138,13 @@ TEST_F(Box2dBackendTest, TwoGrainRestitutionIsTheMappedValue) {
   for (const auto& p : pairs)
     for (bool attractive : {false, true}) {
       SceneDef s;
+      s.backend = "box2d";
       s.contact.attractiveDashpot = attractive;
       const double e = pairRestitution(s, p[0] * p[0], p[1] * p[1]);
       for (int phase = 0; phase < 4; ++phase) {
         const double gap = 0.01 + 0.25 * phase * 0.5 / 120.0;  // quarter steps of travel
-        EXPECT_NEAR(collide(p[0], p[1], attractive, gap), e, 0.02 * e)
+        EXPECT_NEAR(testing::rebound(s, {.ri = p[0], .rj = p[1], .gap = gap}).restitution, e,
+                    0.02 * e)
             << "R " << p[0] << ", " << p[1] << (attractive ? " attractive" : "") << " phase "
             << phase;
       }

@@ -10,14 +10,7 @@
 namespace rubble::sim::soft {
 namespace {
 
-ContactParams params() {
-  ContactParams p;
-  p.kn = 1e4;
-  p.gamma = 30.0;
-  p.kt = 2000.0;
-  p.mu = 0.5;
-  return p;
-}
+ContactParams params() { return {.kn = 1e4, .gamma = 30.0, .kt = 2000.0, .mu = 0.5}; }
 
 TEST(NormalLaw, SpringPlusDashpotWhileClosing) {
   // δ = 0.01 m, v_n = 0.5 m/s: 1e4 · 0.01 + 30 · 0.5 = 100 + 15 = 115 N, for both laws.

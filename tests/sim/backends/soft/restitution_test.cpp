@@ -13,7 +13,7 @@
 #include <cmath>
 #include <tuple>
 
-#include "scenes/two_grains.h"
+#include "../../test_worlds.h"
 #include "sim/contact_restitution.h"
 
 namespace rubble::sim {
@@ -26,13 +26,7 @@ scenes::Rebound collide(double r0, double r1, bool attractive, double dt) {
   SceneDef scene;
   scene.contact.attractiveDashpot = attractive;
   scene.dt = dt;
-  scenes::HeadOn h;
-  h.ri = r0;
-  h.rj = r1;
-  const scenes::Rebound got = scenes::measureRestitution(scene, h);
-  EXPECT_EQ(got.failure, "");
-  EXPECT_TRUE(got.touched);
-  return got;
+  return testing::rebound(scene, {.ri = r0, .rj = r1});
 }
 
 class Restitution : public ::testing::TestWithParam<std::tuple<double, double, bool>> {};
