@@ -21,6 +21,7 @@ struct RunArgs {
   double checkpointSeconds = 10.0;
   std::string framesQuakes, framesEvery = "0.05s";
   bool framesContacts = false, noFrames = false;
+  bool profile = false;
 };
 
 sim::FramePlan framePlan(const RunArgs& a) {
@@ -53,6 +54,7 @@ int execute(const RunArgs& a) {
   req.quakes = a.quakes;
   req.checkpointSeconds = a.checkpointSeconds;
   req.frames = framePlan(a);
+  req.profile = a.profile;
   if (a.resume) {
     if (a.out.empty() || !a.scene.path.empty() || !a.scene.sets.empty() || !a.scene.backend.empty())
       return fail("run",
@@ -89,6 +91,8 @@ int execute(const RunArgs& a) {
               out->completed ? "completed" : (out->interrupted ? "interrupted" : "stopped"),
               static_cast<long long>(out->steps), out->wallSeconds, out->usPerStep(),
               req.outDir.c_str());
+  if (a.profile)
+    std::printf("\nwhere the time went (--profile):\n%s", out->profile.table().c_str());
   if (!out->failure.empty()) {
     std::fprintf(
         stderr,
@@ -131,6 +135,9 @@ Action defineRun(CLI::App& app) {
   auto* nf =
       app.add_flag("--no-frames", a->noFrames, "record no trajectory (then no pictures or movies)");
   nf->excludes(fq)->excludes(fc);
+  app.add_flag("--profile", a->profile,
+               "time every stage of the step (neighbour list, contacts, integration, "
+               "observation) and print the table");
   // A resumed run records as it started: the trajectory holds the recording plan.
   for (CLI::Option* o : {fq, fe, fc, nf}) resume->excludes(o);
   return [a] { return execute(*a); };

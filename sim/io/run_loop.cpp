@@ -92,6 +92,7 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
   auto start = startRun(req, files);
   if (!start) return start.error();
   std::unique_ptr<World> world = std::move(start->world);
+  world->setProfiling(req.profile);
   out.resumedRows = static_cast<std::int64_t>(start->series.size());
 
   // Every run checks its time step before it steps (docs/STABILITY.md).
@@ -167,18 +168,24 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
       break;
     }
     if (r != StepOutcome::PeriodEnd) continue;
-    const SeriesRow& row = series.observe(*world);
-    lastGood = encodeCheckpoint(*world, static_cast<std::int64_t>(series.rows().size()));
-    done = row.quake >= req.quakes;
-    if (hooks.onPeriodEnd) hooks.onPeriodEnd(row, *world);
-    const bool stop = stopAsked();
-    const auto now = std::chrono::steady_clock::now();
-    if (done || stop ||
-        now - lastCheckpoint > std::chrono::duration<double>(req.checkpointSeconds)) {
-      ioError = writeAll(done ? "completed" : stop ? "interrupted" : "running");
-      if (!ioError) break;
-      lastCheckpoint = now;
+    double observing = 0.0;  // the row, the encoded checkpoint and any writes, for the profile
+    bool stop = false;
+    {
+      StageTimer timer(req.profile ? &observing : nullptr);
+      const SeriesRow& row = series.observe(*world);
+      lastGood = encodeCheckpoint(*world, static_cast<std::int64_t>(series.rows().size()));
+      done = row.quake >= req.quakes;
+      if (hooks.onPeriodEnd) hooks.onPeriodEnd(row, *world);
+      stop = stopAsked();
+      const auto now = std::chrono::steady_clock::now();
+      if (done || stop ||
+          now - lastCheckpoint > std::chrono::duration<double>(req.checkpointSeconds)) {
+        ioError = writeAll(done ? "completed" : stop ? "interrupted" : "running");
+        lastCheckpoint = now;
+      }
     }
+    world->addObserveTime(observing);
+    if (!ioError) break;
     if (stop) {
       out.interrupted = true;
       break;
@@ -189,6 +196,7 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
   out.steps = t.steps;
   out.completed = done && out.failure.empty();
   out.series = series.rows();
+  out.profile = world->profile();
   if (!ioError) return ioError.error();
 
   if (!out.failure.empty()) {

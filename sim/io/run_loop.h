@@ -14,6 +14,7 @@
 #include "sim/io/frame_plan.h"
 #include "sim/result.h"
 #include "sim/scene.h"
+#include "sim/step_profile.h"
 
 namespace rubble::sim {
 
@@ -29,6 +30,7 @@ struct RunRequest {
   double checkpointSeconds = 10.0;  ///< wall time between checkpoints
   FramePlan frames;                 ///< trajectory frames to record (ignored on resume: the
                                     ///< trajectory's stored plan wins)
+  bool profile = false;             ///< time every stage (World::setProfiling); RunOutcome::profile
 };
 
 /// What the caller hears while the run goes on.
@@ -52,6 +54,7 @@ struct RunOutcome {
   double wallSeconds = 0.0;       ///< this invocation's stepping time
   std::int64_t steps = 0;         ///< steps this invocation integrated
   double usPerStep() const { return steps ? 1e6 * wallSeconds / static_cast<double>(steps) : 0; }
+  StepProfile profile;  ///< stage times of this invocation, when RunRequest::profile
 };
 
 /// Runs (or resumes) and writes the run directory. Errors: bad directory, checkpoint, I/O.

@@ -1,7 +1,9 @@
 # Tests of the `rubble` command: exit codes, messages, files, resume.
 rubble_test(app_tests
   SOURCES
+    export_command_test.cpp
     run_command_test.cpp
+    shell_command_test.cpp
     plot_command_test.cpp
   LIBS rubble_app)
 add_dependencies(app_tests rubble)

@@ -94,32 +94,6 @@ TEST_F(RunCommand, DamagedCheckpointIsRefusedAndKept) {
 
 namespace {
 
-TEST_F(RunCommand, ShellRunsAScriptAndReportsErrors) {
-  const fs::path script = dir / "script.txt";
-  std::ofstream(script) << "load " << scene << "\nrun 2\nset contact.mu=0.2\nrun 1\nstatus\n"
-                        << "plot " << (dir / "shell.png").string() << "\n"
-#if RUBBLE_TEST_HAVE_RENDER
-                        << "snap " << (dir / "pile.png").string() << " marks\n"
-#endif
-      ;
-  Ran ok = rubble("shell < " + script.string());
-  EXPECT_EQ(ok.code, 0) << ok.output;
-  EXPECT_NE(ok.output.find("quake 2"), std::string::npos) << ok.output;
-  EXPECT_TRUE(fs::exists(dir / "shell.png"));
-#if RUBBLE_TEST_HAVE_RENDER
-  EXPECT_TRUE(fs::exists(dir / "pile.png")) << ok.output;
-#endif
-  std::ofstream(script) << "load " << scene << "\nset contact.mu=-1\nrun many\n";
-  Ran bad = rubble("shell < " + script.string());
-  EXPECT_EQ(bad.code, 1);
-  EXPECT_NE(bad.output.find("contact.mu"), std::string::npos) << bad.output;
-  EXPECT_NE(bad.output.find("non-negative count"), std::string::npos) << bad.output;
-}
-
-}  // namespace
-
-namespace {
-
 // A quake of 6 s on the 100-grain pile throws grains out so far that they come back too fast for
 // k_n: the health check stops the run in period 1, after the first period end.
 TEST_F(RunCommand, AFailedRunKeepsTheSeriesAndTheLastPeriodEndCheckpoint) {
@@ -139,32 +113,6 @@ TEST_F(RunCommand, AFailedRunKeepsTheSeriesAndTheLastPeriodEndCheckpoint) {
   const auto step = [](const std::string& text) { return text.substr(text.find("step "), 20); };
   EXPECT_EQ(step(again.output), step(r.output));
   EXPECT_EQ(slurp(out / "series.csv"), series);
-}
-
-}  // namespace
-
-namespace {
-
-TEST_F(RunCommand, ExportWritesEveryRecordedFrame) {
-  const fs::path out = dir / "run";
-  ASSERT_EQ(rubble("run " + scene + " --quakes 3 --out " + out.string()).code, 0);
-  Ran xyz = rubble("export " + out.string() + " --out " + (dir / "run.xyz").string());
-  ASSERT_EQ(xyz.code, 0) << xyz.output;
-  const std::string text = slurp(dir / "run.xyz");
-  // 4 period-end frames (quakes 0..3) of 100 grains: 4 × (2 + 100) lines.
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 4 * 102);
-  Ran dump =
-      rubble("export " + out.string() + " --from 1 --to 2 --out " + (dir / "run.dump").string());
-  ASSERT_EQ(dump.code, 0) << dump.output;
-  const std::string d = slurp(dir / "run.dump");
-  std::size_t frames = 0;
-  for (std::size_t at = d.find("ITEM: TIMESTEP"); at != std::string::npos;
-       at = d.find("ITEM: TIMESTEP", at + 1))
-    ++frames;
-  EXPECT_EQ(frames, 2u);
-  Ran bad = rubble("export " + out.string() + " --out " + (dir / "run.txt").string());
-  EXPECT_EQ(bad.code, 2);
-  EXPECT_FALSE(fs::exists(dir / "run.txt"));
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ rubble_test(sim_physics_tests
     energy_conservation_test.cpp
     determinism_test.cpp
     io/checkpoint_test.cpp
+    world_state_test.cpp
   LIBS rubble_io rubble_scenes
   LABELS physics)
 
