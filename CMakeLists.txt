@@ -60,6 +60,7 @@ enable_testing()
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(examples)
 
 if(RUBBLE_BUILD_TESTS OR RUBBLE_BUILD_BENCH)
   add_subdirectory(tests/scenes)

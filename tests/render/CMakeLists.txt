@@ -18,6 +18,13 @@ rubble_test(render_gl_tests
   LIBS rubble_render PkgConfig::RUBBLE_AV
   LABELS render)
 
+# examples/record_frames.cpp against its expected picture.
+rubble_test(example_tests
+  SOURCES example_record_frames_test.cpp
+  LIBS rubble_render
+  LABELS examples render)
+add_dependencies(example_tests record_frames)
+
 # Smoke tests of the picture examples (examples/*.sh), shrunk to a few quakes and frames.
 set(smoke "${CMAKE_BINARY_DIR}/examples_smoke")
 foreach(example fig2_grid lobe_movie slow_quake_movie force_chains)
