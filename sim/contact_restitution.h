@@ -1,6 +1,6 @@
 #pragma once
 // Exact solution of one head-on collision under the linear spring-dashpot normal law
-// m_eff δ'' = -k_n δ - γ δ' (DESIGN.md §2). Derivation in docs/PHYSICS.md ("Restitution").
+// m_eff δ'' = -k_n δ - γ δ'. Derivation in docs/PHYSICS.md ("Restitution").
 // Used to map restitution onto rigid backends and to check the soft backend in tests.
 
 namespace rubble::sim {

@@ -1,6 +1,6 @@
 #pragma once
 // Grain data, struct-of-arrays, split into constant model and mutable state
-// (the MuJoCo mjModel/mjData split, DESIGN.md §1). Index i is the same grain in every array.
+// (the MuJoCo mjModel/mjData split, docs/ARCHITECTURE.md). Index i is the same grain in every array.
 
 #include <cstddef>
 #include <cstdint>

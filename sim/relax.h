@@ -2,7 +2,7 @@
 // Relaxation of an overlapping initial state before it is integrated. A pile handed to the
 // integrator with overlaps of tens of percent stores ½ k_n δ² per contact (≈ 50 J at δ = 0.1 m,
 // a thousand times a grain's weight times its size) and explodes; the relaxation removes the
-// overlaps quasi-statically instead, leaving the grains at rest (issue 6, hard cases).
+// overlaps quasi-statically instead, leaving the grains at rest (docs/STABILITY.md, hard cases).
 
 #include <cstddef>
 

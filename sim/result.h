@@ -1,5 +1,5 @@
 #pragma once
-// Returned errors at the boundaries (scene files, checkpoints, command lines): DESIGN.md §8.
+// Returned errors at the boundaries (scene files, checkpoints, command lines): docs/ARCHITECTURE.md, "Rules".
 
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
-// The scene: every parameter of a run, with the paper's defaults (DESIGN.md §2, paper §II).
+// The scene: every parameter of a run, with the paper's defaults (docs/PHYSICS.md, paper §II).
 // Def structs in the style of Box2D's b2WorldDef: each field says its unit and typical value.
-// The key names used in scene files are listed, with their ranges, in sim/scene_params.cpp.
+// The key names used in scene files are listed, with their ranges, in sim/io/scene_params.cpp.
 
 #include <cmath>
 #include <cstdint>
@@ -66,7 +66,7 @@ struct Box2dDef {
                                        ///< [m/s]; Box2D's default 1 m/s kills every bounce here
 };
 
-/// Rest detection: skip the rest of a period once the pile is still (DESIGN.md, issue 6).
+/// Rest detection: skip the rest of a period once the pile is still (docs/SPEED_VS_ERROR.md).
 struct RestDef {
   bool detect = false;           ///< skip to the period end once at rest
   double keThreshold = 1e-6;     ///< translational kinetic energy per grain below which the pile
@@ -75,7 +75,7 @@ struct RestDef {
   double minSettle = 2.0;        ///< never skip before this long after a quake ends [s]
 };
 
-/// Health checks run by the World while it steps (DESIGN.md §1).
+/// Health checks run by the World while it steps (docs/STABILITY.md).
 struct HealthDef {
   double maxOverlap = 0.2;     ///< stop when an overlap exceeds this fraction of the smaller radius
   double energyGrowth = 0.05;  ///< stop when mechanical energy rises by this fraction of the

@@ -1,5 +1,5 @@
 #pragma once
-// Fits of the paper's phenomenology (DESIGN.md §3): Ψ(n) = Ψ∞ (1 - exp(-n/τ)) by nonlinear
+// Fits of the paper's phenomenology (docs/OBSERVABLES.md): Ψ(n) = Ψ∞ (1 - exp(-n/τ)) by nonlinear
 // least squares (Levenberg–Marquardt, Eigen) with standard errors, and the one-parameter line
 // α_S(μ) = 1 - μ/μ0 across runs (paper Fig. 8).
 

@@ -1,4 +1,4 @@
-// `rubble run --backend box2d` gives the same run directory as the soft backend (issue 4), or a
+// `rubble run --backend box2d` gives the same run directory as the soft backend, or a
 // clear error when rubble was built without Box2D.
 
 #include <gtest/gtest.h>

@@ -8,7 +8,7 @@
 namespace rubble::sim {
 namespace {
 
-// DESIGN.md §2 quotes e ≈ 0.23 for two R = 0.5 grains and 0.51 for two R = 1 grains with an
+// The often-quoted e ≈ 0.23 for two R = 0.5 grains and 0.51 for two R = 1 grains with an
 // attractive dashpot (k_n = 1e4, γ = 30, m = R²).
 TEST(LinearContact, AttractiveMatchesClosedForm) {
   const double mEff05 = effectiveMass(0.25, 0.25);
