@@ -15,6 +15,7 @@ add_library(rubble_app STATIC
   run_command.cpp
   shell_command.cpp
   shell_session.cpp
+  shell_views.cpp
 )
 rubble_expose_headers(rubble_app app)
 target_link_libraries(rubble_app PUBLIC rubble_io rubble_plot CLI11::CLI11)
