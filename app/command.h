@@ -46,5 +46,6 @@ Action defineMovie(CLI::App& app);
 Action defineExport(CLI::App& app);
 Action defineShell(CLI::App& app);
 Action defineCompare(CLI::App& app);
+Action defineView(CLI::App& app);
 
 }  // namespace rubble::app

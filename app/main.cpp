@@ -21,6 +21,7 @@ const CommandDef kCommands[] = {
     {"keys", "list every scene key with its default and range", &defineKeys},
     {"columns", "list the series.csv columns (markdown)", &defineColumns},
     {"compare", "run backends from the same grains and compare them", &defineCompare},
+    {"view", "browser view of runs or a live world (local server, token URL)", &defineView},
 };
 
 }  // namespace

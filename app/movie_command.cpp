@@ -17,7 +17,8 @@ namespace {
 struct MovieArgs {
   std::vector<std::string> runs;
   std::string out, framesDir, size;
-  int fps = 30, crf = 20, pngLevel = 1;
+  std::optional<int> fps;  // none: render::heldFrameRate of the frame count
+  int crf = 20, pngLevel = 1;
   long long every = 1;
   std::optional<long long> from, to;
   std::string preset = "veryfast", encoder = "libx264";
@@ -53,7 +54,8 @@ int execute(const MovieArgs& a) {
   render::MovieOutput output;
   output.mp4 = a.out;
   output.framesDir = a.framesDir;
-  output.encoder.fps = a.fps;
+  const int fps = a.fps.value_or(render::heldFrameRate(plan->frameCount()));
+  output.encoder.fps = fps;
   output.encoder.crf = a.crf;
   output.encoder.preset = a.preset;
   output.encoder.encoder = a.encoder;
@@ -66,8 +68,8 @@ int execute(const MovieArgs& a) {
   if (!s) return fail("movie", s.error().message, kExitFailure);
   if (!a.out.empty())
     std::printf("wrote %s (%zu frames, %dx%d, %d fps, %.1f s; quakes %lld to %lld)\n",
-                a.out.c_str(), plan->frameCount(), req.width, req.height, a.fps,
-                static_cast<double>(plan->frameCount()) / a.fps, static_cast<long long>(plan->from),
+                a.out.c_str(), plan->frameCount(), req.width, req.height, fps,
+                static_cast<double>(plan->frameCount()) / fps, static_cast<long long>(plan->from),
                 static_cast<long long>(plan->to));
   else
     std::printf("wrote %zu frames to %s/frame_%06d.png …\n", plan->frameCount(),
@@ -87,7 +89,9 @@ Action defineMovie(CLI::App& app) {
   app.add_option("--out", a->out, "MP4 file to write (H.264)");
   app.add_option("--frames-dir", a->framesDir,
                  "or a directory for a PNG sequence frame_000000.png, …");
-  app.add_option("--fps", a->fps, "frames per second (default 30)")->check(wholeIn(1, 240));
+  app.add_option("--fps", a->fps,
+                 "frames per second (default 30, slower for fewer than 120 frames so each is seen)")
+      ->check(wholeIn(1, 240));
   app.add_option("--from", a->from, "first quake (default: the first recorded)")
       ->check(wholeIn(0LL, 1LL << 40));
   app.add_option("--to", a->to, "last quake (default: the last recorded)")

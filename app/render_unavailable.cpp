@@ -6,6 +6,8 @@
 
 #include "app/command.h"
 #include "app/look_options.h"
+#include "app/view_attach.h"
+#include "app/world_movie.h"
 
 namespace rubble::app {
 namespace {
@@ -23,6 +25,17 @@ Action unavailable(CLI::App& app, const char* name) {
 
 Action defineSnap(CLI::App& app) { return unavailable(app, "snap"); }
 Action defineMovie(CLI::App& app) { return unavailable(app, "movie"); }
+Action defineView(CLI::App& app) { return unavailable(app, "view"); }
+
+sim::Result<std::unique_ptr<ShellView>> startShellView(const ViewListen&) {
+  return sim::Error{kWhy};
+}
+
+sim::Result<std::unique_ptr<WorldMovie>> startWorldMovie(const std::string&, int, int, int) {
+  return sim::Error{kWhy};
+}
+
+std::string viewBanner(const std::string&, const std::string&, int) { return ""; }
 
 void addLookOptions(CLI::App&, LookArgs&) {}
 

@@ -1,29 +1,16 @@
 #include "app/shell_session.h"
 
+#include <filesystem>
 #include "app/options.h"
+#include "app/world_change.h"
+
+#include "sim/io/atomic_file.h"
+#include "sim/io/checkpoint.h"
+#include "sim/io/run_directory.h"
 #include "sim/io/scene_io.h"
+#include "sim/io/series_csv.h"
 
 namespace rubble::app {
-namespace {
-
-// Keys fixed once the grains exist: their counts, radii and placement.
-bool grainsDiffer(const sim::SceneDef& a, const sim::SceneDef& b) {
-  const sim::GrainsDef &x = a.grains, &y = b.grains;
-  return x.nLarge != y.nLarge || x.nSmall != y.nSmall || x.largeMin != y.largeMin ||
-         x.largeMax != y.largeMax || x.smallMin != y.smallMin || x.smallMax != y.smallMax ||
-         a.init.seed != b.init.seed || a.init.gap != b.init.gap ||
-         a.init.relaxOverlap != b.init.relaxOverlap;
-}
-
-// The same grains with the new scene's mass and inertia scales (m*, J*).
-sim::GrainModel rescaled(const sim::GrainModel& m, const sim::SceneDef& scene) {
-  sim::GrainModel out;
-  for (std::size_t i = 0; i < m.size(); ++i)
-    out.add(m.radius[i], m.large[i] != 0, scene.grains.massScale, scene.grains.inertiaScale);
-  return out;
-}
-
-}  // namespace
 
 sim::Status ShellSession::load(const std::string& path) {
   auto scene = loadScene(SceneArgs{path, {}, ""});
@@ -37,32 +24,7 @@ sim::Status ShellSession::load(const std::string& path) {
 
 sim::Status ShellSession::set(const std::string& assignment) {
   if (!world_) return sim::Error{"no world: load a scene first"};
-  const sim::SceneDef& before = world_->scene();
-  sim::SceneDef scene = before;
-  if (sim::Status s = sim::applyOverride(scene, assignment); !s) return s;
-  if (grainsDiffer(before, scene))
-    return sim::Error{"'" + assignment +
-                      "' changes the grains or their placement, which this pile has already "
-                      "chosen: load the scene again with the change"};
-  sim::WorldState state = world_->save();
-  if (scene.backend != before.backend) {
-    state.contacts.clear();  // each backend keeps its own contact state
-    state.counters = {};
-  }
-  const sim::GrainModel model = rescaled(world_->model(), scene);
-  auto probe = sim::World::create(scene, model, state.grains);  // its steps per period
-  if (!probe) return probe.error();
-  const std::int64_t oldSteps = world_->stepsPerPeriod(), newSteps = (*probe)->stepsPerPeriod();
-  if (newSteps != oldSteps) {
-    if (state.clock.stepInPeriod == oldSteps)
-      state.clock.stepInPeriod = newSteps;
-    else if (state.clock.stepInPeriod != 0)
-      return sim::Error{"'" + assignment + "' changes the steps per period (" +
-                        std::to_string(oldSteps) + " -> " + std::to_string(newSteps) +
-                        "): change it at a period end (run 1 first)"};
-    state.clock.integratedInPeriod = std::min(state.clock.integratedInPeriod, newSteps);
-  }
-  auto w = sim::World::fromState(scene, model, state);
+  auto w = changedWorld(*world_, assignment);
   if (!w) return w.error();
   world_ = std::move(*w);
   return sim::okStatus();
@@ -92,6 +54,31 @@ sim::Status ShellSession::steps(long n, const std::atomic<bool>* stop) {
     if (r == sim::StepOutcome::PeriodEnd) series_.observe(*world_);
   }
   return sim::okStatus();
+}
+
+sim::Status ShellSession::checkpoint(const std::string& path) const {
+  if (!world_) return sim::Error{"no world: load a scene first"};
+  return sim::writeFileAtomic(path, sim::encodeCheckpoint(*world_, series_.rows().size()));
+}
+
+sim::Status ShellSession::save(const std::string& dir) const {
+  if (!world_) return sim::Error{"no world: load a scene first"};
+  if (world_->stepInPeriod() != world_->stepsPerPeriod())
+    return sim::Error{
+        "save writes a run that --resume continues, which starts at a period end: "
+        "run to one first (run 1), or use checkpoint FILE for the state now"};
+  const sim::RunFiles files(dir);
+  std::error_code ec;
+  if (std::filesystem::exists(files.series(), ec))
+    return sim::Error{"'" + dir + "' already holds a run (series.csv): choose another directory"};
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return sim::Error{"cannot create '" + dir + "': " + ec.message()};
+  std::string csv = sim::seriesHeader();
+  for (const sim::SeriesRow& row : series_.rows()) csv += sim::formatSeriesRow(row);
+  if (sim::Status s = sim::writeFileAtomic(files.scene(), sim::formatScene(world_->scene())); !s)
+    return s;
+  if (sim::Status s = sim::writeFileAtomic(files.series(), csv); !s) return s;
+  return checkpoint(files.checkpoint());
 }
 
 }  // namespace rubble::app

@@ -30,6 +30,12 @@ class ShellSession {
                         const std::function<void(const sim::SeriesRow&)>& onRow);
   /// Advances `n` steps.
   sim::Status steps(long n, const std::atomic<bool>* stop);
+  /// Writes the world now as a checkpoint file (docs/FORMATS.md), any time.
+  sim::Status checkpoint(const std::string& path) const;
+  /// Writes a run directory (scene.toml, series.csv, checkpoint.bin) that `rubble run --resume
+  /// --out DIR` continues; only at a period end (where a run's checkpoints are), into a
+  /// directory holding no run yet.
+  sim::Status save(const std::string& dir) const;
 
   bool hasWorld() const { return world_ != nullptr; }
   const sim::World& world() const { return *world_; }

@@ -26,6 +26,7 @@ add_library(rubble_render STATIC
   figure_layout.cpp
   font.cpp
   gl_context.cpp
+  grain_values.cpp
   image.cpp
   movie_writer.cpp
   pictures.cpp

@@ -94,4 +94,8 @@ double ColorScale::unit(double r) const {
   return std::clamp((r - lo) / (hi - lo), 0.0, 1.0);
 }
 
+double ColorScale::barLo() const { return shownLo < hi ? std::max(lo, shownLo) : lo; }
+
+double ColorScale::barHi() const { return shownHi > barLo() ? std::min(hi, shownHi) : hi; }
+
 }  // namespace rubble::render

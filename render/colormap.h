@@ -48,12 +48,20 @@ class Colormap {
   std::vector<Stop> stops_;
 };
 
-/// Maps a grain radius onto a colormap position: t = (R - lo) / (hi - lo), clamped.
+/// Maps a grain radius (or another per-grain value) onto a colormap position:
+/// t = (R - lo) / (hi - lo), clamped. A diverging map's range may reach past the data (so that
+/// its middle sits in the gap between the populations); `shownLo`/`shownHi` then say which part
+/// the colour bar shows, so the bar spans the radii that exist and no more.
 struct ColorScale {
-  double lo = 0.4;  ///< radius at t = 0 [m]; the paper's smallest grain 0.4
-  double hi = 1.2;  ///< radius at t = 1 [m]; the paper's largest grain 1.2
+  double lo = 0.4;          ///< radius at t = 0 [m]; the paper's smallest grain 0.4
+  double hi = 1.2;          ///< radius at t = 1 [m]; the paper's largest grain 1.2
+  double shownLo = -1e300;  ///< lowest value on the colour bar (clamped to lo); the data's minimum
+  double shownHi = 1e300;   ///< highest value on the colour bar (clamped to hi); the data's maximum
   /// Position in [0, 1] of radius r.
   double unit(double r) const;
+  /// The colour bar's range: [max(lo, shownLo), min(hi, shownHi)].
+  double barLo() const;
+  double barHi() const;
 };
 
 }  // namespace rubble::render

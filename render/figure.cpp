@@ -29,6 +29,15 @@ sim::Result<DrawList> buildFigure(const std::vector<sim::PileFrame>& panels,
   if (labels.size() != panels.size())
     return sim::Error{"a figure of " + std::to_string(panels.size()) + " panels got " +
                       std::to_string(labels.size()) + " labels"};
+  if (style.values) {
+    if (style.values->perPanel.size() != panels.size())
+      return sim::Error{"grain values for " + std::to_string(style.values->perPanel.size()) +
+                        " panels in a figure of " + std::to_string(panels.size())};
+    for (std::size_t k = 0; k < panels.size(); ++k)
+      if (style.values->perPanel[k].size() != panels[k].model->size())
+        return sim::Error{"grain values of panel " + std::to_string(k) +
+                          " do not match its grains"};
+  }
   const int n = static_cast<int>(panels.size());
   const FigureLayout layout =
       style.width > 0 && style.height > 0
@@ -54,11 +63,21 @@ sim::Result<DrawList> buildFigure(const std::vector<sim::PileFrame>& panels,
   for (int k = 0; k < n; ++k) {
     const PanelMapping map{layout.panels[static_cast<std::size_t>(k)], view};
     const sim::PileFrame& panel = panels[static_cast<std::size_t>(k)];
-    addGrains(list, panel, map, colormap, scale, style.panel);
+    if (style.values)
+      addGrains(list, panel, map, colormap, style.values->scale, style.panel,
+                &style.values->perPanel[static_cast<std::size_t>(k)]);
+    else
+      addGrains(list, panel, map, colormap, scale, style.panel);
     addForceChains(list, panel, map, style.panel);
     addOverlays(list, panel, map.rect, labels[static_cast<std::size_t>(k)], style.panel);
   }
-  if (style.colorBar) addColorBar(list, layout.colorBar, colormap, scale, style.panel);
+  if (style.colorBar) {
+    if (style.values)
+      addColorBar(list, layout.colorBar, colormap, style.values->scale, style.panel,
+                  style.values->title);
+    else
+      addColorBar(list, layout.colorBar, colormap, scale, style.panel);
+  }
   return list;
 }
 

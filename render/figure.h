@@ -35,13 +35,15 @@ struct FigureStyle {
   std::optional<View> view;        ///< fixed window (movies: no jitter); else fitted to the panels
   std::optional<ColorScale>
       scale;  ///< fixed radius range; else radiusScale over the panels' models
+  std::optional<GrainValues> values;  ///< colour by these per-grain values instead of the radius
 };
 
 /// Disk style of the paper look: a 1-px darker rim once grains are at least 3 px across.
 DiskStyle defaultDiskStyle(double smallGrainRadiusPx);
 
 /// The draw list of the figure: panels[k] labelled labels[k] ("" for none). Errors: no panels,
-/// labels of the wrong count, an image too large (more than 16384 px a side).
+/// labels of the wrong count, values of the wrong count, an image too large (more than 16384 px
+/// a side).
 sim::Result<DrawList> buildFigure(const std::vector<sim::PileFrame>& panels,
                                   const std::vector<std::string>& labels, const Colormap& colormap,
                                   const FigureStyle& style);

@@ -1,6 +1,7 @@
 #include "render/pictures.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -177,6 +178,11 @@ sim::Result<MoviePlan> planRunMovie(const MovieRequest& req, const PictureLook& 
   return plan;
 }
 
+int heldFrameRate(std::size_t frames) {
+  const double fps = std::floor(static_cast<double>(frames) / kMinMovieSeconds);
+  return static_cast<int>(std::clamp(fps, 1.0, 30.0));
+}
+
 sim::Status writeMovie(const MoviePlan& plan, const MovieOutput& output,
                        const MovieProgress& progress) {
   auto renderer = Renderer::create(plan.look.fonts);
@@ -186,6 +192,7 @@ sim::Status writeMovie(const MoviePlan& plan, const MovieOutput& output,
     MovieOptions options = output.encoder;
     options.width = plan.look.style.width;
     options.height = plan.look.style.height;
+    if (options.fps <= 0) options.fps = heldFrameRate(plan.frameCount());
     auto opened = MovieWriter::open(output.mp4, options);
     if (!opened) return opened.error();
     movie = std::move(*opened);

@@ -92,10 +92,16 @@ struct MoviePlan {
 sim::Result<MoviePlan> planRunMovie(const MovieRequest& request, const PictureLook& look);
 /// Where a movie goes: an MP4 (`mp4` set) or a PNG sequence in `framesDir`.
 struct MovieOutput {
-  std::string mp4;        ///< H.264 file
-  MovieOptions encoder;   ///< fps, crf, preset (width/height come from the plan)
-  std::string framesDir;  ///< or frame_000000.png, … here
+  std::string mp4;                 ///< H.264 file
+  MovieOptions encoder{.fps = 0};  ///< fps (0: heldFrameRate), crf, preset (size: the plan's)
+  std::string framesDir;           ///< or frame_000000.png, … here
 };
+/// The frame rate of a movie of `frames` frames when the user sets none: 30 fps once there are
+/// enough frames for kMinMovieSeconds, else slower, down to 1 fps, so that a short run's few
+/// recorded frames are each held long enough to be seen (3 frames: 1 fps, 3 s, not 0.1 s).
+int heldFrameRate(std::size_t frames);
+/// The shortest movie heldFrameRate aims for [s].
+inline constexpr double kMinMovieSeconds = 4.0;
 /// Called after each frame: frames done, total, quake of the frame.
 using MovieProgress = std::function<void(std::size_t done, std::size_t total, std::int64_t quake)>;
 /// Renders and writes every frame of the plan.

@@ -54,16 +54,17 @@ ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::PileModel
         maxSmall = std::max(maxSmall, r);
     }
   if (!(hi >= lo)) return {};
-  if (hi == lo) return {lo * 0.5, hi * 1.5};
+  if (hi == lo) return {lo * 0.5, hi * 1.5, lo * 0.5, hi * 1.5};
   if (kind == ColormapKind::Sequential || !std::isfinite(maxSmall) || !std::isfinite(minLarge))
     return {lo, hi};
   const double mid = 0.5 * (maxSmall + minLarge);
   const double half = std::max(mid - lo, hi - mid);
-  return {mid - half, mid + half};
+  return {mid - half, mid + half, lo, hi};
 }
 
 void addGrains(DrawList& list, const sim::PileFrame& p, const PanelMapping& map,
-               const Colormap& colormap, const ColorScale& scale, const PanelStyle& style) {
+               const Colormap& colormap, const ColorScale& scale, const PanelStyle& style,
+               const std::vector<double>* values) {
   const sim::Snapshot& s = *p.frame;
   const std::vector<double>& radius = p.model->radius;
   const bool fade = style.chains && s.hasContacts;
@@ -74,7 +75,7 @@ void addGrains(DrawList& list, const sim::PileFrame& p, const PanelMapping& map,
     d.x = map.px(s.x[i]);
     d.y = map.py(s.y[i]);
     d.r = static_cast<float>(radius[i]) * k;
-    d.fill = colormap.sample(scale.unit(radius[i]));
+    d.fill = colormap.sample(scale.unit(values ? (*values)[i] : radius[i]));
     if (fade) d.fill = mix(d.fill, list.background, style.chainFade);
     d.mark = style.marks;
     d.markAngle = -static_cast<float>(s.angle[i]);  // world counter-clockwise, image y down
@@ -170,26 +171,35 @@ std::vector<double> colorBarTicks(double lo, double hi) {
 }
 
 void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
-                 const ColorScale& scale, const PanelStyle& style) {
+                 const ColorScale& scale, const PanelStyle& style, const std::string& title) {
   if (strip.w <= 0 || strip.h <= 0) return;
   const int size = std::max(10, static_cast<int>(std::lround(0.2 * strip.w)));
   const float barX0 = std::round(strip.x + 0.12f * strip.w);
   const float barX1 = barX0 + std::max(8.0f, std::round(0.2f * strip.w));
   const float top = std::round(strip.y + 0.15f * strip.h);
   const float bottom = std::round(strip.y + 0.85f * strip.h);
-  // One gradient per interval between stops, upwards from t = 0 at the bottom: the colormap's
-  // own linear interpolation, drawn in 64 quads rather than one rectangle per pixel row.
+  // The bar shows [barLo, barHi] of the scale, t0 .. t1 of the map, upwards from the bottom: one
+  // gradient per interval between stops (the colormap's own linear interpolation, clipped at t0
+  // and t1), drawn in a few dozen quads rather than one rectangle per pixel row.
   const float xMid = 0.5f * (barX0 + barX1), half = 0.5f * (barX1 - barX0);
-  const auto& stops = colormap.stops();
-  for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+  const double vLo = scale.barLo(), vHi = scale.barHi();
+  const double t0 = scale.unit(vLo), t1 = scale.unit(vHi);
+  const auto yOf = [&](double t) {
+    return t1 > t0 ? bottom - static_cast<float>((t - t0) / (t1 - t0)) * (bottom - top) : bottom;
+  };
+  std::vector<double> ts{t0};
+  for (const auto& stop : colormap.stops())
+    if (stop.t > t0 && stop.t < t1) ts.push_back(stop.t);
+  ts.push_back(t1);
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
     LineItem g;
     g.x0 = g.x1 = xMid;
-    g.y0 = bottom - static_cast<float>(stops[k].t) * (bottom - top);
-    g.y1 = bottom - static_cast<float>(stops[k + 1].t) * (bottom - top);
+    g.y0 = yOf(ts[k]);
+    g.y1 = yOf(ts[k + 1]);
     g.halfWidth = half;
-    g.color = stops[k].color;
+    g.color = colormap.sample(ts[k]);
     g.gradient = true;
-    g.endColor = stops[k + 1].color;
+    g.endColor = colormap.sample(ts[k + 1]);
     list.lines.push_back(g);
   }
   const Color frame = style.text;
@@ -197,17 +207,32 @@ void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
   list.addRect(barX0 - 1, bottom, barX1 + 1, bottom + 1, frame);
   list.addRect(barX0 - 1, top, barX0, bottom, frame);
   list.addRect(barX1, top, barX1 + 1, bottom, frame);
-  const std::vector<double> ticks = colorBarTicks(scale.lo, scale.hi);
+  const std::vector<double> ticks = colorBarTicks(vLo, vHi);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
-  const char* format = step >= 1.0 ? "%.0f" : step >= 0.1 - 1e-12 ? "%.1f" : "%.2f";
+  // As many decimals as the step needs: 0.2 → "%.1f", 0.025 → "%.3f".
+  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 6);
+  const std::string format = "%." + std::to_string(decimals) + "f";
   for (double v : ticks) {
-    const float y = std::round(bottom - static_cast<float>(scale.unit(v)) * (bottom - top));
+    const float y = std::round(yOf(scale.unit(v)));
     list.addRect(barX1, y - 0.5f, barX1 + 0.25f * (barX1 - barX0), y + 0.5f, frame);
-    list.texts.push_back({formatNumber(format, v), barX1 + 0.4f * (barX1 - barX0), y, size, false,
-                          frame, TextAnchor::MiddleLeft});
+    list.texts.push_back({formatNumber(format.c_str(), v), barX1 + 0.4f * (barX1 - barX0), y, size,
+                          false, frame, TextAnchor::MiddleLeft});
   }
-  list.texts.push_back({"radius", barX0, top - 0.8f * static_cast<float>(size), size, false, frame,
-                        TextAnchor::BottomLeft});
+  // The title above the bar, one text per line, the last line nearest the bar: the strip is
+  // narrow, and "speed [m/s]" over "mean over 0.25 s" fits where one line would be cut off.
+  std::vector<std::string> lines;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = title.find('\n', start);
+    lines.push_back(title.substr(start, end == std::string::npos ? end : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  const float lineHeight = 1.2f * static_cast<float>(size);
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    list.texts.push_back({lines[k], barX0,
+                          top - 0.8f * static_cast<float>(size) -
+                              static_cast<float>(lines.size() - 1 - k) * lineHeight,
+                          size, false, frame, TextAnchor::BottomLeft});
 }
 
 }  // namespace rubble::render

@@ -45,12 +45,23 @@ struct PanelMapping {
 View fitView(const std::vector<sim::PileFrame>& panels, double margin = 0.04);
 /// Radius range of the colour scale. Sequential: [min R, max R]. Diverging: centred on the gap
 /// between the populations (max small R + min large R) / 2, so small grains take one hue and
-/// large the other, half-width reaching the farthest radius; [0.2, 1.2] for the paper.
+/// large the other, half-width reaching the farthest radius; [0.2, 1.2] for the paper, of which
+/// the colour bar shows the radii that exist, [0.4, 1.2] (shownLo, shownHi).
 ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::PileModel*>& models);
 
-/// Grains of a frame as disks; fill = colormap(scale.unit(R)), faded when chains are drawn.
+/// Per-grain values that colour the grains instead of their radius (speed, rotation rate,
+/// displacement, population: the viewer's colour modes, render/grain_values.h).
+struct GrainValues {
+  std::vector<std::vector<double>> perPanel;  ///< one value per grain, for each panel in order
+  ColorScale scale;                           ///< value range laid over the colormap
+  std::string title;                          ///< colour-bar title; '\n' between lines
+};
+
+/// Grains of a frame as disks; fill = colormap(scale.unit(R)), or of `values` (one per grain)
+/// when given; faded when chains are drawn.
 void addGrains(DrawList& list, const sim::PileFrame& frame, const PanelMapping& map,
-               const Colormap& colormap, const ColorScale& scale, const PanelStyle& style);
+               const Colormap& colormap, const ColorScale& scale, const PanelStyle& style,
+               const std::vector<double>* values = nullptr);
 /// Contact-force chains: one segment between the centres of each pair with f_n > 0, half-width
 /// proportional to f_n / mean f_n; nothing when the snapshot holds no contacts.
 void addForceChains(DrawList& list, const sim::PileFrame& frame, const PanelMapping& map,
@@ -59,9 +70,11 @@ void addForceChains(DrawList& list, const sim::PileFrame& frame, const PanelMapp
 /// (bottom left), Ψ (bottom right). Only the label when style.overlays is off.
 void addOverlays(DrawList& list, const sim::PileFrame& frame, const Rect& panel,
                  const std::string& label, const PanelStyle& style);
-/// A vertical colour bar in `strip`, small radii at the bottom, with ticks and a title.
+/// A vertical colour bar in `strip` over the scale's shown range (barLo at the bottom), with
+/// ticks and a title ('\n' separates its lines).
 void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
-                 const ColorScale& scale, const PanelStyle& style);
+                 const ColorScale& scale, const PanelStyle& style,
+                 const std::string& title = "radius");
 
 /// The overlay lines, for tests and captions: "quake 500", "t = 6262.5 s", "Ψ = 0.418",
 /// "reference · soft".

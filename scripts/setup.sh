@@ -12,7 +12,12 @@ packages=(
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core   # render
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # movies (H.264 via libx264)
   libplplot-dev plplot-driver-cairo            # plots (PNG, SVG, PDF)
+  libcpp-httplib-dev libreadline-dev           # rubble view (HTTP server); the shell's prompt
+  tmux chromium                                # the shell's terminal test; the browser test
 )
+# Node.js runs the browser test's driver (playwright-core). A machine that already has a node and
+# npm (another distribution's packages) keeps them: Debian's npm would conflict with those.
+command -v npm > /dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -21,12 +26,24 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
-  exit 0
+else
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "setup: installing ${missing[*]}"
-sudo_cmd=()
-[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The browser test's npm packages, exactly as tests/browser/package-lock.json pins them; again
+# only when the lock file changed since the last install.
+browser="$(dirname "$0")/../tests/browser"
+stamp="$browser/node_modules/.rubble-lock.sha256"
+lock_sum=$(sha256sum "$browser/package-lock.json" | cut -d' ' -f1)
+if [ "$(cat "$stamp" 2>/dev/null)" != "$lock_sum" ]; then
+  echo "setup: npm ci in tests/browser"
+  (cd "$browser" && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$lock_sum" > "$stamp"
+else
+  echo "setup: tests/browser/node_modules matches package-lock.json"
+fi

@@ -25,6 +25,15 @@ if(TARGET rubble_render)
     LIBS rubble_render PkgConfig::RUBBLE_AV
     LABELS render)
   add_dependencies(app_picture_tests rubble)
+
+  # `rubble view`: request parameters, the token, served files; the HTTP server in process.
+  rubble_test(app_view_tests
+    SOURCES
+      view/view_query_test.cpp
+      view/view_server_test.cpp
+    LIBS rubble_view
+    LABELS render view)
+  add_dependencies(app_view_tests rubble)
 endif()
 
 # Smoke tests of the analysis examples (examples/*.sh), shrunk to a few quakes.
@@ -53,3 +62,9 @@ if(TARGET rubble_render)
     set_tests_properties(examples.compare_backends PROPERTIES LABELS examples)
   endif()
 endif()
+
+# `rubble shell` on a terminal, typed into through tmux: completion, history, Ctrl-C.
+add_test(NAME shell.tmux
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shell_tmux_test.sh $<TARGET_FILE:rubble>
+          ${CMAKE_BINARY_DIR}/shell_tmux)
+set_tests_properties(shell.tmux PROPERTIES LABELS tmux TIMEOUT 120)

@@ -18,6 +18,7 @@ using testing::rubble;
 
 struct Probe {
   int frames = 0, width = 0, height = 0;
+  double fps = 0.0;  // the stream's average frame rate
 };
 
 Probe probe(const std::string& path) {
@@ -27,6 +28,7 @@ Probe probe(const std::string& path) {
   avformat_find_stream_info(fmt, nullptr);
   p.width = fmt->streams[0]->codecpar->width;
   p.height = fmt->streams[0]->codecpar->height;
+  p.fps = av_q2d(fmt->streams[0]->avg_frame_rate);
   AVPacket* pkt = av_packet_alloc();
   while (av_read_frame(fmt, pkt) >= 0) {
     p.frames += pkt->stream_index == 0;
@@ -54,6 +56,25 @@ TEST_F(PictureRun, MovieHasOneFramePerRecordedFrame) {
   EXPECT_EQ(probe(part).frames, 7 + 1);  // quake 1's slow-motion frames and its period end
   ASSERT_EQ(rubble("movie " + run + " --out " + part + " --size 160x120 --every 2").code, 0);
   EXPECT_EQ(probe(part).frames, (kAllFrames + 1) / 2);
+}
+
+TEST_F(PictureRun, AShortMovieHoldsEachFrameLongEnoughToBeSeen) {
+  // 11 frames at the old fixed 30 fps lasted 0.37 s; without --fps each is held so that the
+  // movie lasts about 4 s (2 fps: 5.5 s), and 3 frames play at 1 fps.
+  const std::string out = (dir / "held.mp4").string();
+  ASSERT_EQ(rubble("movie " + run + " --out " + out + " --size 160x120").code, 0);
+  Probe p = probe(out);
+  EXPECT_EQ(p.frames, kAllFrames);
+  EXPECT_NEAR(p.fps, 2.0, 1e-6);
+  ASSERT_EQ(
+      rubble("movie " + run + " --out " + out + " --size 160x120 --from 1 --to 3 --every 4").code,
+      0);
+  p = probe(out);
+  EXPECT_EQ(p.frames, 3);
+  EXPECT_NEAR(p.fps, 1.0, 1e-6);
+  // A frame rate asked for is kept.
+  ASSERT_EQ(rubble("movie " + run + " --out " + out + " --size 160x120 --fps 24").code, 0);
+  EXPECT_NEAR(probe(out).fps, 24.0, 1e-6);
 }
 
 TEST_F(PictureRun, MovieAsAPngSequence) {

@@ -14,8 +14,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/backend.h"
 #include "sim/analysis/series.h"
+#include "sim/backend.h"
 #include "sim/io/series_csv.h"
 
 namespace {

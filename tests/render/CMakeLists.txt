@@ -6,6 +6,7 @@ rubble_test(render_unit_tests
     figure_layout_test.cpp
     figure_test.cpp
     font_test.cpp
+    grain_values_test.cpp
     png_io_test.cpp
     scene_builder_test.cpp
   LIBS rubble_render)

@@ -19,7 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(ExampleRecordFrames, DrawsItsExpectedPicture) {
-  const fs::path out = fs::temp_directory_path() / ("rubble_record_frames_" + std::to_string(::getpid()));
+  const fs::path out =
+      fs::temp_directory_path() / ("rubble_record_frames_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string cmd = std::string(RUBBLE_BINARY_DIR) + "/examples/record_frames " +
                           RUBBLE_SOURCE_DIR + "/assets/scenes/reference.toml " + out.string() +

@@ -43,6 +43,9 @@ TEST(SceneBuilder, RadiusScaleCentresDivergingMapsOnThePopulationGap) {
   EXPECT_DOUBLE_EQ(d.hi, 1.2);
   EXPECT_LT(d.unit(0.6), 0.5);  // every small grain on the red side
   EXPECT_GT(d.unit(0.8), 0.5);  // every large grain on the blue side
+  // The bar shows the radii there are, 0.4 to 1.2, not the map's reach down to 0.2.
+  EXPECT_DOUBLE_EQ(d.barLo(), 0.4);
+  EXPECT_DOUBLE_EQ(d.barHi(), 1.2);
   const ColorScale q = radiusScale(ColormapKind::Sequential, {&s.model});
   EXPECT_DOUBLE_EQ(q.lo, 0.4);
   EXPECT_DOUBLE_EQ(q.hi, 1.2);
@@ -152,6 +155,39 @@ TEST(SceneBuilder, ColourBarIsTheColormapUpwards) {
   std::vector<std::string> ticks;
   for (const auto& t : list.texts) ticks.push_back(t.text);
   EXPECT_EQ(ticks, (std::vector<std::string>{"0.2", "0.4", "0.6", "0.8", "1.0", "1.2", "radius"}));
+}
+
+TEST(SceneBuilder, ColourBarShowsOnlyTheRadiiThereAre) {
+  // The paper's diverging scale reaches down to 0.2 so that its middle sits in the gap at 0.7;
+  // the bar shows 0.4 .. 1.2: its bottom row has the colour of t = 0.2, its top of t = 1.
+  const Colormap cm = defaultMap();
+  ColorScale scale{0.2, 1.2, 0.4, 1.2};
+  DrawList list;
+  addColorBar(list, {600, 0, 100, 400}, cm, scale, PanelStyle{}, "radius [m]");
+  EXPECT_FLOAT_EQ(list.lines[0].y0, 340.0f);
+  EXPECT_EQ(toRgba8(list.lines[0].color), toRgba8(cm.sample(0.2)));
+  std::size_t last = 0;
+  while (last + 1 < list.lines.size() && list.lines[last + 1].gradient) ++last;
+  EXPECT_FLOAT_EQ(list.lines[last].y1, 60.0f);
+  EXPECT_EQ(toRgba8(list.lines[last].endColor), toRgba8(cm.sample(1.0)));
+  std::vector<std::string> ticks;
+  for (const auto& t : list.texts) ticks.push_back(t.text);
+  EXPECT_EQ(ticks, (std::vector<std::string>{"0.4", "0.6", "0.8", "1.0", "1.2", "radius [m]"}));
+  // A title of several lines stacks upwards, the last line nearest the bar.
+  DrawList two;
+  addColorBar(two, {600, 0, 100, 400}, cm, scale, PanelStyle{}, "speed [m/s]\nover 1 s");
+  ASSERT_GE(two.texts.size(), 2u);
+  const TextItem& upper = two.texts[two.texts.size() - 2];
+  const TextItem& lower = two.texts.back();
+  EXPECT_EQ(upper.text, "speed [m/s]");
+  EXPECT_EQ(lower.text, "over 1 s");
+  EXPECT_LT(upper.y, lower.y);
+  // The middle tick (0.8) sits where its colour is: 0.8 is t = 0.6, half-way up 0.2 .. 1.
+  for (const auto& t : list.texts) {
+    if (t.text == "0.8") {
+      EXPECT_NEAR(t.y, 340.0f - 280.0f * 0.5f, 0.5f);
+    }
+  }
 }
 
 TEST(SceneBuilder, TicksAndLetters) {

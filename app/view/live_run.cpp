@@ -1,0 +1,178 @@
+#include "app/view/live_run.h"
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+
+#include "app/world_change.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/checkpoint.h"
+#include "sim/io/json.h"
+#include "sim/io/run_directory.h"
+
+namespace rubble::app::view {
+
+LiveRun::LiveRun(sim::RunRequest request, std::shared_ptr<LiveFeed> feed, bool startPaused)
+    : request_(std::move(request)), feed_(std::move(feed)), paused_(startPaused) {}
+
+LiveRun::~LiveRun() { stop(); }
+
+void LiveRun::start() {
+  thread_ = std::thread([this] { loop(); });
+}
+
+void LiveRun::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quitting_ = true;
+  }
+  stopFlag_ = true;
+  wake_.notify_all();
+  wait();
+}
+
+void LiveRun::wait() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void LiveRun::onPeriodEnd(const sim::SeriesRow& row, const sim::World& world) {
+  feed_->publish(world, &row);
+  std::unique_lock<std::mutex> lock(mutex_);
+  quake_ = row.quake;
+  if (stepsLeft_ > 0 && --stepsLeft_ == 0) {
+    paused_ = true;
+    stepsLeft_ = -1;
+  }
+  state_ = paused_ ? "paused" : "running";
+  // Paused: the run waits here, at a period end, until the page asks for something.
+  wake_.wait(lock, [&] {
+    return !paused_ || quitting_ || checkpointWanted_ || !pendingSets_.empty() || stepsLeft_ > 0;
+  });
+  if (quitting_ || checkpointWanted_ || !pendingSets_.empty()) stopFlag_ = true;
+  if (!paused_) state_ = "running";
+}
+
+sim::Status LiveRun::applyChange(const std::string& assignment) {
+  // Between two invocations of the run loop: the checkpoint holds the period end just reached;
+  // the changed world replaces it, and the resumed run continues from there.
+  const sim::RunFiles files(request_.outDir);
+  auto bytes = sim::readFile(files.checkpoint());
+  if (!bytes) return bytes.error();
+  auto cp = sim::decodeCheckpoint(*bytes, files.checkpoint());
+  if (!cp) return cp.error();
+  auto changed = changedWorld(*cp->world, assignment);
+  if (!changed) return changed.error();
+  if (sim::Status s = sim::writeFileAtomic(files.checkpoint(),
+                                           sim::encodeCheckpoint(**changed, cp->seriesRows));
+      !s)
+    return s;
+  // The change goes into the run's log beside the run loop's own lines, so the directory says
+  // which quakes ran with which value.
+  std::ofstream log(files.log(), std::ios::app);
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%S", std::localtime(&now));
+  log << stamp << " view: set " << assignment << " after quake " << cp->world->period() << "\n";
+  return sim::okStatus();
+}
+
+void LiveRun::loop() {
+  bool resume = false;
+  while (true) {
+    sim::RunRequest r = request_;
+    r.resume = resume;
+    if (resume) r.force = false;
+    sim::RunHooks hooks;
+    hooks.onPeriodEnd = [this](const sim::SeriesRow& row, const sim::World& w) {
+      onPeriodEnd(row, w);
+    };
+    hooks.stop = &stopFlag_;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      state_ = paused_ ? "paused" : "running";
+    }
+    auto out = sim::executeRun(r, hooks);
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!out || !out->failure.empty()) {
+      state_ = "failed";
+      message_ = out ? out->failure : out.error().message;
+      return;
+    }
+    resume = true;
+    if (quitting_) {
+      state_ = "stopped";
+      return;
+    }
+    if (out->completed) {
+      // Done with the quakes asked for: wait for "run" or "step", which ask for more.
+      state_ = "finished";
+      message_ = "completed " + std::to_string(request_.quakes) + " quakes";
+      paused_ = true;  // "run" or "step" from here on asks for more
+      wake_.wait(lock, [&] { return quitting_ || !paused_ || stepsLeft_ > 0; });
+      if (quitting_) {
+        state_ = "stopped";
+        return;
+      }
+      request_.quakes += stepsLeft_ > 0 ? stepsLeft_ : 100;
+      stopFlag_ = false;
+      continue;
+    }
+    // Interrupted at a period end for a checkpoint or a change: apply the changes, resume.
+    checkpointWanted_ = false;
+    std::vector<std::string> sets;
+    sets.swap(pendingSets_);
+    for (const std::string& s : sets) {
+      lock.unlock();
+      const sim::Status applied = applyChange(s);
+      lock.lock();
+      if (applied)
+        changes_.push_back("quake " + std::to_string(quake_) + ": " + s);
+      else
+        message_ = "set " + s + ": " + applied.error().message;
+    }
+    if (sets.empty()) message_ = "checkpoint written at quake " + std::to_string(quake_);
+    stopFlag_ = false;
+  }
+}
+
+sim::Status LiveRun::command(const std::string& verb, const std::string& arg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (state_ == "failed" || state_ == "stopped")
+      return sim::Error{"the run has " + state_ + (message_.empty() ? "" : ": " + message_)};
+    if (verb == "run") {
+      paused_ = false;
+      stepsLeft_ = -1;
+    } else if (verb == "pause") {
+      paused_ = true;
+    } else if (verb == "step") {
+      paused_ = true;
+      stepsLeft_ = 1;
+    } else if (verb == "checkpoint") {
+      checkpointWanted_ = true;
+    } else if (verb == "set") {
+      if (arg.find('=') == std::string::npos)
+        return sim::Error{"set needs key=value, e.g. contact.mu=0.5"};
+      pendingSets_.push_back(arg);
+    } else {
+      return sim::Error{"unknown live command '" + verb + "'"};
+    }
+  }
+  wake_.notify_all();
+  return sim::okStatus();
+}
+
+std::string LiveRun::stateJson() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  sim::Json j;
+  j["state"] = state_;
+  j["quake"] = quake_;
+  j["target"] = request_.quakes;
+  j["dir"] = request_.outDir;
+  j["message"] = message_;
+  j["changes"] = changes_;
+  j["pending"] = pendingSets_.size() + (checkpointWanted_ ? 1 : 0);
+  return j.dump();
+}
+
+}  // namespace rubble::app::view

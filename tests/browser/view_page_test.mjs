@@ -1,0 +1,134 @@
+// The real-browser test of `rubble view` (ctest label `browser`): Debian's headless Chromium,
+// driven by playwright-core, loads the page a real `rubble view RUN` serves, moves the slider,
+// switches the colour mode, and checks the screenshots: the picture changed where it should, and
+// in "large / small" mode every large grain is the colormap's blue where the server says it is,
+// every small grain its red.
+//
+//   node view_page_test.mjs RUBBLE RUN OUT_DIR ASSET_DIR
+//
+// Writes OUT_DIR/view_size.png, view_last.png, view_population.png (the README's screenshot is
+// one of these). Exits non-zero with the reason on the first failed check.
+
+import {spawn} from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import {chromium} from 'playwright-core';
+import {PNG} from 'pngjs';
+
+const [rubble, run, outDir, assets] = process.argv.slice(2);
+if (!rubble || !run || !outDir || !assets) {
+  console.error('usage: node view_page_test.mjs RUBBLE RUN OUT_DIR ASSET_DIR');
+  process.exit(2);
+}
+fs.mkdirSync(outDir, {recursive: true});
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+}
+
+// The server: a free port; its first line is the URL with the token.
+const server = spawn(rubble, ['view', run, '--port', '0', '--out', path.join(outDir, 'saved')],
+                     {stdio: ['ignore', 'pipe', 'inherit']});
+const url = await new Promise((resolve, reject) => {
+  let text = '';
+  const timer = setTimeout(() => reject(new Error('rubble view printed no URL in 20 s')), 20000);
+  server.stdout.on('data', (chunk) => {
+    text += chunk;
+    const m = text.match(/open (http:\/\/\S+)/);
+    if (m) { clearTimeout(timer); resolve(m[1]); }
+  });
+  server.on('exit', (code) => reject(new Error(`rubble view exited with ${code}`)));
+});
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  // This machine's network is closed: Chromium must not try to reach anything but the server.
+  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+         '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+try {
+  const page = await browser.newPage({viewport: {width: 1280, height: 800}, deviceScaleFactor: 1});
+  page.on('pageerror', (e) => check(false, `no script error on the page (${e.message})`));
+  const ready = async (frame) => page.waitForFunction(
+      (f) => document.body.dataset.frameState === 'ready' && (f === null || document.body.dataset.frame === String(f)),
+      frame, {timeout: 20000});
+  await page.goto(url);
+  await ready(0);
+  const stage = await page.locator('#stage').boundingBox();
+  const shot = async (name) => {
+    const file = path.join(outDir, name);
+    await page.screenshot({path: file});
+    return PNG.sync.read(fs.readFileSync(file));
+  };
+  const first = await shot('view_size.png');
+  check(!page.url().includes('token='), 'the token is dropped from the address bar');
+  check((await page.textContent('#where')).startsWith('quake 0'), 'the page starts at quake 0');
+
+  // The slider to its end: the last recorded frame.
+  const count = await page.evaluate(() => Number(document.getElementById('slider').max) + 1);
+  await page.locator('#slider').focus();
+  await page.keyboard.press('End');
+  await ready(count - 1);
+  const last = await shot('view_last.png');
+  const where = await page.textContent('#where');
+  check(/^quake [1-9]/.test(where), `the slider moved to a later quake ("${where}")`);
+  check(changedPixels(first, last, stage) > 0.05, 'the picture changed with the frame');
+
+  // Colour by population: large grains blue, small red, where the server says they are.
+  await page.selectOption('#color', 'population');
+  await page.waitForFunction(() => document.body.dataset.frameState === 'loading' ||
+                                   document.getElementById('frame').dataset.url, null);
+  await ready(count - 1);
+  const pop = await shot('view_population.png');
+  // Where the server put each grain in the frame shown: the same query, asked for positions.
+  const grains = await page.evaluate(async () => {
+    const r = await fetch('/api/grains?' + document.body.dataset.query);
+    return r.json();
+  });
+  const [red, blue] = colormapEnds(path.join(assets, 'colormaps', 'redblue.txt'));
+  let largeRight = 0, smallRight = 0, largeBlueBefore = 0, large = 0, small = 0;
+  for (const [x, y, r, isLarge] of grains.frames[0].grains) {
+    const px = Math.floor(stage.x + x), py = Math.floor(stage.y + y);
+    const want = isLarge ? blue : red;
+    if (isLarge) large++; else small++;
+    if (near(pixel(pop, px, py), want)) isLarge ? largeRight++ : smallRight++;
+    if (isLarge && near(pixel(last, px, py), blue)) largeBlueBefore++;
+  }
+  check(large > 0 && largeRight / large > 0.98, `large grains are blue (${largeRight}/${large})`);
+  check(small > 0 && smallRight / small > 0.98, `small grains are red (${smallRight}/${small})`);
+  check(largeBlueBefore / large < 0.5,
+        `coloured by size, most large grains were not that blue (${largeBlueBefore}/${large})`);
+  check(changedPixels(last, pop, stage) > 0.05, 'the colour mode changed the picture');
+} finally {
+  await browser.close();
+  server.kill('SIGINT');
+}
+console.log(failures ? `${failures} check(s) failed` : 'all checks passed');
+process.exit(failures ? 1 : 0);
+
+// The sRGB bytes of a colormap table's first and last stops (t = 0 and t = 1).
+function colormapEnds(file) {
+  const stops = fs.readFileSync(file, 'utf8').split('\n')
+      .filter((l) => /^[0-9.]+\s/.test(l.trim()))
+      .map((l) => l.trim().split(/\s+/).slice(1, 4).map((v) => Math.round(255 * Number(v))));
+  return [stops[0], stops[stops.length - 1]];
+}
+
+function pixel(png, x, y) {
+  const i = 4 * (y * png.width + x);
+  return [png.data[i], png.data[i + 1], png.data[i + 2]];
+}
+function near(a, b) { return a.every((v, k) => Math.abs(v - b[k]) <= 6); }
+// Fraction of the stage's pixels that differ between two screenshots.
+function changedPixels(a, b, box) {
+  let changed = 0, all = 0;
+  for (let y = Math.ceil(box.y); y < box.y + box.height; y += 2)
+    for (let x = Math.ceil(box.x); x < box.x + box.width; x += 2) {
+      all++;
+      if (!near(pixel(a, x, y), pixel(b, x, y))) changed++;
+    }
+  return changed / all;
+}
