@@ -12,6 +12,7 @@
 
 #include "render/colormap.h"
 #include "render/figure.h"
+#include "render/jpeg_io.h"
 #include "render/movie_writer.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
@@ -159,6 +160,18 @@ BENCHMARK(BM_PngEncode)
     ->Args({6, 1})
     ->Args({9, 1})
     ->Unit(benchmark::kMillisecond);
+
+// JPEG of the same frame (the viewer's stream), by quality.
+void BM_JpegEncode(benchmark::State& st) {
+  const Pile s = pile(1000);
+  auto list = render::buildFigure({s}, {""}, colormap(), panelStyle(1024, false));
+  renderer().render(*list);
+  const render::Image image = renderer().image();
+  std::size_t bytes = 0;
+  for (auto _ : st) bytes = render::encodeJpeg(image, static_cast<int>(st.range(0)))->size();
+  st.counters["kB"] = static_cast<double>(bytes) / 1000.0;
+}
+BENCHMARK(BM_JpegEncode)->ArgNames({"quality"})->Arg(75)->Arg(90)->Unit(benchmark::kMillisecond);
 
 // A 300-frame 1080p movie of a 1000-grain pile whose grains drift a little every frame (so the
 // encoder sees motion): render + encode per frame, reported as frames/s.

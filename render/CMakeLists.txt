@@ -17,6 +17,7 @@ pkg_check_modules(RUBBLE_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(RUBBLE_AV REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libavutil libswscale)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(JPEG REQUIRED)  # the viewer's frames (libjpeg-turbo)
 
 add_library(rubble_render STATIC
   color.cpp
@@ -28,6 +29,7 @@ add_library(rubble_render STATIC
   gl_context.cpp
   grain_values.cpp
   image.cpp
+  jpeg_io.cpp
   movie_writer.cpp
   pictures.cpp
   png_io.cpp
@@ -37,7 +39,7 @@ add_library(rubble_render STATIC
 rubble_expose_headers(rubble_render render)
 target_link_libraries(rubble_render
   PUBLIC rubble_io
-  PRIVATE PkgConfig::RUBBLE_OSMESA PkgConfig::RUBBLE_AV PNG::PNG Freetype::Freetype)
+  PRIVATE PkgConfig::RUBBLE_OSMESA PkgConfig::RUBBLE_AV PNG::PNG Freetype::Freetype JPEG::JPEG)
 target_compile_definitions(rubble_render PUBLIC
   RUBBLE_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets"
   RUBBLE_FONT_DIR="/usr/share/fonts/truetype/dejavu")

@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libtomlplusplus-dev            # sim: fits, scene files
   nlohmann-json3-dev libcli11-dev              # sim/io: JSON files; app: command lines
   libbox2d-dev                                 # sim/backends/box2d
-  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core   # render
+  libosmesa6-dev libpng-dev libfreetype-dev libjpeg-dev fonts-dejavu-core   # render
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # movies (H.264 via libx264)
   libplplot-dev plplot-driver-cairo            # plots (PNG, SVG, PDF)
   libcpp-httplib-dev libreadline-dev           # rubble view (HTTP server); the shell's prompt

@@ -10,7 +10,7 @@ namespace {
 
 const std::vector<std::string> kFrameNames = {"frame", "runs",   "w",        "h",     "cx",
                                               "cy",    "hw",     "color",    "since", "cmap",
-                                              "marks", "chains", "overlays", "bar"};
+                                              "marks", "chains", "overlays", "bar",   "fmt"};
 const std::vector<std::string> kMovieNames = {"from", "to", "every", "fps"};
 
 sim::Status bad(const std::string& name, const std::string& value, const std::string& allowed) {
@@ -94,6 +94,7 @@ sim::Result<FrameQuery> parseFrameQuery(const QueryParams& params, const QueryLi
   RUBBLE_VIEW_GET("chains", chains);
   RUBBLE_VIEW_GET("overlays", overlays);
   RUBBLE_VIEW_GET("bar", bar);
+  RUBBLE_VIEW_GET("fmt", fmt);
 #undef RUBBLE_VIEW_GET
   if (frame) {
     auto v = whole("frame", *frame, 0, 1LL << 40);
@@ -137,6 +138,10 @@ sim::Result<FrameQuery> parseFrameQuery(const QueryParams& params, const QueryLi
     if (!mode)
       return bad("color", *color, "expected size, speed, spin, displacement or population").error();
     q.color = *mode;
+  }
+  if (fmt) {
+    if (*fmt != "jpeg" && *fmt != "png") return bad("fmt", *fmt, "expected jpeg or png").error();
+    q.png = *fmt == "png";
   }
   if (since) {
     auto v = whole("since", *since, 0, 1LL << 40);

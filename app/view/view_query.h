@@ -32,6 +32,7 @@ struct FrameQuery {
   bool chains = false;               ///< force chains where the frame holds contacts
   bool overlays = true;              ///< corner texts
   bool colorBar = true;              ///< the colour-bar strip
+  bool png = false;                  ///< lossless PNG frames instead of JPEG (fmt=png)
 };
 
 /// A movie of a quake range of what a FrameQuery shows.
@@ -50,7 +51,7 @@ struct QueryLimits {
 };
 
 /// Parses a frame request: frame, runs, w, h, cx, cy, hw, color, since, cmap, marks, chains,
-/// overlays, bar (and, with `extra`, those names too, left to the caller).
+/// overlays, bar, fmt (and, with `extra`, those names too, left to the caller).
 sim::Result<FrameQuery> parseFrameQuery(const QueryParams& params, const QueryLimits& limits,
                                         const std::vector<std::string>& extra = {});
 /// Parses a movie request: the frame parameters and from, to, every, fps.

@@ -20,6 +20,7 @@
 #include "app/view/view_picture.h"
 #include "app/view/view_query.h"
 #include "render/figure.h"
+#include "render/jpeg_io.h"
 #include "render/pictures.h"
 #include "render/png_io.h"
 #include "sim/analysis/run_analysis.h"
@@ -30,8 +31,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Frames are streamed, not archived: zlib level 1 without row filters is the fastest PNG that
-// still shrinks a flat-colour frame ~7× (docs/PERFORMANCE.md, Rendering).
+// Frames are streamed, not archived: JPEG (libjpeg-turbo, 4:4:4) by default, 2-3x faster to
+// encode than the fastest PNG; with fmt=png, zlib level 1 without row filters, the fastest PNG
+// that still shrinks a flat-colour frame ~7x (docs/PERFORMANCE.md, Viewer).
 const render::PngOptions kFramePng{1, false};
 constexpr std::size_t kCacheEntries = 96;
 constexpr int kMaxPictureSide = 8192;
@@ -41,7 +43,8 @@ constexpr int kMaxPictureSide = 8192;
 class FrameCache {
  public:
   struct Entry {
-    std::string png, layout, note;
+    std::string bytes, layout, note;
+    bool png = false;
   };
   std::shared_ptr<const Entry> find(const std::string& key) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -71,7 +74,8 @@ std::string queryKey(const FrameQuery& q, const std::vector<const PanelSource*>&
   std::ostringstream k;
   k.precision(17);
   k << q.frame << '|' << q.width << 'x' << q.height << '|' << render::colorByName(q.color) << '|'
-    << q.since << '|' << q.colormap << '|' << q.marks << q.chains << q.overlays << q.colorBar;
+    << q.since << '|' << q.colormap << '|' << q.marks << q.chains << q.overlays << q.colorBar
+    << q.png;
   if (q.view) k << '|' << q.view->cx << ',' << q.view->cy << ',' << q.view->halfWidth;
   for (const PanelSource* s : shown) k << '|' << s << '@' << s->version();
   return k.str();
@@ -153,9 +157,10 @@ struct ViewServer::Impl {
                                                 composed->style);
           !st)
         return st;
-      auto png = render::encodePng(r.image(), kFramePng);
-      if (!png) return png.error();
-      entry->png = std::move(*png);
+      auto bytes = q.png ? render::encodePng(r.image(), kFramePng) : render::encodeJpeg(r.image());
+      if (!bytes) return bytes.error();
+      entry->bytes = std::move(*bytes);
+      entry->png = q.png;
       return sim::okStatus();
     });
     if (!s) return s.error();
@@ -294,7 +299,7 @@ struct ViewServer::Impl {
       res.set_header("Cache-Control", "no-store");
       res.set_header("X-Rubble-Layout", (*f)->layout);
       if (!(*f)->note.empty()) res.set_header("X-Rubble-Note", oneLine((*f)->note));
-      res.set_content((*f)->png, "image/png");
+      res.set_content((*f)->bytes, (*f)->png ? "image/png" : "image/jpeg");
     });
     http.Get("/api/grains", [this](const httplib::Request& req, httplib::Response& res) {
       auto q = parseFrameQuery(req.params, limits(4096));

@@ -29,6 +29,7 @@ if(TARGET rubble_render)
   # `rubble view`: request parameters, the token, served files; the HTTP server in process.
   rubble_test(app_view_tests
     SOURCES
+      view/live_run_test.cpp
       view/view_query_test.cpp
       view/view_server_test.cpp
     LIBS rubble_view

@@ -82,25 +82,41 @@ try {
   await page.waitForFunction(() => document.body.dataset.frameState === 'loading' ||
                                    document.getElementById('frame').dataset.url, null);
   await ready(count - 1);
-  const pop = await shot('view_population.png');
+  const pop = await shot('view_population_jpeg.png');
   // Where the server put each grain in the frame shown: the same query, asked for positions.
   const grains = await page.evaluate(async () => {
     const r = await fetch('/api/grains?' + document.body.dataset.query);
     return r.json();
   });
   const [red, blue] = colormapEnds(path.join(assets, 'colormaps', 'redblue.txt'));
-  let largeRight = 0, smallRight = 0, largeBlueBefore = 0, large = 0, small = 0;
+  // JPEG frames (the default): every grain centre nearer its population's colour than the other.
+  let nearer = 0, largeBlueBefore = 0, large = 0;
   for (const [x, y, r, isLarge] of grains.frames[0].grains) {
-    const px = Math.floor(stage.x + x), py = Math.floor(stage.y + y);
-    const want = isLarge ? blue : red;
-    if (isLarge) large++; else small++;
-    if (near(pixel(pop, px, py), want)) isLarge ? largeRight++ : smallRight++;
-    if (isLarge && near(pixel(last, px, py), blue)) largeBlueBefore++;
+    const p = pixel(pop, Math.floor(stage.x + x), Math.floor(stage.y + y));
+    const [want, other] = isLarge ? [blue, red] : [red, blue];
+    if (worst(p, want) < worst(p, other)) nearer++;
+    if (isLarge) {
+      large++;
+      if (near(pixel(last, Math.floor(stage.x + x), Math.floor(stage.y + y)), blue, 12)) largeBlueBefore++;
+    }
   }
-  check(large > 0 && largeRight / large > 0.98, `large grains are blue (${largeRight}/${large})`);
-  check(small > 0 && smallRight / small > 0.98, `small grains are red (${smallRight}/${small})`);
+  const n = grains.frames[0].grains.length;
+  check(nearer === n, `JPEG frame: every grain takes its population's colour (${nearer}/${n})`);
   check(largeBlueBefore / large < 0.5,
         `coloured by size, most large grains were not that blue (${largeBlueBefore}/${large})`);
+  // Lossless frames: the colours themselves, within 6/255, large blue and small red.
+  await page.check('#lossless');
+  await page.waitForFunction(() => document.body.dataset.query.includes('fmt=png'), null, {timeout: 20000});
+  await ready(count - 1);
+  const exact = await shot('view_population.png');
+  let largeRight = 0, smallRight = 0, small = 0;
+  for (const [x, y, r, isLarge] of grains.frames[0].grains) {
+    if (!isLarge) small++;
+    if (near(pixel(exact, Math.floor(stage.x + x), Math.floor(stage.y + y)), isLarge ? blue : red))
+      isLarge ? largeRight++ : smallRight++;
+  }
+  check(largeRight / large > 0.98, `PNG frame: large grains are blue (${largeRight}/${large})`);
+  check(smallRight / small > 0.98, `PNG frame: small grains are red (${smallRight}/${small})`);
   check(changedPixels(last, pop, stage) > 0.05, 'the colour mode changed the picture');
 } finally {
   await browser.close();
@@ -121,7 +137,9 @@ function pixel(png, x, y) {
   const i = 4 * (y * png.width + x);
   return [png.data[i], png.data[i + 1], png.data[i + 2]];
 }
-function near(a, b) { return a.every((v, k) => Math.abs(v - b[k]) <= 6); }
+// Within `tolerance` in each channel.
+function near(a, b, tolerance = 6) { return a.every((v, k) => Math.abs(v - b[k]) <= tolerance); }
+function worst(a, b) { return Math.max(...a.map((v, k) => Math.abs(v - b[k]))); }
 // Fraction of the stage's pixels that differ between two screenshots.
 function changedPixels(a, b, box) {
   let changed = 0, all = 0;

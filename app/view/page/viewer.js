@@ -41,6 +41,7 @@ function frameParams(extra = {}) {
   p.set('chains', $('chains').checked ? 1 : 0);
   p.set('overlays', $('overlays').checked ? 1 : 0);
   p.set('bar', $('bar').checked ? 1 : 0);
+  if ($('lossless').checked) p.set('fmt', 'png');
   if (state.view) {
     p.set('cx', state.view.cx.toFixed(4));
     p.set('cy', state.view.cy.toFixed(4));
@@ -329,7 +330,7 @@ async function save(path, extra, what) {
 }
 
 function setup() {
-  for (const id of ['color', 'cmap', 'marks', 'chains', 'overlays', 'bar', 'since'])
+  for (const id of ['color', 'cmap', 'marks', 'chains', 'overlays', 'bar', 'since', 'lossless'])
     $(id).addEventListener('change', () => {
       $('since-row').hidden = $('color').value !== 'displacement';
       requestFrame();

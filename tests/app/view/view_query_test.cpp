@@ -70,6 +70,7 @@ TEST(ViewQuery, EveryMistakeIsNamed) {
             "parameter color='rainbow': expected size, speed, spin, displacement or population");
   EXPECT_EQ(messageOf({{"cmap", "jet"}}), "parameter cmap='jet': expected one of grey, redblue");
   EXPECT_EQ(messageOf({{"marks", "yes"}}), "parameter marks='yes': expected 1 or 0");
+  EXPECT_EQ(messageOf({{"fmt", "gif"}}), "parameter fmt='gif': expected jpeg or png");
   EXPECT_EQ(messageOf({{"cx", "1"}}), "parameters cx, cy and hw go together (a window)");
   EXPECT_EQ(messageOf({{"cx", "1"}, {"cy", "nan"}, {"hw", "3"}}).rfind("parameter cy='nan'", 0),
             0u);

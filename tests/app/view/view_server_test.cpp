@@ -120,7 +120,11 @@ TEST_F(ViewServerTest, FramesAreRenderedAtTheAskedSizeWithTheirLayout) {
   ASSERT_EQ((*j)["runs"].size(), 1u);
   EXPECT_EQ((*j)["runs"][0]["grains"], 100);
   EXPECT_EQ((*j)["runs"][0]["frames"].size(), 11u);  // period ends 0..3 and 7 during quake 1
-  auto r = c.Get(withToken("/api/frame?frame=3&w=320&h=200"));
+  auto jpeg = c.Get(withToken("/api/frame?frame=3&w=320&h=200"));
+  ASSERT_EQ(jpeg->status, 200) << jpeg->body;
+  EXPECT_EQ(jpeg->get_header_value("Content-Type"), "image/jpeg");
+  EXPECT_EQ(jpeg->body.substr(0, 3), "\xff\xd8\xff");  // a JPEG's start-of-image marker
+  auto r = c.Get(withToken("/api/frame?frame=3&w=320&h=200&fmt=png"));
   ASSERT_EQ(r->status, 200) << r->body;
   EXPECT_EQ(r->get_header_value("Content-Type"), "image/png");
   const render::Image im = png(r->body);
@@ -133,7 +137,7 @@ TEST_F(ViewServerTest, FramesAreRenderedAtTheAskedSizeWithTheirLayout) {
   EXPECT_GT((*layout)["view"]["hw"].get<double>(), 1.0);
   // The same frame again comes from the cache.
   const auto before = server->framesRendered();
-  ASSERT_EQ(c.Get(withToken("/api/frame?frame=3&w=320&h=200"))->body, r->body);
+  ASSERT_EQ(c.Get(withToken("/api/frame?frame=3&w=320&h=200&fmt=png"))->body, r->body);
   EXPECT_EQ(server->framesRendered(), before);
 }
 
@@ -197,7 +201,7 @@ TEST_F(ViewServerTest, ConcurrentClientsGetTheirOwnFrames) {
       for (int i = 0; i < kEach; ++i) {
         const int w = 64 + 2 * k;  // each client its own size: no two share a cached frame
         auto r = c.Get(withToken("/api/frame?frame=" + std::to_string((k + i) % 11) +
-                                 "&w=" + std::to_string(w) + "&h=48"));
+                                 "&w=" + std::to_string(w) + "&h=48&fmt=png"));
         if (r && r->status == 200 && png(r->body).width == w) ++ok;
       }
     });
@@ -219,7 +223,8 @@ TEST_F(ViewServerTest, ColourModesChangeThePicture) {
   ASSERT_TRUE(cm);
   const render::Rgba8 blue = render::toRgba8(cm->sample(1.0)),
                       red = render::toRgba8(cm->sample(0.0));
-  auto pop = c.Get(withToken("/api/frame?frame=3&w=400&h=400&bar=0&overlays=0&color=population"));
+  auto pop =
+      c.Get(withToken("/api/frame?frame=3&w=400&h=400&bar=0&overlays=0&color=population&fmt=png"));
   ASSERT_EQ(pop->status, 200);
   const render::Image im = png(pop->body);
   int large = 0, small = 0;
@@ -257,7 +262,7 @@ TEST_F(ViewServerTest, SavedPicturesAndMoviesAreOfferedForDownload) {
   EXPECT_EQ(im.width, 640);
   EXPECT_EQ(im.height, 360);
   // What is shown, saved: the same query at the shown size gives the same pixels.
-  auto shown = c.Get(withToken("/api/frame?frame=2&w=640&h=360&color=population"));
+  auto shown = c.Get(withToken("/api/frame?frame=2&w=640&h=360&color=population&fmt=png"));
   EXPECT_EQ(png(shown->body).rgba, im.rgba);
   // A second save does not overwrite the first.
   auto again = c.Post(withToken("/api/picture?frame=2&w=640&h=360&color=population"));
