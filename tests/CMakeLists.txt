@@ -36,3 +36,8 @@ add_subdirectory(app)
 if(TARGET rubble_render)
   add_subdirectory(render)
 endif()
+
+# A real one-node Slurm cluster on this machine (scripts/slurm/cluster.sh): needs root and Debian's
+# slurm-wlm and munge (scripts/setup.sh). The tests of this label start and stop their own daemons
+# and take the one lock, so two clusters never start at once.
+add_subdirectory(slurm)
