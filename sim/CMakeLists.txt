@@ -7,6 +7,7 @@ add_library(rubble_sim STATIC
   backend_registry.cpp
   checkpoint.cpp
   export_formats.cpp
+  io/vtk_export.cpp
   contact_restitution.cpp
   grains.cpp
   json_writer.cpp

@@ -41,3 +41,6 @@ endif()
 # slurm-wlm and munge (scripts/setup.sh). The tests of this label start and stop their own daemons
 # and take the one lock, so two clusters never start at once.
 add_subdirectory(slurm)
+
+# Exports opened by the real readers (ASE, LAMMPS, ParaView; scripts/setup.sh installs them).
+add_subdirectory(exports)

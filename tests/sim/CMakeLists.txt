@@ -5,6 +5,7 @@ rubble_test(sim_unit_tests
     quake_schedule_test.cpp
     atomic_file_test.cpp
     export_formats_test.cpp
+    io/vtk_export_test.cpp
     placement_test.cpp
     random_test.cpp
     observables_test.cpp

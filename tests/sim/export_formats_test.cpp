@@ -28,11 +28,12 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 TEST(ExportFormats, ExtendedXyzHasCountHeaderAndOneLinePerGrain) {
-  const auto l = lines(toExtendedXyz(twoGrains()));
+  const auto l = lines(toExtendedXyz(twoGrains(), 50000));
   ASSERT_EQ(l.size(), 4u);
   EXPECT_EQ(l[0], "2");
-  EXPECT_NE(l[1].find("Properties=species:S:1:pos:R:3:radius:R:1:orientation:R:1"),
+  EXPECT_NE(l[1].find("Properties=species:S:1:pos:R:3:radius:R:1:size_class:I:1:angle:R:1"),
             std::string::npos);
+  EXPECT_NE(l[1].find("Step=50000"), std::string::npos);
   EXPECT_NE(l[1].find("Time=25"), std::string::npos);
   EXPECT_NE(l[1].find("Quake=2"), std::string::npos);
   // The box holds every grain: half side ceil(max(|x|,|y|) + R) = ceil(10.5 + 0.5) = 11.
@@ -40,13 +41,27 @@ TEST(ExportFormats, ExtendedXyzHasCountHeaderAndOneLinePerGrain) {
   std::istringstream g(l[3]);
   std::string species;
   double x, y, z, r, a;
-  g >> species >> x >> y >> z >> r >> a;
-  EXPECT_EQ(species, "S");
+  int sizeClass;
+  g >> species >> x >> y >> z >> r >> sizeClass >> a;
+  EXPECT_EQ(species, "H");  // small: an element symbol ASE accepts, type 1 as in the dump
+  EXPECT_EQ(sizeClass, 1);
   EXPECT_DOUBLE_EQ(x, -10.5);
   EXPECT_DOUBLE_EQ(y, 0.125);
   EXPECT_EQ(z, 0.0);
   EXPECT_DOUBLE_EQ(r, 0.5);
   EXPECT_DOUBLE_EQ(a, 6.0);
+  EXPECT_EQ(l[2].substr(0, 3), "He ");  // large
+}
+
+// The step is the clock's: t = step × dt. Quake 2's period end at 25000 steps per period is
+// t = 3 T, step 75000; 100 steps into quake 3's period is 75100.
+TEST(ExportFormats, AbsoluteStepCountsFromTimeZero) {
+  Snapshot s = twoGrains();
+  s.stepInPeriod = 25000;
+  EXPECT_EQ(absoluteStep(s, 25000), 75000);
+  s.quake = 3;
+  s.stepInPeriod = 100;
+  EXPECT_EQ(absoluteStep(s, 25000), 75100);
 }
 
 TEST(ExportFormats, LammpsDumpHasItemsAndTypedAtoms) {

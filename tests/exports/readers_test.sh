@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# rubble's exports opened by the real readers: ASE (Debian's python3-ase) reads the extended XYZ
+# and the LAMMPS dump, LAMMPS itself finds every dump frame by its true TIMESTEP (read_dump), and
+# ParaView (pvpython, off-screen under Xvfb) opens the .vtp and .pvd and renders them. Fails,
+# never skips, when a reader is missing (scripts/setup.sh installs them).
+# Run: tests/exports/readers_test.sh RUBBLE WORKDIR
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+rubble=${1:?usage: readers_test.sh RUBBLE WORKDIR}
+work=${2:?usage: readers_test.sh RUBBLE WORKDIR}
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+for tool in /usr/bin/python3 lmp pvpython xvfb-run; do
+  command -v "$tool" > /dev/null || { echo "FAIL: '$tool' missing: run scripts/setup.sh"; exit 1; }
+done
+
+# 100 grains, T = 2 s at dt = 5e-4 s: 4000 steps per period.
+cat > small.toml << 'TOML'
+name = "small"
+[grains]
+n_large = 20
+n_small = 80
+[quake]
+period = 2.0
+duration = 0.2
+TOML
+"$rubble" run small.toml --quakes 3 --out run > /dev/null
+"$rubble" export run --out run.xyz
+"$rubble" export run --from 1 --to 2 --out run.dump
+"$rubble" export run --out run.pvd
+"$rubble" export run --state --out state.vtp
+
+/usr/bin/python3 "$here/read_with_ase.py" run.xyz run.dump 4000 5e-4
+
+# LAMMPS's read_dump finds a frame by its TIMESTEP and sets the clock to it: quake 2's period end
+# must be step 12000 (t = 6 s).
+cat > in.read << 'LMP'
+dimension 2
+units si
+atom_style sphere
+boundary f f p
+region box block -40 40 -40 40 -0.5 0.5
+create_box 2 box
+read_dump run.dump 12000 x y box no add keep
+variable n equal count(all)
+variable s equal step
+print "read: ${n} atoms at step ${s}"
+LMP
+lmp -in in.read -log none -screen lammps.out > /dev/null || { cat lammps.out; echo "FAIL: lmp"; exit 1; }
+grep -q '^read: 100 atoms at step 12000$' lammps.out || { cat lammps.out; echo "FAIL: read_dump"; exit 1; }
+# A made-up step is not found: the TIMESTEP really is what read_dump matches on.
+sed -i 's/^read_dump run.dump 12000/read_dump run.dump 2025000/' in.read
+if lmp -in in.read -log none -screen lammps_bad.out > /dev/null 2>&1; then
+  echo "FAIL: read_dump accepted a step the dump does not hold"; exit 1
+fi
+echo "lammps: read_dump found step 12000 with 100 atoms"
+
+xvfb-run -a pvpython --force-offscreen-rendering "$here/render_with_paraview.py" state.vtp run.pvd paraview.png
