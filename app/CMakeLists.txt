@@ -3,6 +3,8 @@ add_library(rubble_app STATIC
   check_command.cpp
   cli_args.cpp
   export_command.cpp
+  export_lammps_command.cpp
+  import_command.cpp
   compare_command.cpp
   compare_figures.cpp
   compare_table.cpp

@@ -25,6 +25,10 @@ const Command kCommands[] = {
      "the paper's cross-run figures (Figs. 4-10) and a table"},
     {"export", &rubble::app::exportCommand,
      "frames as extended XYZ, LAMMPS dump or VTK (ASE, OVITO, ParaView)"},
+    {"export-lammps", &rubble::app::exportLammpsCommand,
+     "a scene as a LAMMPS deck running rubble's model (lmp, mpirun)"},
+    {"import", &rubble::app::importCommand,
+     "a LAMMPS deck's output or a dump/XYZ back into a run directory"},
     {"shell", &rubble::app::shellCommand, "interactive session: load, set, run, status, fit, plot"},
     {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},
     {"columns", &rubble::app::columnsCommand, "list the series.csv columns (markdown)"},
@@ -33,7 +37,7 @@ const Command kCommands[] = {
 
 void usage(std::FILE* out) {
   std::fprintf(out, "usage: rubble COMMAND [args]   (rubble COMMAND --help for its options)\n\n");
-  for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+  for (const Command& c : kCommands) std::fprintf(out, "  %-13s %s\n", c.name, c.summary);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # movies (H.264 via libx264)
   libplplot-dev plplot-driver-cairo            # plots (PNG, SVG, PDF)
   slurm-wlm munge                              # tests -L slurm: a one-node cluster (scripts/slurm)
-  python3-ase python3-paraview paraview xvfb xauth   # exports read by ASE and ParaView (tests)
+  python3-ase python3-paraview paraview xvfb   # exports read by ASE and ParaView (tests)
   lammps openmpi-bin                           # export-lammps decks run by LAMMPS (tests, bench)
 )
 

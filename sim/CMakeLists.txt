@@ -7,6 +7,9 @@ add_library(rubble_sim STATIC
   backend_registry.cpp
   checkpoint.cpp
   export_formats.cpp
+  io/frame_import.cpp
+  io/lammps_deck.cpp
+  io/run_import.cpp
   io/vtk_export.cpp
   contact_restitution.cpp
   grains.cpp

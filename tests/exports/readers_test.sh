@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # rubble's exports opened by the real readers: ASE (Debian's python3-ase) reads the extended XYZ
 # and the LAMMPS dump, LAMMPS itself finds every dump frame by its true TIMESTEP (read_dump), and
-# ParaView (pvpython, off-screen under Xvfb) opens the .vtp and .pvd and renders them. Fails,
+# ParaView (pvpython, off-screen on an Xvfb display) opens the .vtp and .pvd and renders them. Fails,
 # never skips, when a reader is missing (scripts/setup.sh installs them).
 # Run: tests/exports/readers_test.sh RUBBLE WORKDIR
 set -euo pipefail
@@ -11,7 +11,7 @@ work=${2:?usage: readers_test.sh RUBBLE WORKDIR}
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
-for tool in /usr/bin/python3 lmp pvpython xvfb-run; do
+for tool in /usr/bin/python3 lmp pvpython Xvfb; do
   command -v "$tool" > /dev/null || { echo "FAIL: '$tool' missing: run scripts/setup.sh"; exit 1; }
 done
 
@@ -56,4 +56,19 @@ if lmp -in in.read -log none -screen lammps_bad.out > /dev/null 2>&1; then
 fi
 echo "lammps: read_dump found step 12000 with 100 atoms"
 
-xvfb-run -a pvpython --force-offscreen-rendering "$here/render_with_paraview.py" state.vtp run.pvd paraview.png
+# Debian's ParaView renders through GLX only: an Xvfb of our own, which picks a free display and
+# writes its number to fd 3 once it accepts connections (-displayfd), stopped by its pid.
+# -noreset: by default an X server resets when its last client disconnects and refuses
+# connections meanwhile, and ParaView opens and closes several (measured: 1 XOpenDisplay in 10
+# failed without it, none in 600 with it).
+Xvfb -displayfd 3 -noreset -screen 0 640x480x24 -nolisten tcp 3> xvfb.display 2> xvfb.log &
+xvfb=$!
+trap 'kill "$xvfb" 2> /dev/null || true' EXIT
+for _ in $(seq 300); do
+  [ -s xvfb.display ] && break
+  sleep 0.1
+done
+display=$(tr -d '[:space:]' < xvfb.display)
+[ -n "$display" ] || { cat xvfb.log; echo "FAIL: Xvfb did not start in 30 s"; exit 1; }
+DISPLAY=":$display" pvpython --force-offscreen-rendering "$here/render_with_paraview.py" \
+  state.vtp run.pvd paraview.png
