@@ -10,9 +10,9 @@
 #include "app/commands.h"
 #include "app/progress.h"
 #include "app/run_trajectory.h"
-#include "sim/atomic_file.h"
-#include "sim/checkpoint.h"
-#include "sim/export_formats.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/checkpoint.h"
+#include "sim/io/export_formats.h"
 #include "sim/io/vtk_export.h"
 
 namespace rubble::app {

@@ -8,9 +8,9 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/scene_args.h"
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 #include "sim/io/lammps_deck.h"
-#include "sim/scene_io.h"
+#include "sim/io/scene_io.h"
 #include "sim/world.h"
 
 namespace rubble::app {

@@ -8,7 +8,7 @@
 #include "app/cli_args.h"
 #include "app/commands.h"
 #include "app/scene_args.h"
-#include "sim/atomic_file.h"
+#include "sim/io/atomic_file.h"
 #include "sim/io/lammps_deck.h"
 #include "sim/io/run_import.h"
 

@@ -5,12 +5,13 @@
 #include <filesystem>
 #include <functional>
 
-#include "sim/angular_modes.h"
-#include "sim/atomic_file.h"
+#include "sim/analysis/angular_modes.h"
+#include "sim/io/atomic_file.h"
 #include "sim/observables.h"
-#include "sim/scene_io.h"
-#include "sim/series.h"
-#include "sim/trajectory.h"
+#include "sim/io/scene_io.h"
+#include "sim/analysis/series.h"
+#include "sim/io/series_csv.h"
+#include "sim/io/trajectory.h"
 #include "sim/world.h"
 
 namespace rubble::sim {
