@@ -19,6 +19,7 @@ add_library(rubble_app STATIC
   run_session.cpp
   scene_args.cpp
   shell_command.cpp
+  sweep_command.cpp
 )
 rubble_expose_headers(rubble_app app)
 target_link_libraries(rubble_app PUBLIC rubble_io rubble_plot)

@@ -19,6 +19,7 @@ int shellCommand(const std::vector<std::string>& args);
 int exportCommand(const std::vector<std::string>& args);
 int exportLammpsCommand(const std::vector<std::string>& args);
 int importCommand(const std::vector<std::string>& args);
+int sweepCommand(const std::vector<std::string>& args);
 int compareCommand(const std::vector<std::string>& args);
 int snapCommand(const std::vector<std::string>& args);
 int movieCommand(const std::vector<std::string>& args);

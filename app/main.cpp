@@ -29,6 +29,8 @@ const Command kCommands[] = {
      "a scene as a LAMMPS deck running rubble's model (lmp, mpirun)"},
     {"import", &rubble::app::importCommand,
      "a LAMMPS deck's output or a dump/XYZ back into a run directory"},
+    {"sweep", &rubble::app::sweepCommand,
+     "parameters x seeds: local pool (--jobs N) or a Slurm array (--slurm)"},
     {"shell", &rubble::app::shellCommand, "interactive session: load, set, run, status, fit, plot"},
     {"keys", &rubble::app::keysCommand, "list every scene key with its default and range"},
     {"columns", &rubble::app::columnsCommand, "list the series.csv columns (markdown)"},

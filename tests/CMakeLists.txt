@@ -44,3 +44,6 @@ add_subdirectory(slurm)
 
 # Exports opened by the real readers (ASE, LAMMPS, ParaView; scripts/setup.sh installs them).
 add_subdirectory(exports)
+
+# `rubble sweep` with a local pool.
+add_subdirectory(sweep)

@@ -9,10 +9,14 @@ add_library(rubble_io STATIC
   frame_import.cpp
   json_writer.cpp
   lammps_deck.cpp
+  process_pool.cpp
   run_import.cpp
   scene_io.cpp
   scene_params.cpp
   series_csv.cpp
+  sweep_dir.cpp
+  sweep_slurm.cpp
+  sweep_spec.cpp
   trajectory.cpp
   vtk_export.cpp
 )
