@@ -1,13 +1,14 @@
-// rubble import SOURCE --out RUN [--scene FILE] [--label NAME] [--force]: frames written by
-// another program back into a run directory (snap, movie, plot, report work on it). SOURCE is a
-// deck directory from `rubble export-lammps` after LAMMPS ran it, or a .dump/.lammpstrj/.xyz.
+// rubble import SOURCE --out RUN [--scene FILE [--set key=value ...]] [--label NAME] [--force]:
+// frames written by another program back into a run directory (snap, movie, plot, report work
+// on it). SOURCE is a deck directory from `rubble export-lammps` after LAMMPS ran it, or a
+// .dump/.lammpstrj/.xyz file.
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
-#include "app/cli_args.h"
-#include "app/commands.h"
-#include "app/scene_args.h"
+#include "app/command.h"
+#include "app/options.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/lammps_deck.h"
 #include "sim/io/run_import.h"
@@ -15,64 +16,62 @@
 namespace rubble::app {
 namespace {
 
-int fail(const std::string& message, int code) {
-  std::fprintf(stderr, "rubble import: %s\n", message.c_str());
-  return code;
+struct ImportArgs {
+  std::string source, out, scene, label;
+  std::vector<std::string> sets;
+  bool force = false;
+};
+
+int execute(const ImportArgs& a) {
+  namespace fs = std::filesystem;
+  if (fs::exists(fs::path(a.out) / "series.csv") && !a.force)
+    return fail("import", "'" + a.out + "' already holds a run (--force replaces it)", kExitUsage);
+  const bool deck = fs::is_directory(a.source);
+  std::string frames = a.source, scenePath = a.scene;
+  sim::ImportSource src;
+  src.backend = a.label.empty() ? (deck ? "lammps" : "import") : a.label;
+  src.origin = a.source;
+  if (deck) {
+    frames = a.source + "/" + sim::kLammpsDump;
+    if (scenePath.empty()) scenePath = a.source + "/scene.toml";
+    if (!fs::exists(frames))
+      return fail("import",
+                  "'" + a.source + "' has no " + sim::kLammpsDump +
+                      " (has LAMMPS run the deck? cd there and run lmp -in " + sim::kLammpsInput +
+                      ")",
+                  kExitUsage);
+    if (auto text = sim::readFile(a.source + "/" + sim::kLammpsSeries)) src.seriesCsv = *text;
+  }
+  if (scenePath.empty())
+    return fail("import", "--scene FILE is required for a file (frames carry no dt, T, T_S)",
+                kExitUsage);
+  auto scene = loadScene(SceneArgs{scenePath, a.sets, ""});
+  if (!scene) return fail("import", scene.error().message, kExitUsage);
+  auto read = fs::path(frames).extension() == ".xyz" ? sim::readExtendedXyz(frames)
+                                                     : sim::readLammpsDump(frames);
+  if (!read) return fail("import", read.error().message, kExitUsage);
+  src.frames = std::move(*read);
+  if (auto s = sim::importRun(*scene, src, a.out); !s)
+    return fail("import", s.error().message, kExitFailure);
+  std::printf("wrote %s: %zu frames (backend label '%s'), series %s\n", a.out.c_str(),
+              src.frames.size(), src.backend.c_str(),
+              src.seriesCsv.empty() ? "derived from the frames" : "from the deck's series file");
+  return kExitOk;
 }
 
 }  // namespace
 
-int importCommand(const std::vector<std::string>& argv) {
-  const std::vector<OptionSpec> specs = {
-      {"out", true, false, "run directory to write"},
-      {"scene", true, false, "scene of the frames (default: SOURCE/scene.toml of a deck)"},
-      {"set", true, true, "override a key of that scene (repeatable)"},
-      {"label", true, false, "backend label in pictures (default lammps for a deck, else import)"},
-      {"force", false, false, "replace a run already in RUN"},
-      {"help", false, false, "show this help"},
-  };
-  Args args;
-  if (auto exit = parseCommand("import", specs, argv,
-                               "usage: rubble import DECK_DIR|FILE.dump|FILE.xyz --out RUN "
-                               "[--scene FILE]\n",
-                               args))
-    return *exit;
-  if (args.positional.size() != 1)
-    return fail("expected one SOURCE: a deck directory or a dump/XYZ file", kExitUsage);
-  if (!args.has("out")) return fail("--out RUN is required", kExitUsage);
-  namespace fs = std::filesystem;
-  const std::string source = args.positional[0];
-  const std::string out = args.get("out");
-  if (fs::exists(fs::path(out) / "series.csv") && !args.has("force"))
-    return fail("'" + out + "' already holds a run (use --force to replace it)", kExitUsage);
-  const bool deck = fs::is_directory(source);
-  std::string framesPath = source, scenePath = args.get("scene");
-  sim::ImportSource src;
-  src.backend = args.get("label", deck ? "lammps" : "import");
-  src.origin = source;
-  if (deck) {
-    framesPath = source + "/" + sim::kLammpsDump;
-    if (scenePath.empty()) scenePath = source + "/scene.toml";
-    if (!fs::exists(framesPath))
-      return fail("'" + source + "' has no " + sim::kLammpsDump +
-                      " (has LAMMPS run the deck? cd there and run lmp -in in.rubble)",
-                  kExitUsage);
-    if (auto text = sim::readFile(source + "/" + sim::kLammpsSeries)) src.seriesCsv = *text;
-  }
-  if (scenePath.empty())
-    return fail("--scene FILE is required for a file (the frames do not carry dt, T, T_S)",
-                kExitUsage);
-  auto scene = loadSceneWithOverrides(scenePath, args.all("set"));
-  if (!scene) return fail(scene.error().message, kExitUsage);
-  const std::string ext = fs::path(framesPath).extension().string();
-  auto frames = ext == ".xyz" ? sim::readExtendedXyz(framesPath) : sim::readLammpsDump(framesPath);
-  if (!frames) return fail(frames.error().message, kExitUsage);
-  src.frames = std::move(*frames);
-  if (auto s = sim::importRun(*scene, src, out); !s) return fail(s.error().message, kExitFailure);
-  std::printf("wrote %s: %zu frames (backend label '%s'), series %s\n", out.c_str(),
-              src.frames.size(), src.backend.c_str(),
-              src.seriesCsv.empty() ? "derived from the frames" : "from the deck's series file");
-  return kExitOk;
+Action defineImport(CLI::App& app) {
+  auto a = std::make_shared<ImportArgs>();
+  app.add_option("SOURCE", a->source, "deck directory, or a .dump/.lammpstrj/.xyz file")
+      ->required();
+  app.add_option("--out", a->out, "run directory to write")->required();
+  app.add_option("--scene", a->scene, "scene of the frames (default: SOURCE/scene.toml of a deck)");
+  app.add_option("--set", a->sets, "override a key of that scene (repeatable)");
+  app.add_option("--label", a->label,
+                 "backend label in pictures (default lammps for a deck, else import)");
+  app.add_flag("--force", a->force, "replace a run already in RUN");
+  return [a] { return execute(*a); };
 }
 
 }  // namespace rubble::app

@@ -10,13 +10,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
-#include "app/cli_args.h"
-#include "app/commands.h"
+#include "app/command.h"
+#include "app/options.h"
 #include "app/progress.h"
-#include "app/run_session.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/process_pool.h"
+#include "sim/io/run_loop.h"
 #include "sim/io/scene_io.h"
 #include "sim/io/sweep_dir.h"
 #include "sim/io/sweep_slurm.h"
@@ -26,10 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int fail(const std::string& message, int code) {
-  std::fprintf(stderr, "rubble sweep: %s\n", message.c_str());
-  return code;
-}
+int fail(const std::string& message, int code) { return app::fail("sweep", message, code); }
 
 std::string selfPath() {
   std::error_code ec;
@@ -71,19 +69,22 @@ int runTask(std::size_t k, const std::string& dir) {
     (void)sim::writeJobState(*sweep, k, {sim::JobStatus::Failed, scene.error().message});
     return fail(scene.error().message, kExitUsage);
   }
-  RunRequest req;
+  sim::RunRequest req;
   req.scene = *scene;
   req.sceneSource = dir + "/" + sim::kSweepSceneFile + " + job " + std::to_string(k);
   req.outDir = sweep->runDir(k);
   req.quakes = sweep->spec.quakes;
   req.resume = fs::exists(req.outDir + "/checkpoint.bin");
   req.force = !req.resume;  // a directory without a checkpoint holds nothing worth keeping
-  req.progress = false;
   req.frames.enabled = sweep->spec.frames;
   std::printf("job %zu (%s): %s %s\n", k, job.id.c_str(), req.resume ? "resuming" : "starting",
               req.outDir.c_str());
   std::fflush(stdout);
-  auto out = executeRun(req);
+  InterruptGuard guard;  // SIGINT from the pool or the terminal: checkpoint and stop
+  sim::RunHooks hooks;
+  hooks.stop = &InterruptGuard::stop();
+  hooks.onWarning = [](const std::string& m) { std::printf("warning: %s\n", m.c_str()); };
+  auto out = sim::executeRun(req, hooks);
   if (!out) {
     (void)sim::writeJobState(*sweep, k, {sim::JobStatus::Failed, out.error().message});
     return fail("job " + std::to_string(k) + ": " + out.error().message, kExitFailure);
@@ -143,19 +144,15 @@ int statusOf(const std::string& dir, bool quiet = false) {
   return counts[3] ? kExitFailure : kExitOk;
 }
 
-volatile std::sig_atomic_t gInterrupted = 0;
-void onInterrupt(int) { gInterrupted = 1; }
-
 // The unfinished jobs on this machine, `slots` at a time, one progress view for all.
 int runLocal(const sim::SweepDir& sweep, const std::vector<std::size_t>& todo, int slots) {
   const std::string self = selfPath();
   std::vector<sim::PoolTask> tasks;
   for (std::size_t k : todo)
     tasks.push_back({k, {self, "sweep", "--task", std::to_string(k), sweep.dir}, sweep.logFile(k)});
-  // Ctrl-C reaches the jobs (same process group): each checkpoints and exits 130; the pool only
-  // notes it and waits for them.
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
+  // Ctrl-C reaches the jobs (same process group), a SIGTERM to the pool is passed on: each job
+  // checkpoints and exits 130; the pool starts no more and waits for them.
+  InterruptGuard guard;
   Progress bar("sweep", static_cast<double>(todo.size()), "jobs");
   std::size_t done = 0, failed = 0, interrupted = 0, active = 0;
   auto draw = [&] {
@@ -183,10 +180,8 @@ int runLocal(const sim::SweepDir& sweep, const std::vector<std::size_t>& todo, i
         }
         draw();
       },
-      &gInterrupted);
+      &InterruptGuard::stop());
   bar.finish();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   if (!status) return fail(status.error().message, kExitFailure);
   statusOf(sweep.dir, true);
   std::printf(
@@ -194,7 +189,7 @@ int runLocal(const sim::SweepDir& sweep, const std::vector<std::size_t>& todo, i
       "%s/%s\n",
       sweep.spec.name.c_str(), done, failed, interrupted, todo.size(), sweep.dir.c_str(),
       sim::kSweepResultsFile);
-  if (interrupted || gInterrupted || done + failed + interrupted < todo.size()) {
+  if (interrupted || InterruptGuard::stop() || done + failed + interrupted < todo.size()) {
     std::printf("interrupted: rubble sweep --resume --out %s continues it\n", sweep.dir.c_str());
     return kExitInterrupted;
   }
@@ -238,63 +233,32 @@ int submitSlurm(const sim::SweepDir& sweep, const std::vector<std::size_t>& todo
   return kExitOk;
 }
 
-}  // namespace
+struct SweepArgs {
+  std::string spec, out, statusDir;  // spec: the SPEC file, or the sweep DIR with --task
+  long long jobs = 1, task = -1, cpus = 1;
+  bool resume = false, force = false, dryRun = false, slurm = false, wait = false;
+  sim::SlurmOptions slurmOptions;
+};
 
-int sweepCommand(const std::vector<std::string>& argv) {
-  if (!argv.empty() && argv[0] == "status") {
-    if (argv.size() != 2) return fail("usage: rubble sweep status DIR", kExitUsage);
-    return statusOf(argv[1]);
+int execute(const SweepArgs& a, const CLI::App& status) {
+  if (status.parsed()) return statusOf(a.statusDir);
+  if (a.task >= 0) {
+    if (a.spec.empty()) return fail("--task K takes the sweep DIR", kExitUsage);
+    return runTask(static_cast<std::size_t>(a.task), a.spec);
   }
-  const std::vector<OptionSpec> specs = {
-      {"out", true, false, "sweep directory"},
-      {"jobs", true, false, "jobs at once on this machine (default 1)"},
-      {"resume", false, false, "continue the sweep in --out: only unfinished jobs run"},
-      {"force", false, false, "accept a sweep of more than 10000 jobs"},
-      {"dry-run", false, false, "write the sweep directory (and Slurm script), run nothing"},
-      {"slurm", false, false, "write an sbatch job array of the unfinished jobs and submit it"},
-      {"partition", true, false, "Slurm partition"},
-      {"time", true, false, "Slurm time limit per job, e.g. 02:00:00"},
-      {"cpus-per-task", true, false, "Slurm CPUs per job (default 1)"},
-      {"mem", true, false, "Slurm memory per job, e.g. 1G"},
-      {"account", true, false, "Slurm account"},
-      {"qos", true, false, "Slurm QOS"},
-      {"wait", false, false, "with --slurm: wait for the array to end (sbatch --wait)"},
-      {"task", true, false, "run job K of the sweep DIR in this process (internal)"},
-      {"help", false, false, "show this help"},
-  };
-  Args args;
-  if (auto exit = parseCommand("sweep", specs, argv,
-                               "usage: rubble sweep SPEC.toml --out DIR [--jobs N] [options]\n"
-                               "       rubble sweep --resume --out DIR [--jobs N | --slurm]\n"
-                               "       rubble sweep status DIR\n",
-                               args))
-    return *exit;
-  if (args.has("task")) {
-    auto k = args.getInt("task", 0, 0, 1LL << 40);
-    if (!k) return fail(k.error().message, kExitUsage);
-    if (args.positional.size() != 1) return fail("--task K takes the sweep DIR", kExitUsage);
-    return runTask(static_cast<std::size_t>(*k), args.positional[0]);
-  }
-  auto slots = args.getInt("jobs", 1, 1, 4096);
-  auto cpus = args.getInt("cpus-per-task", 1, 1, 4096);
-  if (!slots || !cpus) return fail((!slots ? slots : cpus).error().message, kExitUsage);
-  if (!args.has("out")) return fail("--out DIR is required", kExitUsage);
-  if (args.has("wait") && !args.has("slurm")) return fail("--wait needs --slurm", kExitUsage);
-  const std::string dir = args.get("out");
-  const bool resume = args.has("resume");
-  if (args.positional.size() > 1) return fail("expected one SPEC file", kExitUsage);
-  if (args.positional.empty() && !resume)
+  if (a.out.empty()) return fail("--out DIR is required", kExitUsage);
+  if (a.wait && !a.slurm) return fail("--wait needs --slurm", kExitUsage);
+  if (a.spec.empty() && !a.resume)
     return fail("expected a SPEC file (or --resume --out DIR)", kExitUsage);
-
-  if (!args.positional.empty()) {
-    const std::string specPath = args.positional[0];
-    auto text = sim::readFile(specPath);
-    if (!text) return fail("cannot read sweep file '" + specPath + "'", kExitUsage);
-    auto spec = sim::parseSweepSpec(*text, specPath);
+  const std::string& dir = a.out;
+  if (!a.spec.empty()) {
+    auto text = sim::readFile(a.spec);
+    if (!text) return fail("cannot read sweep file '" + a.spec + "'", kExitUsage);
+    auto spec = sim::parseSweepSpec(*text, a.spec);
     if (!spec) return fail(spec.error().message, kExitUsage);
     const std::size_t count = sim::sweepJobCount(*spec);
-    if (count > sim::kMaxSweepJobs && !args.has("force"))
-      return fail(specPath + " expands to " + std::to_string(count) + " jobs, more than " +
+    if (count > sim::kMaxSweepJobs && !a.force)
+      return fail(a.spec + " expands to " + std::to_string(count) + " jobs, more than " +
                       std::to_string(sim::kMaxSweepJobs) +
                       " (check the grid; --force runs it anyway)",
                   kExitUsage);
@@ -304,12 +268,12 @@ int sweepCommand(const std::vector<std::string>& argv) {
     if (!jobs) return fail(jobs.error().message, kExitUsage);
     const std::string baseText = sim::formatScene(*base);
     if (sim::isSweepDir(dir)) {
-      if (!resume)
+      if (!a.resume)
         return fail("'" + dir + "' already holds a sweep: --resume continues it", kExitUsage);
       auto oldSpec = sim::readFile(dir + "/" + sim::kSweepSpecFile);
       auto oldBase = sim::readFile(dir + "/" + sim::kSweepSceneFile);
       if (!oldSpec || !oldBase || *oldSpec != *text || *oldBase != baseText)
-        return fail("'" + specPath + "' or its scene differs from the sweep in '" + dir +
+        return fail("'" + a.spec + "' or its scene differs from the sweep in '" + dir +
                         "': resume without SPEC (rubble sweep --resume --out " + dir +
                         "), or start a new --out",
                     kExitUsage);
@@ -332,22 +296,48 @@ int sweepCommand(const std::vector<std::string>& argv) {
     std::printf("every job of '%s' is done\n", dir.c_str());
     return statusOf(dir, true);
   }
-  if (args.has("slurm")) {
-    sim::SlurmOptions o;
-    o.partition = args.get("partition");
-    o.time = args.get("time");
-    o.cpusPerTask = static_cast<int>(*cpus);
-    o.mem = args.get("mem");
-    o.account = args.get("account");
-    o.qos = args.get("qos");
-    return submitSlurm(*sweep, todo, o, args.has("dry-run"), args.has("wait"));
+  if (a.slurm) {
+    sim::SlurmOptions o = a.slurmOptions;
+    o.cpusPerTask = static_cast<int>(a.cpus);
+    return submitSlurm(*sweep, todo, o, a.dryRun, a.wait);
   }
-  if (args.has("dry-run")) {
+  if (a.dryRun) {
     for (std::size_t k : todo) std::printf("  job %zu: %s\n", k, sweep->jobs[k].id.c_str());
     std::printf("dry run: %zu jobs to run\n", todo.size());
     return kExitOk;
   }
-  return runLocal(*sweep, todo, static_cast<int>(*slots));
+  return runLocal(*sweep, todo, static_cast<int>(a.jobs));
+}
+
+}  // namespace
+
+Action defineSweep(CLI::App& app) {
+  auto a = std::make_shared<SweepArgs>();
+  app.add_option("SPEC", a->spec, "sweep file (TOML; docs/CAMPAIGNS.md), or with --task the DIR");
+  app.add_option("--out", a->out, "sweep directory");
+  app.add_option("--jobs", a->jobs, "jobs at once on this machine (default 1)")
+      ->check(wholeIn(1, 4096));
+  app.add_flag("--resume", a->resume, "continue the sweep in --out: only unfinished jobs run");
+  app.add_flag("--force", a->force, "accept a sweep of more than 10000 jobs");
+  app.add_flag("--dry-run", a->dryRun, "write the sweep directory (and Slurm script), run nothing");
+  app.add_flag("--slurm", a->slurm, "write an sbatch job array of the unfinished jobs, submit it");
+  app.add_option("--partition", a->slurmOptions.partition, "Slurm partition");
+  app.add_option("--time", a->slurmOptions.time, "Slurm time limit per job, e.g. 02:00:00");
+  app.add_option("--cpus-per-task", a->cpus, "Slurm CPUs per job (default 1)")
+      ->check(wholeIn(1, 4096));
+  app.add_option("--mem", a->slurmOptions.mem, "Slurm memory per job, e.g. 1G");
+  app.add_option("--account", a->slurmOptions.account, "Slurm account");
+  app.add_option("--qos", a->slurmOptions.qos, "Slurm QOS");
+  app.add_flag("--wait", a->wait, "with --slurm: wait for the array to end (sbatch --wait)");
+  app.add_option("--task", a->task,
+                 "run job K of the sweep DIR in this process (what the pool "
+                 "and each Slurm array task run)")
+      ->check(wholeIn(0, 1LL << 40));
+  CLI::App* status = app.add_subcommand("status",
+                                        "what is done, failures with their logs; "
+                                        "rewrites results.csv");
+  status->add_option("DIR", a->statusDir, "sweep directory")->required();
+  return [a, status] { return execute(*a, *status); };
 }
 
 }  // namespace rubble::app

@@ -16,7 +16,7 @@ namespace rubble::sim {
 
 Status runProcessPool(const std::vector<PoolTask>& tasks, int slots,
                       const std::function<void(const PoolEvent&)>& onEvent,
-                      const volatile std::sig_atomic_t* stop) {
+                      const std::atomic<bool>* stop) {
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
   bool forwarded = false;

@@ -3,7 +3,7 @@
 // N at once, each with its stdout and stderr appended to its own log file, and reports every
 // start and end. Processes, not threads: a job that crashes takes nothing else with it.
 
-#include <csignal>
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -28,11 +28,11 @@ struct PoolEvent {
 };
 
 /// Runs every task, `slots` at a time, in order; calls `onEvent` from this thread after each
-/// start and end. Once `*stop` is set (a signal handler's flag) no task starts any more and the
+/// start and end. Once `*stop` is set (by a signal handler) no task starts any more and the
 /// running ones get one SIGINT (rubble's runs checkpoint on it); returns once all have ended.
 /// A task that cannot be started is an error.
 Status runProcessPool(const std::vector<PoolTask>& tasks, int slots,
                       const std::function<void(const PoolEvent&)>& onEvent,
-                      const volatile std::sig_atomic_t* stop = nullptr);
+                      const std::atomic<bool>* stop = nullptr);
 
 }  // namespace rubble::sim

@@ -6,12 +6,12 @@
 #include <functional>
 
 #include "sim/analysis/angular_modes.h"
-#include "sim/io/atomic_file.h"
-#include "sim/observables.h"
-#include "sim/io/scene_io.h"
 #include "sim/analysis/series.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/scene_io.h"
 #include "sim/io/series_csv.h"
 #include "sim/io/trajectory.h"
+#include "sim/observables.h"
 #include "sim/world.h"
 
 namespace rubble::sim {
@@ -83,16 +83,15 @@ Status importRun(const SceneDef& scene, const ImportSource& src, const std::stri
   // Frames → trajectory.bin, on rubble's clock: step k is period k / S, k % S steps in; a
   // period end (k = (q + 1) S) belongs to quake q, as rubble records it.
   TrajectoryHeader header;
-  header.scene = scene.name;
-  header.backend = src.backend;
-  header.plan = "imported";
-  header.rAst = (*world)->rAst();
-  header.quakePeriod = scene.quake.period;
-  header.quakeDuration = scene.quake.duration;
+  header.pile.scene = scene.name;
+  header.pile.backend = src.backend;
+  header.pile.rAst = (*world)->rAst();
+  header.pile.quakePeriod = scene.quake.period;
+  header.pile.quakeDuration = scene.quake.duration;
+  header.pile.radius = model.radius;
+  header.pile.large = model.large;
   header.dt = dt;
   header.stepsPerPeriod = S;
-  header.radius = model.radius;
-  header.large = model.large;
   auto writer = TrajectoryWriter::create(dir + "/trajectory.bin", header);
   if (!writer) return writer.error();
   std::vector<SeriesRow> derived;
@@ -104,18 +103,11 @@ Status importRun(const SceneDef& scene, const ImportSource& src, const std::stri
                    std::to_string(f.size()) + " grains, the first " + std::to_string(n)};
     const GrainState s = stateOf(f);
     Snapshot snap;
-    snap.scene = scene.name;
-    snap.backend = src.backend;
     snap.periodEnd = f.step > 0 && f.step % S == 0;
     snap.quake = snap.periodEnd ? f.step / S - 1 : f.step / S;
     snap.stepInPeriod = snap.periodEnd ? S : f.step % S;
     snap.time = static_cast<double>(f.step) * dt;
     snap.bigPsi = normalizedPsi(model, s);
-    snap.rAst = header.rAst;
-    snap.quakePeriod = header.quakePeriod;
-    snap.quakeDuration = header.quakeDuration;
-    snap.radius = model.radius;
-    snap.large = model.large;
     snap.x = f.x;
     snap.y = f.y;
     snap.angle = f.angle.empty() ? std::vector<double>(n, 0.0) : f.angle;

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+
+#include "sim/io/atomic_file.h"
+#include "sim/io/export_formats.h"
 
 namespace rubble::sim {
 namespace {
@@ -29,7 +33,8 @@ void dataArray(std::string& out, const char* type, const char* name, int compone
 
 }  // namespace
 
-std::string toVtkPolyData(const Snapshot& s, std::int64_t step, const GrainVelocities* v) {
+std::string toVtkPolyData(const PileModel& m, const Snapshot& s, std::int64_t step,
+                          const GrainVelocities* v) {
   const std::size_t n = s.size();
   std::string out =
       "<?xml version=\"1.0\"?>\n"
@@ -60,9 +65,9 @@ std::string toVtkPolyData(const Snapshot& s, std::int64_t step, const GrainVeloc
          n, n);
   out += "      <PointData Scalars=\"radius\">\n";
   dataArray(out, "Float64", "radius", 1, n,
-            [&](std::size_t i, std::string& o) { append(o, "%.9g", s.radius[i]); });
+            [&](std::size_t i, std::string& o) { append(o, "%.9g", m.radius[i]); });
   dataArray(out, "Int32", "size_class", 1, n,
-            [&](std::size_t i, std::string& o) { append(o, "%d", s.large[i] ? 2 : 1); });
+            [&](std::size_t i, std::string& o) { append(o, "%d", m.large[i] ? 2 : 1); });
   dataArray(out, "Float64", "angle", 1, n,
             [&](std::size_t i, std::string& o) { append(o, "%.9g", s.angle[i]); });
   if (v) {
@@ -93,6 +98,34 @@ std::string toVtkCollection(const std::vector<VtkCollectionEntry>& entries) {
            e.file.c_str());
   out += "  </Collection>\n</VTKFile>\n";
   return out;
+}
+
+Status exportVtkCollection(const TrajectoryReader& run, const std::vector<std::size_t>& frames,
+                           const std::string& pvdPath, std::string& folder,
+                           const std::function<void(std::size_t, std::size_t)>& progress) {
+  namespace fs = std::filesystem;
+  const fs::path pvd(pvdPath);
+  const std::string folderName = pvd.stem().string() + "_vtp";
+  folder = (pvd.parent_path() / folderName).string();
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) return Error{"cannot create '" + folder + "': " + ec.message()};
+  std::vector<VtkCollectionEntry> entries;
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    auto snap = run.read(frames[n]);
+    if (!snap) return snap.error();
+    const std::int64_t step = absoluteStep(*snap, run.header().stepsPerPeriod);
+    char name[64];
+    std::snprintf(name, sizeof name, "step_%012lld.vtp", static_cast<long long>(step));
+    if (Status s = writeFileAtomic((fs::path(folder) / name).string(),
+                                   toVtkPolyData(run.header().pile, *snap, step));
+        !s)
+      return s;
+    entries.push_back({snap->time, (fs::path(folderName) / name).string()});
+    if (progress) progress(n + 1, frames.size());
+  }
+  // The collection last: a .pvd that exists lists only frames that are all there.
+  return writeFileAtomic(pvdPath, toVtkCollection(entries));
 }
 
 }  // namespace rubble::sim

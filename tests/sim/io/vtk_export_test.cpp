@@ -5,13 +5,18 @@
 namespace rubble::sim {
 namespace {
 
+PileModel model() {
+  PileModel m;
+  m.radius = {1.0, 0.5};
+  m.large = {1, 0};
+  return m;
+}
+
 Snapshot twoGrains() {
   Snapshot s;
   s.time = 37.5;
   s.quake = 2;
   s.bigPsi = 0.25;
-  s.radius = {1.0, 0.5};
-  s.large = {1, 0};
   s.x = {3.25, -10.5};
   s.y = {-4.0, 0.125};
   s.angle = {0.5, 6.0};
@@ -30,7 +35,7 @@ std::string arrayText(const std::string& doc, const std::string& name) {
 }
 
 TEST(VtkExport, PolyDataHasOneVertexPerGrainAndItsArrays) {
-  const std::string doc = toVtkPolyData(twoGrains(), 75000);
+  const std::string doc = toVtkPolyData(model(), twoGrains(), 75000);
   EXPECT_NE(doc.find("<VTKFile type=\"PolyData\""), std::string::npos);
   EXPECT_NE(doc.find("NumberOfPoints=\"2\" NumberOfVerts=\"2\""), std::string::npos);
   EXPECT_EQ(arrayText(doc, "TimeValue"), "37.5");
@@ -45,7 +50,7 @@ TEST(VtkExport, PolyDataHasOneVertexPerGrainAndItsArrays) {
 
 TEST(VtkExport, VelocitiesWhenGiven) {
   const GrainVelocities v{{0.5, -1.0}, {2.0, 0.25}, {3.0, -4.0}};
-  const std::string doc = toVtkPolyData(twoGrains(), 75000, &v);
+  const std::string doc = toVtkPolyData(model(), twoGrains(), 75000, &v);
   EXPECT_EQ(arrayText(doc, "velocity"), "0.5 2 0 -1 0.25 0");
   EXPECT_EQ(arrayText(doc, "angular_velocity"), "3 -4");
 }
