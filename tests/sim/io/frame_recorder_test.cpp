@@ -8,8 +8,8 @@
 
 #include <filesystem>
 
-#include "sim/io/atomic_file.h"
 #include "sim/io/run_loop.h"
+#include "sim/io/atomic_file.h"
 #include "sim/io/trajectory.h"
 
 namespace rubble::sim {
