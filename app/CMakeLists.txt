@@ -17,6 +17,7 @@ add_library(rubble_app STATIC
   run_command.cpp
   shell_command.cpp
   shell_session.cpp
+  shell_views.cpp
   sweep_command.cpp
 )
 rubble_expose_headers(rubble_app app)
