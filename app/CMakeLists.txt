@@ -7,6 +7,8 @@ add_library(rubble_app STATIC
   command.cpp
   compare_command.cpp
   export_command.cpp
+  export_lammps_command.cpp
+  import_command.cpp
   keys_command.cpp
   options.cpp
   plot_command.cpp
@@ -16,6 +18,7 @@ add_library(rubble_app STATIC
   shell_command.cpp
   shell_session.cpp
   shell_views.cpp
+  sweep_command.cpp
 )
 rubble_expose_headers(rubble_app app)
 target_link_libraries(rubble_app PUBLIC rubble_io rubble_plot CLI11::CLI11)

@@ -46,5 +46,8 @@ Action defineMovie(CLI::App& app);
 Action defineExport(CLI::App& app);
 Action defineShell(CLI::App& app);
 Action defineCompare(CLI::App& app);
+Action defineExportLammps(CLI::App& app);
+Action defineImport(CLI::App& app);
+Action defineSweep(CLI::App& app);
 
 }  // namespace rubble::app

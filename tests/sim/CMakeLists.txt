@@ -5,6 +5,8 @@ rubble_test(sim_unit_tests
     quake_schedule_test.cpp
     io/atomic_file_test.cpp
     io/export_formats_test.cpp
+    io/vtk_export_test.cpp
+    io/sweep_spec_test.cpp
     placement_test.cpp
     random_test.cpp
     observables_test.cpp
