@@ -44,6 +44,7 @@ struct MovieWriter::Av {
 };
 
 MovieWriter::~MovieWriter() {
+  stopWorker();
   if (!finished_ && av_) {
     av_.reset();
     std::remove(tmpPath_.c_str());
@@ -114,25 +115,72 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
   if (!av.sws) return sim::Error{"libswscale cannot convert RGBA to YUV 4:2:0"};
   const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
   sws_setColorspaceDetails(av.sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  w->worker_ = std::thread(&MovieWriter::work, w.get());
   return w;
 }
 
+void MovieWriter::work() {
+  std::int64_t pts = 0;
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    changed_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // closing, and nothing left
+    Image frame = std::move(queue_.front());
+    queue_.pop_front();
+    const bool failed = !error_;
+    lock.unlock();
+    sim::Status s = failed ? sim::okStatus() : encode(frame, pts++);
+    lock.lock();
+    if (!s && error_) error_ = s;
+    spare_.push_back(std::move(frame));
+    changed_.notify_all();
+  }
+}
+
+void MovieWriter::stopWorker() {
+  if (!worker_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  worker_.join();
+}
+
 sim::Status MovieWriter::addFrame(const Image& image) {
-  if (finished_) return sim::Error{"movie '" + path_ + "' is already finished"};
+  if (finished_ || !worker_.joinable())
+    return sim::Error{"movie '" + path_ + "' is already finished"};
   if (image.width != options_.width || image.height != options_.height)
     return sim::Error{"movie frame of " + std::to_string(image.width) + "x" +
                       std::to_string(image.height) + " px, the movie is " +
                       std::to_string(options_.width) + "x" + std::to_string(options_.height)};
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < kQueueDepth || !error_; });
+  if (!error_) return error_;
+  Image copy;
+  if (!spare_.empty()) {
+    copy = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  copy.width = image.width;
+  copy.height = image.height;
+  copy.rgba.assign(image.rgba.begin(), image.rgba.end());
+  queue_.push_back(std::move(copy));
+  ++frames_;
+  changed_.notify_all();
+  return sim::okStatus();
+}
+
+sim::Status MovieWriter::encode(const Image& image, std::int64_t pts) {
   Av& av = *av_;
   if (int err = av_frame_make_writable(av.frame); err < 0)
     return sim::Error{"video frame not writable: " + avError(err)};
   const std::uint8_t* src[1] = {image.rgba.data()};
   const int srcStride[1] = {image.stride()};
   sws_scale(av.sws, src, srcStride, 0, image.height, av.frame->data, av.frame->linesize);
-  av.frame->pts = frames_;
+  av.frame->pts = pts;
   if (int err = avcodec_send_frame(av.codec, av.frame); err < 0)
-    return sim::Error{"encoding frame " + std::to_string(frames_) + " failed: " + avError(err)};
-  ++frames_;
+    return sim::Error{"encoding frame " + std::to_string(pts) + " failed: " + avError(err)};
   return drain();
 }
 
@@ -155,6 +203,8 @@ sim::Status MovieWriter::drain() {
 
 sim::Status MovieWriter::finish() {
   if (finished_) return sim::okStatus();
+  stopWorker();  // every queued frame encoded
+  if (!error_) return error_;
   Av& av = *av_;
   if (int err = avcodec_send_frame(av.codec, nullptr); err < 0)
     return sim::Error{"cannot flush the encoder: " + avError(err)};

@@ -2,11 +2,18 @@
 // H.264 MP4 movies through libavcodec/libavformat (Debian 12: ffmpeg 5.1, encoder libx264).
 // Frames are RGBA images, converted to YUV 4:2:0 (BT.709, limited range) with libswscale.
 // The file is written beside the target and renamed into place by finish(): a failed or
-// interrupted movie never leaves a half-written file under the requested name.
+// interrupted movie never leaves a half-written file under the requested name. Conversion and
+// encoding run on a worker thread fed through a short queue, so the caller renders frame k + 1
+// while frame k is encoded (the same frames in the same order: the same file).
 
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "render/image.h"
 #include "sim/result.h"
@@ -34,7 +41,8 @@ class MovieWriter {
   MovieWriter(const MovieWriter&) = delete;
   MovieWriter& operator=(const MovieWriter&) = delete;
 
-  /// Encodes one frame; it must have the movie's size.
+  /// Queues one frame for encoding (copied; waits while the queue is full); it must have the
+  /// movie's size. Returns the first encoding error of an earlier frame, if any.
   sim::Status addFrame(const Image& frame);
   /// Drains the encoder, writes the trailer and renames the file into place.
   sim::Status finish();
@@ -43,13 +51,26 @@ class MovieWriter {
 
  private:
   MovieWriter() = default;
+  sim::Status encode(const Image& frame, std::int64_t pts);
   sim::Status drain();
+  void work();
+  void stopWorker();
   struct Av;
   std::unique_ptr<Av> av_;
   std::string path_, tmpPath_;
   MovieOptions options_;
   std::int64_t frames_ = 0;
   bool finished_ = false;
+  // The encoder thread and its queue; every libav call after open() happens on it (or after it
+  // is joined), so libav is never entered from two threads.
+  static constexpr std::size_t kQueueDepth = 2;
+  std::thread worker_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Image> queue_;   // frames waiting for the encoder
+  std::vector<Image> spare_;  // buffers to reuse
+  bool closing_ = false;
+  sim::Status error_ = sim::okStatus();  // the first encoding error
 };
 
 }  // namespace rubble::render
