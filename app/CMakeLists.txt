@@ -14,6 +14,8 @@ add_library(rubble_app STATIC
   command.cpp
   compare_command.cpp
   export_command.cpp
+  export_lammps_command.cpp
+  import_command.cpp
   keys_command.cpp
   line_editor.cpp
   options.cpp
@@ -25,6 +27,7 @@ add_library(rubble_app STATIC
   shell_completion.cpp
   shell_session.cpp
   shell_views.cpp
+  sweep_command.cpp
 )
 rubble_expose_headers(rubble_app app)
 find_package(PkgConfig REQUIRED)

@@ -14,6 +14,9 @@ packages=(
   libplplot-dev plplot-driver-cairo            # plots (PNG, SVG, PDF)
   libcpp-httplib-dev libreadline-dev           # rubble view (HTTP server); the shell's prompt
   tmux chromium                                # the shell's terminal test; the browser test
+  slurm-wlm munge                              # tests -L slurm: a one-node cluster (scripts/slurm)
+  python3-ase python3-paraview paraview xvfb   # exports read by ASE and ParaView (tests)
+  lammps openmpi-bin                           # export-lammps decks run by LAMMPS (tests, bench)
 )
 # Node.js runs the browser test's driver (playwright-core). A machine that already has a node and
 # npm (another distribution's packages) keeps them: Debian's npm would conflict with those.

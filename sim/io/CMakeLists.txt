@@ -9,19 +9,27 @@ add_library(rubble_io STATIC
   compare_files.cpp
   comparison.cpp
   export_formats.cpp
+  frame_import.cpp
   frame_plan.cpp
   frame_recorder.cpp
   frame_select.cpp
   json.cpp
+  lammps_deck.cpp
   number_format.cpp
+  process_pool.cpp
   report_files.cpp
   run_directory.cpp
+  run_import.cpp
   run_loop.cpp
   scene_io.cpp
   scene_params.cpp
   series_csv.cpp
   summary.cpp
+  sweep_dir.cpp
+  sweep_slurm.cpp
+  sweep_spec.cpp
   trajectory.cpp
+  vtk_export.cpp
 )
 rubble_expose_headers(rubble_io sim/io)
 target_link_libraries(rubble_io PUBLIC rubble_analysis nlohmann_json::nlohmann_json
