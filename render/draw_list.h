@@ -61,6 +61,15 @@ struct TextItem {
   TextAnchor anchor = TextAnchor::TopLeft;
 };
 
+/// A rectangle that clips the disks and lines listed before `disksEnd` and `linesEnd` (and after
+/// the previous region's ends): the grains of a zoomed panel stay inside it. Items after the
+/// last region are not clipped.
+struct ClipRegion {
+  float x = 0, y = 0, w = 0, h = 0;  ///< the rectangle [px]
+  std::size_t disksEnd = 0;          ///< one past the last disk it clips
+  std::size_t linesEnd = 0;          ///< one past the last line it clips
+};
+
 /// Everything drawn in one image, in drawing order: background, disks, lines, texts.
 struct DrawList {
   int width = 0, height = 0;     ///< image size [px]
@@ -69,6 +78,7 @@ struct DrawList {
   std::vector<DiskItem> disks;
   std::vector<LineItem> lines;  ///< force chains, colour bar, ticks (drawn over the disks)
   std::vector<TextItem> texts;
+  std::vector<ClipRegion> clips;  ///< panels, in item order; empty: nothing clipped
 
   /// Adds an axis-aligned filled rectangle as one thick segment.
   void addRect(float x0, float y0, float x1, float y1, Color color);

@@ -69,6 +69,8 @@ sim::Result<DrawList> buildFigure(const std::vector<sim::PileFrame>& panels,
     else
       addGrains(list, panel, map, colormap, scale, style.panel);
     addForceChains(list, panel, map, style.panel);
+    const Rect& r = map.rect;
+    list.clips.push_back({r.x, r.y, r.w, r.h, list.disks.size(), list.lines.size()});
     addOverlays(list, panel, map.rect, labels[static_cast<std::size_t>(k)], style.panel);
   }
   if (style.colorBar) {

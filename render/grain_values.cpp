@@ -76,7 +76,8 @@ double roundUp(double v) {
 sim::Result<GrainValues> grainValues(ColorBy mode, const std::vector<ValueInputs>& panels) {
   GrainValues out;
   if (mode == ColorBy::Size) return sim::Error{"colour by size uses the radius scale"};
-  double largest = 0.0;
+  std::vector<double>
+      magnitudes;  // of every finite value: the scale's top is their 99th percentile
   bool exact = true;
   double interval = 0.0;
   for (const ValueInputs& p : panels) {
@@ -109,10 +110,19 @@ sim::Result<GrainValues> grainValues(ColorBy mode, const std::vector<ValueInputs
         break;
     }
     for (double x : v)
-      if (std::isfinite(x)) largest = std::max(largest, std::abs(x));
+      if (std::isfinite(x)) magnitudes.push_back(std::abs(x));
     out.perPanel.push_back(std::move(v));
   }
-  const double top = roundUp(largest);
+  // A few grains flung off by a quake would otherwise set the scale and leave the rest of the pile
+  // in one colour: the top is the 99th percentile of the magnitudes, rounded up; faster grains
+  // take the end colour.
+  double top = 1.0;
+  if (!magnitudes.empty()) {
+    const std::size_t k = (magnitudes.size() * 99) / 100;
+    std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(k),
+                     magnitudes.end());
+    top = roundUp(magnitudes[std::min(k, magnitudes.size() - 1)]);
+  }
   switch (mode) {
     case ColorBy::Population:
       out.scale = {0.0, 1.0};
@@ -120,15 +130,15 @@ sim::Result<GrainValues> grainValues(ColorBy mode, const std::vector<ValueInputs
       break;
     case ColorBy::Speed:
       out.scale = {0.0, top};
-      out.title = exact ? "speed\n[m/s]" : "speed [m/s]\nmean over\n" + seconds(interval);
+      out.title = exact ? "speed\n[m/s]" : "speed\n[m/s]\nover\n" + seconds(interval);
       break;
     case ColorBy::Spin:
       out.scale = {-top, top};
-      out.title = exact ? "spin\n[rad/s]" : "spin [rad/s]\nmean over\n" + seconds(interval);
+      out.title = exact ? "spin\n[rad/s]" : "spin\n[rad/s]\nover\n" + seconds(interval);
       break;
     case ColorBy::Displacement:
       out.scale = {0.0, top};
-      out.title = "moved [m]\nsince\n" + (panels.empty() ? std::string() : panels[0].referenceName);
+      out.title = "moved\n[m] from\n" + (panels.empty() ? std::string() : panels[0].referenceName);
       break;
     case ColorBy::Size:
       break;

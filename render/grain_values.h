@@ -43,9 +43,9 @@ struct ValueInputs {
 };
 
 /// The values, scale and colour-bar title of every panel for `mode` (not Size, which colours by
-/// radius). Scales are shared by the panels: [0, a round maximum] for speed and displacement,
-/// symmetric about 0 for spin, [0, 1] for the population. Errors: a rate without an earlier
-/// frame or velocities, a displacement without a reference.
+/// radius). Scales are shared by the panels: [0, the 99th percentile rounded up] for speed and
+/// displacement, symmetric about 0 for spin, [0, 1] for the population. Errors: a rate without an
+/// earlier frame or velocities, a displacement without a reference.
 sim::Result<GrainValues> grainValues(ColorBy mode, const std::vector<ValueInputs>& panels);
 
 /// |r_b − r_a| / (t_b − t_a) per grain [m/s]: the mean speed between two frames.

@@ -3,6 +3,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
@@ -205,14 +206,36 @@ struct Attribute {
   std::size_t offset;
 };
 
-void bindInstances(GLuint buffer, GLsizei stride, std::initializer_list<Attribute> attributes) {
+// Points the attributes at instances `first`, `first` + 1, … of the buffer.
+void bindInstances(GLuint buffer, GLsizei stride, std::initializer_list<Attribute> attributes,
+                   std::size_t first = 0) {
   glBindBuffer(GL_ARRAY_BUFFER, buffer);
   for (const Attribute& a : attributes) {
     glEnableVertexAttribArray(a.location);
     glVertexAttribPointer(a.location, a.components, a.type, a.normalised, stride,
-                          reinterpret_cast<const void*>(a.offset));
+                          reinterpret_cast<const void*>(a.offset + first * stride));
     glVertexAttribDivisor(a.location, 1);
   }
+}
+
+// Draws instances [0, count) as the clip regions say: each region's range inside its scissor
+// rectangle (window rows are image rows here), the rest unclipped. `end` reads a region's end.
+template <typename Draw, typename End>
+void drawClipped(std::size_t count, const std::vector<ClipRegion>& clips, End end, Draw draw) {
+  std::size_t start = 0;
+  for (const ClipRegion& c : clips) {
+    const std::size_t stop = std::min(end(c), count);
+    if (stop > start) {
+      glEnable(GL_SCISSOR_TEST);
+      const GLint x = static_cast<GLint>(std::floor(c.x)), y = static_cast<GLint>(std::floor(c.y));
+      glScissor(x, y, static_cast<GLsizei>(std::ceil(c.x + c.w)) - x,
+                static_cast<GLsizei>(std::ceil(c.y + c.h)) - y);
+      draw(start, stop - start);
+      glDisable(GL_SCISSOR_TEST);
+      start = stop;
+    }
+  }
+  if (count > start) draw(start, count - start);
 }
 
 }  // namespace
@@ -274,7 +297,9 @@ sim::Status Renderer::render(const DrawList& list) {
   for (const LineItem& l : list.lines)
     lines.push_back({l.x0, l.y0, l.x1, l.y1, l.halfWidth, 0, 0, l.gradient ? 1.0f : 0.0f,
                      toRgba8(l.color), toRgba8(l.gradient ? l.endColor : l.color)});
-  drawLines(lines.data(), lines.size(), false);
+  drawClipped(
+      lines.size(), list.clips, [](const ClipRegion& c) { return c.linesEnd; },
+      [&](std::size_t first, std::size_t n) { drawLines(lines.data() + first, n, false); });
   drawTexts(list);
   glFinish();
   if (GLenum e = glGetError(); e != GL_NO_ERROR)
@@ -301,11 +326,16 @@ void Renderer::drawDisks(const DrawList& list) {
   glBindBuffer(GL_ARRAY_BUFFER, diskBuffer_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(DiskInstance)),
                instances.data(), GL_STREAM_DRAW);
-  bindInstances(diskBuffer_, sizeof(DiskInstance),
-                {{0, 4, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x)},
-                 {1, 1, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, mark)},
-                 {2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill)}});
-  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances.size()));
+  drawClipped(
+      instances.size(), list.clips, [](const ClipRegion& c) { return c.disksEnd; },
+      [&](std::size_t first, std::size_t n) {
+        bindInstances(diskBuffer_, sizeof(DiskInstance),
+                      {{0, 4, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x)},
+                       {1, 1, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, mark)},
+                       {2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill)}},
+                      first);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+      });
 }
 
 void Renderer::drawLines(const void* instances, std::size_t count, bool textured) {

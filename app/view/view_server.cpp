@@ -283,6 +283,9 @@ struct ViewServer::Impl {
       http.Get(path, handler);
       if (path == "/index.html") http.Get("/", handler);
     }
+    // Browsers ask for an icon on their own; none is no error.
+    http.Get("/favicon.ico",
+             [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
     http.Get("/api/info", [this](const httplib::Request& req, httplib::Response& res) {
       if (!onlyToken(req, res)) return;
       sendJson(res, info());

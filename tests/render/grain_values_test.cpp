@@ -54,7 +54,7 @@ TEST(GrainValues, ScalesAreSharedRoundAndTitled) {
   EXPECT_NEAR(speed->perPanel[1][1], 0.4, 1e-9);
   EXPECT_DOUBLE_EQ(speed->scale.lo, 0.0);
   EXPECT_DOUBLE_EQ(speed->scale.hi, 2.0);  // 1.2 rounded up
-  EXPECT_EQ(speed->title, "speed [m/s]\nmean over\n0.25 s");
+  EXPECT_EQ(speed->title, "speed\n[m/s]\nover\n0.25 s");
   // A live world's velocities are taken as they are, and say so.
   const std::vector<double> exact{0.03, 0.07}, spin{-0.3, 0.1};
   ValueInputs live{&a.model, &a.frame};
@@ -72,6 +72,21 @@ TEST(GrainValues, ScalesAreSharedRoundAndTitled) {
   auto pop = grainValues(ColorBy::Population, {live});
   ASSERT_TRUE(pop);
   EXPECT_EQ(pop->perPanel[0], (std::vector<double>{0, 1}));
+}
+
+TEST(GrainValues, AFewOutliersDoNotSetTheScale) {
+  // 200 grains at 0.01 m/s and one flung off at 3 m/s: the scale tops at 0.01 (the 99th
+  // percentile), not 5.
+  std::vector<testing::Grain> grains(201, {0, 0, 0.5, false});
+  auto a = makeSnapshot(grains);
+  std::vector<double> speed(201, 0.01);
+  speed[7] = 3.0;
+  ValueInputs live{&a.model, &a.frame};
+  live.speed = &speed;
+  auto v = grainValues(ColorBy::Speed, {live});
+  ASSERT_TRUE(v);
+  EXPECT_DOUBLE_EQ(v->scale.hi, 0.01);
+  EXPECT_DOUBLE_EQ(v->perPanel[0][7], 3.0);  // the value itself is kept (it takes the end colour)
 }
 
 TEST(GrainValues, RefusesWhatItCannotCompute) {

@@ -206,6 +206,41 @@ TEST_F(RendererTest, TheColourBarShowsTheColormapRowByRowWithoutSeams) {
   EXPECT_EQ(checked, 280);
 }
 
+TEST_F(RendererTest, ClipRegionsKeepAPanelsGrainsInside) {
+  // Two disks and a segment straddling x = 40: the first disk and the segment are clipped to the
+  // left half (a zoomed panel), the second disk, listed after the region, is not.
+  DrawList list;
+  list.width = 80;
+  list.height = 40;
+  list.background = {1, 1, 1, 1};
+  const Color red{1, 0, 0, 1}, blue{0, 0, 1, 1};
+  DiskItem a;
+  a.x = 40;
+  a.y = 10;
+  a.r = 8;
+  a.fill = red;
+  list.disks.push_back(a);
+  LineItem l;
+  l.x0 = 20;
+  l.x1 = 60;
+  l.y0 = l.y1 = 20;
+  l.halfWidth = 2;
+  l.color = blue;
+  list.lines.push_back(l);
+  list.clips.push_back({0, 0, 40, 40, 1, 1});
+  DiskItem b = a;
+  b.y = 30;
+  list.disks.push_back(b);
+  const Image& im = draw(list);
+  const Rgba8 white = toRgba8(list.background);
+  EXPECT_TRUE(near(im.at(37, 10), toRgba8(red), 1));  // inside the region
+  EXPECT_TRUE(near(im.at(43, 10), white, 0));         // cut off at x = 40
+  EXPECT_TRUE(near(im.at(37, 20), toRgba8(blue), 1));
+  EXPECT_TRUE(near(im.at(43, 20), white, 0));
+  EXPECT_TRUE(near(im.at(43, 30), toRgba8(red), 1));  // after the region: whole
+  EXPECT_TRUE(near(im.at(37, 30), toRgba8(red), 1));
+}
+
 TEST_F(RendererTest, SizesChangeBetweenFrames) {
   for (int size : {32, 200, 48}) {
     DrawList list;

@@ -329,7 +329,18 @@ async function save(path, extra, what) {
   $('downloads').appendChild(note);
 }
 
+// Each mode's colormap until the user picks one: the paper's diverging red-blue for size,
+// population and spin (signed), a sequential ramp for speed and displacement (magnitudes).
+const modeColormap = {size: 'redblue', population: 'redblue', spin: 'redblue',
+                      speed: 'cubehelix', displacement: 'cubehelix'};
+let colormapChosen = false;
+
 function setup() {
+  $('cmap').addEventListener('change', () => { colormapChosen = true; });
+  $('color').addEventListener('change', () => {
+    const wanted = modeColormap[$('color').value];
+    if (!colormapChosen && state.info.colormaps.includes(wanted)) $('cmap').value = wanted;
+  });
   for (const id of ['color', 'cmap', 'marks', 'chains', 'overlays', 'bar', 'since', 'lossless'])
     $(id).addEventListener('change', () => {
       $('since-row').hidden = $('color').value !== 'displacement';
