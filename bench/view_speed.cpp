@@ -11,7 +11,9 @@
 //     --frames-quakes 5 --frames-every 0.25s
 
 #include <httplib.h>
+#include <sys/resource.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -32,6 +34,15 @@ using namespace rubble;
 
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+// CPU time of the whole process, every thread (llvmpipe's rasterisers, the server's) [s]: on a
+// shared machine it grows far less with other programs' load than wall time does.
+double processCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 int servedFrames(const std::string& run) {
@@ -56,26 +67,30 @@ int servedFrames(const std::string& run) {
   };
   get(0, "&w=64&h=64");  // connection and renderer warm
   // Each (frame, colour mode) once: nothing comes from the cache.
-  std::vector<double> ms;
-  std::size_t bytes = 0;
-  const auto t0 = Clock::now();
-  for (const char* mode : {"size", "population"})
-    for (std::size_t f = 0; f < frames; ++f) {
-      const auto a = Clock::now();
-      bytes += get(f, std::string("&w=1024&h=1024&color=") + mode);
-      ms.push_back(1e3 * seconds(a, Clock::now()));
-    }
-  const double total = seconds(t0, Clock::now());
-  std::sort(ms.begin(), ms.end());
-  std::printf("| frame served, 1000 grains, 1024x1024 PNG | %zu requests | median %.1f ms | "
-              "p90 %.1f ms | %.1f frames/s sequential | %.0f kB each |\n",
-              ms.size(), ms[ms.size() / 2], ms[ms.size() * 9 / 10],
-              static_cast<double>(ms.size()) / total,
-              static_cast<double>(bytes) / 1e3 / static_cast<double>(ms.size()));
+  for (const char* format : {"jpeg", "png"}) {
+    std::vector<double> ms;
+    std::size_t bytes = 0;
+    const auto t0 = Clock::now();
+    const double cpu0 = processCpuSeconds();
+    for (const char* mode : {"size", "population"})
+      for (std::size_t f = 0; f < frames; ++f) {
+        const auto a = Clock::now();
+        bytes += get(f, std::string("&w=1024&h=1024&fmt=") + format + "&color=" + mode);
+        ms.push_back(1e3 * seconds(a, Clock::now()));
+      }
+    const double total = seconds(t0, Clock::now()), cpu = processCpuSeconds() - cpu0;
+    std::sort(ms.begin(), ms.end());
+    const double n = static_cast<double>(ms.size());
+    std::printf(
+        "| frame served, 1000 grains, 1024x1024, %s | %zu requests | wall median %.1f ms, "
+        "p90 %.1f ms | CPU %.1f ms per frame (all threads) | %.1f frames/s | %.0f kB |\n",
+        format, ms.size(), ms[ms.size() / 2], ms[ms.size() * 9 / 10], 1e3 * cpu / n, n / total,
+        static_cast<double>(bytes) / 1e3 / n);
+  }
   // Playback at the page's size (a 1400x900 window leaves a ~1080x810 stage).
   const auto p0 = Clock::now();
   std::size_t n = 0;
-  for (std::size_t f = 0; f < frames; ++f, ++n) get(f, "&w=1080&h=810&color=speed");
+  for (std::size_t f = 0; f < frames; ++f, ++n) get(f, "&w=1080&h=810&color=speed&since=0");
   std::printf("| playback, 1080x810, colour by speed | %zu frames | %.1f frames/s |\n", n,
               static_cast<double>(n) / seconds(p0, Clock::now()));
   (*server)->stop();
@@ -84,9 +99,9 @@ int servedFrames(const std::string& run) {
 
 // µs per step of a live run of `quakes` quakes, with or without a viewer fetching frames.
 double liveRun(const sim::SceneDef& scene, long quakes, bool viewer, int round) {
-  const std::string dir = (std::filesystem::temp_directory_path() /
-                           ("rubble_view_bench_live_" + std::to_string(round)))
-                              .string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("rubble_view_bench_live_" + std::to_string(round)))
+          .string();
   sim::RunRequest req;
   req.scene = scene;
   req.sceneSource = "bench";

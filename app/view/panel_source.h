@@ -57,6 +57,8 @@ class PanelSource {
   virtual std::uint64_t version() const = 0;
   /// Half-width of a window holding every grain of every frame so far [m] (a fixed view).
   virtual double extent() const = 0;
+  /// Whether frames keep coming (a live world): the page then polls and follows them.
+  virtual bool growing() const { return false; }
   /// The trajectory behind a recorded run (side-by-side matching), else nullptr.
   virtual const sim::TrajectoryReader* trajectory() const { return nullptr; }
 };
@@ -88,6 +90,7 @@ class LiveFeed : public PanelSource {
   std::vector<sim::SeriesRow> series() const override;
   std::uint64_t version() const override;
   double extent() const override;
+  bool growing() const override { return true; }
 
  private:
   struct Published {

@@ -208,6 +208,9 @@ struct ViewServer::Impl {
                            {"version", s->version()},
                            {"frames", frames}});
     }
+    bool growing = false;
+    for (const PanelSource* s : sources) growing |= s->growing();
+    j["growing"] = growing;
     j["colormaps"] = colormapNames;
     j["modes"] = {"size", "speed", "spin", "displacement", "population"};
     const render::View v = fittedView(sources);
@@ -515,6 +518,7 @@ sim::Result<std::unique_ptr<ViewServer>> ViewServer::create(
   impl->worker = std::move(*worker);
   impl->http.new_task_queue = [n = config.threads] { return new httplib::ThreadPool(n); };
   impl->http.set_keep_alive_max_count(1000);  // a page fetches frame after frame on one socket
+  impl->http.set_keep_alive_timeout(2);       // but an idle one frees its thread soon
   if (config.port == 0) {
     impl->port = impl->http.bind_to_any_port(config.host);
     if (impl->port < 0) return sim::Error{"cannot listen on " + config.host};

@@ -133,7 +133,7 @@ function tick() {
   const interval = 1000 / Number($('speed').value);
   if (!state.inFlight) {
     if (state.frame >= frames().length - 1) {
-      if (!state.info.live) { play(false); return; }
+      if (!state.info.growing) { play(false); return; }
     } else {
       goTo(state.frame + 1);
       const now = performance.now();
@@ -281,6 +281,7 @@ async function loadInfo() {
   }
   $('slider').max = Math.max(0, frames().length - 1);
   $('live').hidden = !info.live;
+  $('follow-row').hidden = !info.growing;
   if (info.live) {
     $('live-state').textContent = `${info.live.state} at quake ${info.live.quake} of ${info.live.target}` +
       (info.live.message ? ` · ${info.live.message}` : '') +
@@ -385,6 +386,6 @@ function setup() {
   setup();
   if (!(await loadInfo())) return;
   await loadSeries();
-  if (state.info.live) { poll(); return; }
+  if (state.info.growing) { poll(); return; }
   goTo(0);
 })();

@@ -118,6 +118,7 @@ TEST_F(ViewServerTest, FramesAreRenderedAtTheAskedSizeWithTheirLayout) {
   auto j = parse(info->body);
   ASSERT_TRUE(j);
   ASSERT_EQ((*j)["runs"].size(), 1u);
+  EXPECT_EQ((*j)["growing"], false);
   EXPECT_EQ((*j)["runs"][0]["grains"], 100);
   EXPECT_EQ((*j)["runs"][0]["frames"].size(), 11u);  // period ends 0..3 and 7 during quake 1
   auto jpeg = c.Get(withToken("/api/frame?frame=3&w=320&h=200"));
@@ -306,6 +307,11 @@ TEST(LiveFeed, ShowsAWorldWithItsExactVelocities) {
   httplib::Client client("127.0.0.1", (*s)->port());
   auto r = client.Get("/api/frame?frame=1&w=200&h=160&color=speed&token=" + (*s)->token());
   EXPECT_EQ(r->status, 200);
+  // Its frames keep coming: the page is told to poll and follow them.
+  auto info = parse(client.Get("/api/info?token=" + (*s)->token())->body);
+  ASSERT_TRUE(info);
+  EXPECT_EQ((*info)["growing"], true);
+  EXPECT_EQ((*info)["live"], nullptr);  // but nothing for its live buttons to steer
   // Not a live run: the page's run/pause buttons are refused.
   EXPECT_EQ(client.Post("/api/live/run?token=" + (*s)->token())->status, 409);
   (*s)->stop();
