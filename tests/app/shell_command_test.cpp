@@ -71,4 +71,48 @@ TEST_F(ShellCommand, SetRefusesWhatTheRunningPileHasFixed) {
   EXPECT_NE(r.output.find("step 5000/5000"), std::string::npos) << r.output;  // 2 s at 4e-4 s
 }
 
+TEST_F(ShellCommand, SavesARunThatResumesAndAStateCheckpoint) {
+  // save DIR only at a period end; the directory then continues under rubble run --resume to the
+  // same series as an uninterrupted run of the same scene.
+  const fs::path script = dir / "save.txt";
+  const std::string saved = (dir / "saved").string(), cp = (dir / "now.bin").string();
+  std::ofstream(script) << "load " << scene << "\nstep 10\nsave " << saved << "\ncheckpoint " << cp
+                        << "\nrun 2\nsave " << saved << "\nsave " << saved << "\n";
+  Ran r = rubble("shell < " + script.string());
+  EXPECT_EQ(r.code, 1) << r.output;  // the first and the last save are refused
+  EXPECT_NE(r.output.find("run to one first"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("already holds a run"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(cp));
+  ASSERT_TRUE(fs::exists(fs::path(saved) / "checkpoint.bin")) << r.output;
+  Ran resumed = rubble("run --resume --out " + saved + " --quakes 3");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  const std::string plain = (dir / "plain").string();
+  ASSERT_EQ(rubble("run " + scene + " --quakes 3 --out " + plain).code, 0);
+  // The shell's step 10 changed nothing the run reaches differently: same rows, same bits.
+  EXPECT_EQ(slurp(fs::path(saved) / "series.csv"), slurp(fs::path(plain) / "series.csv"));
+}
+
+TEST_F(ShellCommand, SwitchesBackendAndRecordsAMovie) {
+  const fs::path script = dir / "record.txt";
+  const std::string movie = (dir / "m.mp4").string();
+  std::ofstream(script) << "load " << scene << "\nrun 1\n"
+#if RUBBLE_TEST_HAVE_RENDER
+                        << "record start " << movie << " 5\nrun 2\nrecord stop\n"
+#endif
+#if RUBBLE_TEST_HAVE_BOX2D
+                        << "backend box2d\nrun 1\nstatus\n"
+#endif
+                        << "backend nosuch\nrecord stop\n";
+  Ran r = rubble("shell < " + script.string());
+  EXPECT_EQ(r.code, 1) << r.output;  // the unknown backend and the second stop
+  EXPECT_NE(r.output.find("not recording"), std::string::npos) << r.output;
+#if RUBBLE_TEST_HAVE_RENDER
+  EXPECT_NE(r.output.find("wrote " + movie + " (3 frames)"), std::string::npos) << r.output;
+  EXPECT_GT(fs::file_size(movie), 1000u);
+#endif
+#if RUBBLE_TEST_HAVE_BOX2D
+  EXPECT_NE(r.output.find("(box2d)"), std::string::npos) << r.output;
+#endif
+}
+
 }  // namespace
