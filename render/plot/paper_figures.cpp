@@ -5,8 +5,10 @@
 #include <map>
 #include <set>
 
+#include "sim/analysis/seed_stats.h"
 #include "sim/analysis/segregation_fit.h"
 #include "sim/io/number_format.h"
+#include "sim/io/point_table.h"
 
 namespace rubble::render::plot {
 namespace {
@@ -17,33 +19,49 @@ double strength(const sim::RunRecord& r) {
 
 std::string fmt(double v, const char* f = "%.3g") { return sim::formatNumber(v, f); }
 
-// Groups runs by a key (e.g. μ) into one series per group, ordered by x.
+// Groups runs by a key (e.g. μ) into one series per group, ordered by x. The seeds of one
+// parameter point (sim/io/point_table.h) become one point: the means of x and y, with error bars
+// of ± the standard error of y over the seeds that have a value.
 template <class KeyFn, class XFn, class YFn>
 std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
                             const std::string& keyName, KeyFn key, XFn x, YFn y, Marker marker) {
-  std::map<double, Series> groups;
+  std::map<double, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>>
+      groups;
   for (const sim::RunRecord* r : runs) {
     const double k = key(*r), xv = x(*r), yv = y(*r);
     if (!std::isfinite(xv) || !std::isfinite(yv)) continue;
-    Series& s = groups[k];
-    s.label = keyName.empty() ? "" : keyName + " = " + fmt(k);
-    s.x.push_back(xv);
-    s.y.push_back(yv);
-    s.marker = marker;
+    auto& [xs, ys] = groups[k][sim::pointKey(r->scene)];
+    xs.push_back(xv);
+    ys.push_back(yv);
   }
   std::vector<Series> out;
   int colour = 0;
-  for (auto& [k, s] : groups) {
-    std::vector<std::size_t> order(s.x.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return s.x[a] < s.x[b]; });
-    Series sorted = s;
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      sorted.x[i] = s.x[order[i]];
-      sorted.y[i] = s.y[order[i]];
+  for (auto& [k, points] : groups) {
+    struct Point {
+      double x, y, se;
+      int n;
+    };
+    std::vector<Point> pts;
+    bool seeds = false;
+    for (auto& [pk, xy] : points) {
+      const sim::SeedStats sx = sim::seedStats(xy.first), sy = sim::seedStats(xy.second);
+      pts.push_back({sx.mean, sy.mean, sy.standardError(), sy.n});
+      seeds = seeds || sy.n > 1;
     }
-    sorted.colour = colour++;
-    out.push_back(sorted);
+    std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
+    Series s;
+    s.label = keyName.empty() ? "" : keyName + " = " + fmt(k);
+    s.marker = marker;
+    s.colour = colour++;
+    for (const Point& p : pts) {
+      s.x.push_back(p.x);
+      s.y.push_back(p.y);
+      if (seeds) {
+        s.yLow.push_back(p.y - p.se);
+        s.yHigh.push_back(p.y + p.se);
+      }
+    }
+    out.push_back(s);
   }
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include "render/plot/paper_figures.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/point_table.h"
 #include "sim/io/report_files.h"
 
 namespace rubble::render::plot {
@@ -27,9 +28,14 @@ sim::Result<ReportOutcome> writeReport(const std::vector<sim::RunRecord>& runs,
     else
       out.figures.push_back(name);
   }
+  // Per parameter point, mean ± standard error over the seeds (one row per run above).
+  const std::vector<sim::PointStats> points = sim::groupByPoint(runs);
   for (const auto& [file, text] : {std::pair<std::string, std::string>{
                                        dir + "/report.md", sim::reportMarkdown(runs, out.figures)},
-                                   {dir + "/report.json", sim::reportJson(runs)}})
+                                   {dir + "/report.json", sim::reportJson(runs)},
+                                   {dir + "/points.md", sim::pointTableMarkdown(points)},
+                                   {dir + "/points.csv", sim::pointTableCsv(points)},
+                                   {dir + "/points.json", sim::pointTableJson(points)}})
     if (sim::Status s = sim::writeFileAtomic(file, text); !s) return s.error();
   return out;
 }

@@ -17,7 +17,8 @@ struct ReportOutcome {
   std::vector<std::string> failed;   ///< figures that could not be written, with the error
   std::size_t fitted = 0;            ///< runs whose shown fit holds
 };
-/// Writes the figures, report.md and report.json into `dir` (created). Errors: the directory or
+/// Writes the figures, report.md and report.json (one row per run) and points.md, points.csv and
+/// points.json (per parameter point, over its seeds) into `dir` (created). Errors: the directory or
 /// the tables cannot be written; a figure that fails is listed in `failed`.
 sim::Result<ReportOutcome> writeReport(const std::vector<sim::RunRecord>& runs,
                                        const std::string& dir);

@@ -16,6 +16,7 @@ add_library(rubble_io STATIC
   json.cpp
   lammps_deck.cpp
   number_format.cpp
+  point_table.cpp
   process_pool.cpp
   report_files.cpp
   run_directory.cpp

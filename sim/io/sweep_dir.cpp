@@ -70,6 +70,11 @@ Result<SweepDir> openSweepDir(const std::string& dir) {
   if (!base) return base.error();
   auto jobs = expandSweep(*spec, *base);
   if (!jobs) return jobs.error();
+  // The ids are recomputed from the spec: they must be the ones the directory was made with.
+  auto stored = readFile(dir + "/" + kSweepJobsFile);
+  if (!stored || *stored != sweepJobsCsv(*spec, *jobs))
+    return Error{"'" + dir + "/" + kSweepJobsFile +
+                 "' does not match its sweep.toml (written by another rubble version?)"};
   return SweepDir{dir, *spec, *base, *jobs};
 }
 

@@ -7,6 +7,7 @@ rubble_test(sim_unit_tests
     io/export_formats_test.cpp
     io/vtk_export_test.cpp
     io/sweep_spec_test.cpp
+    io/point_table_test.cpp
     placement_test.cpp
     random_test.cpp
     observables_test.cpp

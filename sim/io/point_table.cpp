@@ -1,0 +1,163 @@
+#include "sim/io/point_table.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "sim/io/json.h"
+#include "sim/io/number_format.h"
+#include "sim/io/scene_io.h"
+#include "sim/io/scene_params.h"
+
+namespace rubble::sim {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// (key, value text) of every key that says what a run is, the seed and the name left out.
+std::vector<std::pair<std::string, std::string>> keyValues(const SceneDef& scene) {
+  SceneDef copy = scene;
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Param& p : sceneParams()) {
+    const std::string key = p.key;
+    if (key == "init.seed" || key == "name") continue;
+    out.emplace_back(key, formatParamValue(p, copy));
+  }
+  return out;
+}
+
+std::string cell(const SeedStats& s, const char* f = "%.3g") {
+  if (s.n == 0) return "undetermined";
+  std::string out = formatNumber(s.mean, f);
+  if (s.n > 1) out += " ± " + formatNumber(s.standardError(), "%.2g");
+  return out + " (" + std::to_string(s.n) + ")";
+}
+
+Json statsJson(const SeedStats& s) {
+  Json j = Json::object();
+  j["n"] = s.n;
+  j["mean"] = finiteOrNull(s.n ? s.mean : kNaN);
+  j["standard_error"] = finiteOrNull(s.n > 1 ? s.standardError() : kNaN);
+  Json values = Json::array();
+  for (double v : s.values) values.push_back(finiteOrNull(v));
+  j["per_seed"] = values;
+  return j;
+}
+
+}  // namespace
+
+std::string pointKey(const SceneDef& scene) {
+  std::string key;
+  for (const auto& [k, v] : keyValues(scene)) key += k + "=" + v + ";";
+  return key;
+}
+
+std::vector<PointStats> groupByPoint(const std::vector<RunRecord>& runs) {
+  std::vector<PointStats> points;
+  std::map<std::string, std::size_t> index;
+  std::vector<std::vector<const RunRecord*>> members;
+  for (const RunRecord& r : runs) {
+    const std::string key = pointKey(r.scene);
+    auto [it, fresh] = index.emplace(key, points.size());
+    if (fresh) {
+      points.push_back({});
+      points.back().scene = r.scene;
+      members.emplace_back();
+    }
+    members[it->second].push_back(&r);
+  }
+  // The label names the keys whose values differ between points.
+  std::vector<std::pair<std::string, std::string>> first =
+      points.empty() ? decltype(first){} : keyValues(points.front().scene);
+  std::vector<bool> varies(first.size(), false);
+  for (const PointStats& p : points) {
+    const auto kv = keyValues(p.scene);
+    for (std::size_t k = 0; k < kv.size(); ++k)
+      varies[k] = varies[k] || kv[k].second != first[k].second;
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    PointStats& p = points[i];
+    const auto kv = keyValues(p.scene);
+    for (std::size_t k = 0; k < kv.size(); ++k)
+      if (varies[k]) {
+        const std::string& key = kv[k].first;
+        p.label +=
+            (p.label.empty() ? "" : ", ") + key.substr(key.rfind('.') + 1) + " = " + kv[k].second;
+      }
+    if (p.label.empty()) p.label = "all runs";
+    std::vector<double> psiInf, tau, ds, dl, as;
+    for (const RunRecord* r : members[i]) {
+      p.runs.push_back(r->dir);
+      p.seeds.push_back(r->scene.init.seed);
+      const ExponentialFit& f = shownFit(r->analysis);
+      psiInf.push_back(f.ok() ? f.psiInf : kNaN);
+      tau.push_back(f.ok() ? f.tau : kNaN);
+      ds.push_back(r->analysis.mobility.dSmall);
+      dl.push_back(r->analysis.mobility.dLarge);
+      as.push_back(r->analysis.alphaS);
+    }
+    p.psiInf = seedStats(psiInf);
+    p.tau = seedStats(tau);
+    p.dSmall = seedStats(ds);
+    p.dLarge = seedStats(dl);
+    p.alphaS = seedStats(as);
+  }
+  return points;
+}
+
+std::string pointTableMarkdown(const std::vector<PointStats>& points) {
+  std::string md =
+      "| point | seeds | Ψ∞ | τ [quakes] | d̄_s [m] | d̄_l [m] | α_S |\n"
+      "|---|---|---|---|---|---|---|\n";
+  for (const PointStats& p : points)
+    md += "| " + p.label + " | " + std::to_string(p.seeds.size()) + " | " + cell(p.psiInf) + " | " +
+          cell(p.tau) + " | " + cell(p.dSmall) + " | " + cell(p.dLarge) + " | " + cell(p.alphaS) +
+          " |\n";
+  md +=
+      "\nmean ± standard error over the seeds (n = seeds with a value). Ψ∞ and τ come from the "
+      "fit each run shows; a run whose fit the data cannot support (too short, no trend) adds no "
+      "value, and a point with none is undetermined. Mobility and α_S over the first τ quakes "
+      "(all quakes when the run is shorter or τ is unknown).\n";
+  return md;
+}
+
+std::string pointTableCsv(const std::vector<PointStats>& points) {
+  std::string out = "point,seeds";
+  for (const char* q : {"psi_inf", "tau", "d_small", "d_large", "alpha_s"})
+    out += std::string(",") + q + "_n," + q + "_mean," + q + "_se";
+  out += "\n";
+  for (const PointStats& p : points) {
+    out += "\"" + p.label + "\"," + std::to_string(p.seeds.size());
+    for (const SeedStats* s : {&p.psiInf, &p.tau, &p.dSmall, &p.dLarge, &p.alphaS}) {
+      out += "," + std::to_string(s->n) + ",";
+      out += s->n ? formatNumber(s->mean, "%.10g") : "";
+      out += ",";
+      out += s->n > 1 ? formatNumber(s->standardError(), "%.10g") : "";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string pointTableJson(const std::vector<PointStats>& points) {
+  Json doc = Json::object();
+  doc["format"] = "rubble-points";
+  doc["format_version"] = 1;
+  Json list = Json::array();
+  for (const PointStats& p : points) {
+    Json j = Json::object();
+    j["point"] = p.label;
+    j["runs"] = p.runs;
+    j["seeds"] = p.seeds;
+    j["psi_inf"] = statsJson(p.psiInf);
+    j["tau"] = statsJson(p.tau);
+    j["d_small"] = statsJson(p.dSmall);
+    j["d_large"] = statsJson(p.dLarge);
+    j["alpha_s"] = statsJson(p.alphaS);
+    list.push_back(j);
+  }
+  doc["points"] = list;
+  return dumpJson(doc);
+}
+
+}  // namespace rubble::sim

@@ -1,0 +1,40 @@
+#pragma once
+// Runs grouped by parameter point (every scene key equal but the seed), with the mean ± standard
+// error over their seeds of Ψ∞, τ, d̄_s, d̄_l and α_S: the table of a sweep's report
+// (points.md, points.csv, points.json; docs/CAMPAIGNS.md, "Report").
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/analysis/seed_stats.h"
+#include "sim/io/run_directory.h"
+
+namespace rubble::sim {
+
+/// Every scene key's value but the seed's (and the name's): runs with one key are seeds of one
+/// parameter point.
+std::string pointKey(const SceneDef& scene);
+
+/// One parameter point and its seeds.
+struct PointStats {
+  std::string label;                 ///< the keys that differ between points: "mu = 0.5"
+  SceneDef scene;                    ///< the scene of its first run
+  std::vector<std::string> runs;     ///< run directories, in the order given
+  std::vector<std::uint64_t> seeds;  ///< their init.seed
+  SeedStats psiInf, tau;  ///< of the fit each run shows (sim/analysis/run_analysis.h); a run
+                          ///< whose fit is undetermined has NaN here and is left out of n
+  SeedStats dSmall, dLarge, alphaS;  ///< mobility [m] and sliding fraction over the first τ quakes
+};
+
+/// The points of `runs`, in the order of their first run.
+std::vector<PointStats> groupByPoint(const std::vector<RunRecord>& runs);
+
+/// points.md: one row per point, "mean ± se (n)" per quantity; undetermined cells say so.
+std::string pointTableMarkdown(const std::vector<PointStats>& points);
+/// points.csv: label, seeds, then n, mean, se of each quantity (empty where undetermined).
+std::string pointTableCsv(const std::vector<PointStats>& points);
+/// points.json.
+std::string pointTableJson(const std::vector<PointStats>& points);
+
+}  // namespace rubble::sim

@@ -1,0 +1,55 @@
+#include "sim/io/point_table.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rubble::sim {
+namespace {
+
+RunRecord run(double mu, std::uint64_t seed, double dSmall, bool fitOk, double psiInf) {
+  RunRecord r;
+  r.dir = "runs/mu" + std::to_string(mu) + "-" + std::to_string(seed);
+  r.scene.contact.mu = mu;
+  r.scene.init.seed = seed;
+  r.analysis.mobility.dSmall = dSmall;
+  r.analysis.fit.status = fitOk ? "ok" : "no-trend";
+  r.analysis.fit.psiInf = psiInf;
+  r.analysis.fit.tau = 100.0;
+  r.analysis.offsetFit.status = "no-trend";
+  return r;
+}
+
+TEST(PointTable, SeedsOfOnePointGiveMeanAndStandardError) {
+  const std::vector<RunRecord> runs = {run(0.3, 1, 1.0, true, 0.5), run(0.8, 1, 4.0, true, 0.9),
+                                       run(0.3, 2, 3.0, true, 0.7), run(0.8, 2, 4.0, false, 0.0),
+                                       run(0.3, 3, 5.0, false, 0.0)};
+  const auto points = groupByPoint(runs);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].label, "mu = 0.3");
+  EXPECT_EQ(points[1].label, "mu = 0.8");
+  EXPECT_EQ(points[0].seeds, (std::vector<std::uint64_t>{1, 2, 3}));
+  // d̄_s of mu = 0.3: 1, 3, 5 → mean 3, sd 2, se 2/√3.
+  EXPECT_EQ(points[0].dSmall.n, 3);
+  EXPECT_DOUBLE_EQ(points[0].dSmall.mean, 3.0);
+  EXPECT_NEAR(points[0].dSmall.standardError(), 2.0 / std::sqrt(3.0), 1e-12);
+  // Ψ∞ only where the fit holds: 0.5 and 0.7 → mean 0.6 over 2 seeds; mu = 0.8 has one.
+  EXPECT_EQ(points[0].psiInf.n, 2);
+  EXPECT_NEAR(points[0].psiInf.mean, 0.6, 1e-12);
+  EXPECT_EQ(points[1].psiInf.n, 1);
+  const std::string md = pointTableMarkdown(points);
+  EXPECT_NE(md.find("| mu = 0.3 | 3 | 0.6 ± 0.1 (2) |"), std::string::npos) << md;
+  const std::string csv = pointTableCsv(points);
+  EXPECT_NE(csv.find("\"mu = 0.8\",2,1,0.9,,"), std::string::npos) << csv;  // no se from one seed
+}
+
+TEST(PointTable, APointWithoutAnyFitIsUndetermined) {
+  const auto points = groupByPoint({run(0.5, 1, 1.0, false, 0.0), run(0.5, 2, 1.0, false, 0.0)});
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_EQ(points[0].psiInf.n, 0);
+  EXPECT_NE(pointTableMarkdown(points).find("| all runs | 2 | undetermined | undetermined |"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace rubble::sim
