@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # rubble's exports opened by the real readers: ASE (Debian's python3-ase) reads the extended XYZ
-# and the LAMMPS dump, LAMMPS itself finds every dump frame by its true TIMESTEP (read_dump), and
+# and the LAMMPS dump (and `rubble import` reads both back to the run's Ψ), LAMMPS itself finds
+# every dump frame by its true TIMESTEP (read_dump), and
 # ParaView (pvpython, off-screen on an Xvfb display) opens the .vtp and .pvd and renders them. Fails,
 # never skips, when a reader is missing (scripts/setup.sh installs them).
 # Run: tests/exports/readers_test.sh RUBBLE WORKDIR
@@ -32,6 +33,21 @@ TOML
 "$rubble" export run --state --out state.vtp
 
 /usr/bin/python3 "$here/read_with_ase.py" run.xyz run.dump 4000 5e-4
+
+# rubble's own exports come back through `rubble import`: the series derived from the frames has
+# the run's Ψ at every period end (to the trajectory's 16-bit positions) and its quakes.
+"$rubble" import run.xyz --scene small.toml --out from_xyz > /dev/null
+"$rubble" import run.dump --scene small.toml --out from_dump > /dev/null
+/usr/bin/python3 - run/series.csv from_xyz/series.csv from_dump/series.csv << 'PY'
+import csv, sys
+ref = {r["quake"]: float(r["Psi"]) for r in csv.DictReader(open(sys.argv[1]))}
+for path, quakes in ((sys.argv[2], ["0", "1", "2", "3"]), (sys.argv[3], ["1", "2"])):
+    rows = list(csv.DictReader(open(path)))
+    assert [r["quake"] for r in rows] == quakes, (path, [r["quake"] for r in rows])
+    for r in rows:
+        assert abs(float(r["Psi"]) - ref[r["quake"]]) < 2e-3, (path, r["quake"], r["Psi"], ref[r["quake"]])
+print("import: Psi of the imported XYZ and dump frames matches the run's series")
+PY
 
 # LAMMPS's read_dump finds a frame by its TIMESTEP and sets the clock to it: quake 2's period end
 # must be step 12000 (t = 6 s).
