@@ -49,6 +49,9 @@ std::string lastLines(const std::string& file, int n) {
 // One job, in this process: the library run loop into the job's run directory, resumed from
 // its checkpoint when it has one. Exit: 0 done, 1 failed, 130 interrupted, 2 bad input.
 int runTask(std::size_t k, const std::string& dir) {
+  // First of all, so that a SIGINT from the pool or the terminal at any later moment means
+  // "checkpoint and stop" (the "starting" line below is printed only once it is in place).
+  InterruptGuard guard;
   auto sweep = sim::openSweepDir(dir);
   if (!sweep) return fail(sweep.error().message, kExitUsage);
   if (k >= sweep->jobs.size())
@@ -80,7 +83,6 @@ int runTask(std::size_t k, const std::string& dir) {
   std::printf("job %zu (%s): %s %s\n", k, job.id.c_str(), req.resume ? "resuming" : "starting",
               req.outDir.c_str());
   std::fflush(stdout);
-  InterruptGuard guard;  // SIGINT from the pool or the terminal: checkpoint and stop
   sim::RunHooks hooks;
   hooks.stop = &InterruptGuard::stop();
   hooks.onWarning = [](const std::string& m) { std::printf("warning: %s\n", m.c_str()); };
@@ -150,7 +152,7 @@ int runLocal(const sim::SweepDir& sweep, const std::vector<std::size_t>& todo, i
   std::vector<sim::PoolTask> tasks;
   for (std::size_t k : todo)
     tasks.push_back({k, {self, "sweep", "--task", std::to_string(k), sweep.dir}, sweep.logFile(k)});
-  // Ctrl-C reaches the jobs (same process group), a SIGTERM to the pool is passed on: each job
+  // Ctrl-C or SIGTERM to the pool is passed on to the jobs once (sim/io/process_pool.h): each job
   // checkpoints and exits 130; the pool starts no more and waits for them.
   InterruptGuard guard;
   Progress bar("sweep", static_cast<double>(todo.size()), "jobs");

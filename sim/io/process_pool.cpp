@@ -23,7 +23,7 @@ Status runProcessPool(const std::vector<PoolTask>& tasks, int slots,
   auto stopping = [&] { return stop && *stop; };
   while ((next < tasks.size() && !stopping()) || !running.empty()) {
     if (stopping() && !forwarded) {
-      // A terminal's Ctrl-C reaches the children itself; a SIGTERM to the pool alone does not.
+      // The tasks have their own process groups: no signal to the pool reaches them but this.
       for (const auto& [pid, id] : running) kill(pid, SIGINT);
       forwarded = true;
     }
@@ -37,8 +37,15 @@ Status runProcessPool(const std::vector<PoolTask>& tasks, int slots,
       std::vector<char*> argv;
       for (const std::string& a : t.argv) argv.push_back(const_cast<char*>(a.c_str()));
       argv.push_back(nullptr);
+      // Each task in its own process group: a terminal's Ctrl-C reaches only the pool, which
+      // passes one SIGINT on (rubble's runs treat a second signal as "exit at once").
+      posix_spawnattr_t attr;
+      posix_spawnattr_init(&attr);
+      posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+      posix_spawnattr_setpgroup(&attr, 0);
       pid_t pid = 0;
-      const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+      const int rc = posix_spawn(&pid, argv[0], &fa, &attr, argv.data(), environ);
+      posix_spawnattr_destroy(&attr);
       posix_spawn_file_actions_destroy(&fa);
       if (rc != 0) {
         // Let the started ones finish before reporting: none is left behind.
@@ -51,10 +58,16 @@ Status runProcessPool(const std::vector<PoolTask>& tasks, int slots,
       running[pid] = t.id;
       onEvent({false, t.id, 0});
     }
+    // Polled, not blocking: a signal handler's flag must be seen while every task still runs
+    // (waitpid is restarted after a handler, so a blocking wait would only return at an exit).
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid == 0) {
+      usleep(50000);
+      continue;
+    }
     if (pid < 0) {
-      if (errno == EINTR) continue;  // a signal (Ctrl-C reaches the children too): keep waiting
+      if (errno == EINTR) continue;
       return Error{std::string("waitpid: ") + std::strerror(errno)};
     }
     auto it = running.find(pid);

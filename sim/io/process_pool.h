@@ -29,7 +29,8 @@ struct PoolEvent {
 
 /// Runs every task, `slots` at a time, in order; calls `onEvent` from this thread after each
 /// start and end. Once `*stop` is set (by a signal handler) no task starts any more and the
-/// running ones get one SIGINT (rubble's runs checkpoint on it); returns once all have ended.
+/// running ones get one SIGINT (rubble's runs checkpoint on it; each task has its own process
+/// group, so a terminal's Ctrl-C reaches them only this way); returns once all have ended.
 /// A task that cannot be started is an error.
 Status runProcessPool(const std::vector<PoolTask>& tasks, int slots,
                       const std::function<void(const PoolEvent&)>& onEvent,
