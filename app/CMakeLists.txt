@@ -19,6 +19,7 @@ add_library(rubble_app STATIC
   shell_session.cpp
   shell_views.cpp
   sweep_command.cpp
+  sweep_modes.cpp
 )
 rubble_expose_headers(rubble_app app)
 target_link_libraries(rubble_app PUBLIC rubble_io rubble_plot CLI11::CLI11)

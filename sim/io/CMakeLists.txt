@@ -27,6 +27,7 @@ add_library(rubble_io STATIC
   series_csv.cpp
   summary.cpp
   sweep_dir.cpp
+  sweep_run.cpp
   sweep_slurm.cpp
   sweep_spec.cpp
   trajectory.cpp

@@ -1,5 +1,9 @@
 #include "sim/io/sweep_slurm.h"
 
+#include <filesystem>
+
+#include "sim/io/atomic_file.h"
+
 namespace rubble::sim {
 namespace {
 
@@ -47,6 +51,22 @@ std::string slurmArrayScript(const std::string& name, const std::string& dir,
   s += "export OMP_NUM_THREADS=1\n";
   s += "exec " + quoted(rubble) + " sweep --task \"$SLURM_ARRAY_TASK_ID\" " + quoted(dir) + "\n";
   return s;
+}
+
+Result<std::string> writeSlurmArray(const std::string& name, const std::string& sweepDir,
+                                    const std::string& rubble,
+                                    const std::vector<std::size_t>& indices,
+                                    const SlurmOptions& options) {
+  namespace fs = std::filesystem;
+  const std::string dir = fs::absolute(sweepDir).lexically_normal().string();
+  std::error_code ec;
+  fs::create_directories(dir + "/slurm", ec);
+  const std::string script = dir + "/slurm/array.sh";
+  if (Status s = writeFileAtomic(script, slurmArrayScript(name, dir, rubble, indices, options)); !s)
+    return s.error();
+  fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                  fs::perm_options::add, ec);
+  return script;
 }
 
 }  // namespace rubble::sim

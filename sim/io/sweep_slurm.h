@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/result.h"
+
 namespace rubble::sim {
 
 /// What `rubble sweep --slurm` passes to sbatch (empty = the cluster's default).
@@ -27,5 +29,12 @@ std::string arrayRanges(const std::vector<std::size_t>& indices);
 std::string slurmArrayScript(const std::string& name, const std::string& sweepDir,
                              const std::string& rubble, const std::vector<std::size_t>& indices,
                              const SlurmOptions& options);
+
+/// Writes DIR/slurm/array.sh (executable) for the jobs `indices` of the sweep in `sweepDir`
+/// (made absolute) running `rubble`; returns the script's path.
+Result<std::string> writeSlurmArray(const std::string& name, const std::string& sweepDir,
+                                    const std::string& rubble,
+                                    const std::vector<std::size_t>& indices,
+                                    const SlurmOptions& options);
 
 }  // namespace rubble::sim
