@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "sim/analysis/lack_of_fit.h"
 #include "sim/analysis/seed_stats.h"
 #include "sim/analysis/segregation_fit.h"
 #include "sim/io/number_format.h"
@@ -150,7 +151,14 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     const sim::SlidingLineFit line = sim::fitSlidingLine(mus, alphas);
     if (line.ok) {
       Series fitLine;
-      fitLine.label = "1 − μ/μ0, μ0 = " + fmt(line.mu0) + " ± " + fmt(line.mu0Error, "%.2g");
+      // The paper's form fixes α_S(0) = 1; with several seeds per μ the F test says whether it
+      // describes these points at all (sim/analysis/lack_of_fit.h).
+      const sim::LackOfFit test = sim::lackOfFit(
+          mus, alphas, [&](double x) { return 1.0 - x / line.mu0; }, 1);
+      fitLine.label = test.rejected()
+                          ? "1 − μ/μ0 does not fit (lack of fit p = " + fmt(test.pValue, "%.0e") +
+                                "), best μ0 = " + fmt(line.mu0)
+                          : "1 − μ/μ0, μ0 = " + fmt(line.mu0) + " ± " + fmt(line.mu0Error, "%.2g");
       fitLine.dashed = true;
       fitLine.colour = 1;
       const double hi = *std::max_element(mus.begin(), mus.end());

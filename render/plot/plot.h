@@ -46,7 +46,7 @@ struct Panel {
   bool legendTopLeft = false;  ///< default top right
   double textScale = 1.0;      ///< relative text size (insets use ~0.7)
   /// Where the axes sit on the page, as fractions of width/height (0..1, y up).
-  double left = 0.1, right = 0.95, bottom = 0.12, top = 0.9;
+  double left = 0.12, right = 0.95, bottom = 0.12, top = 0.9;
 };
 
 struct Figure {

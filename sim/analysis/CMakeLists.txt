@@ -4,6 +4,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(rubble_analysis STATIC
   angular_modes.cpp
   compare_table.cpp
+  lack_of_fit.cpp
   run_analysis.cpp
   seed_stats.cpp
   segregation_fit.cpp

@@ -15,6 +15,7 @@ rubble_test(sim_unit_tests
     analysis/angular_modes_test.cpp
     analysis/segregation_fit_test.cpp
     analysis/compare_table_test.cpp
+    analysis/lack_of_fit_test.cpp
     io/series_test.cpp
     snapshot_test.cpp
     io/trajectory_test.cpp
