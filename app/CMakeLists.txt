@@ -28,6 +28,7 @@ add_library(rubble_app STATIC
   shell_session.cpp
   shell_views.cpp
   sweep_command.cpp
+  sweep_modes.cpp
 )
 rubble_expose_headers(rubble_app app)
 find_package(PkgConfig REQUIRED)
