@@ -122,8 +122,10 @@ struct ViewServer::Impl {
 
   bool authorised(const httplib::Request& req) const {
     if (req.has_param("token")) return tokenMatches(req.get_param_value("token"), config.token);
-    if (req.has_header("X-Rubble-Token"))
-      return tokenMatches(req.get_header_value("X-Rubble-Token"), config.token);
+    // An empty header is no claim (a page reloaded after it dropped the token from the address
+    // bar has only its cookie).
+    if (const std::string h = req.get_header_value("X-Rubble-Token"); !h.empty())
+      return tokenMatches(h, config.token);
     const std::string cookie = req.get_header_value("Cookie");
     const std::string name = cookieName() + "=";
     for (std::size_t at = cookie.find(name); at != std::string::npos;

@@ -66,6 +66,10 @@ try {
   const first = await shot('view_size.png');
   check(!page.url().includes('token='), 'the token is dropped from the address bar');
   check((await page.textContent('#where')).startsWith('quake 0'), 'the page starts at quake 0');
+  // A reload (the address bar no longer holds the token): the cookie lets the page back in.
+  await page.reload();
+  await ready(0);
+  check((await page.textContent('#where')).startsWith('quake 0'), 'a reloaded page shows its frame');
 
   // The slider to its end: the last recorded frame.
   const count = await page.evaluate(() => Number(document.getElementById('slider').max) + 1);

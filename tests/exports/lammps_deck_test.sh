@@ -38,6 +38,10 @@ for j in 1 inf; do
 done
 
 # Two MPI ranks run the same deck (the dump is sorted by id; import checks the grain count).
+# hwloc's GL component probes X displays :0, :1, … on its own; readers_test.sh's Xvfb (running
+# beside this test under ctest -j) may be one and vanish mid-probe, killing mpirun ("X connection
+# to :0 broken"). The topology needs no display.
+export HWLOC_COMPONENTS=-gl
 mkdir -p deck_np2
 cp deck_1/in.rubble deck_1/grains.data deck_1/scene.toml deck_np2/
 (cd deck_np2 && mpirun --allow-run-as-root --oversubscribe -np 2 lmp -in in.rubble -log lammps.log -screen none) ||

@@ -14,7 +14,8 @@ const state = {
 };
 
 function api(path, options = {}) {
-  options.headers = Object.assign({'X-Rubble-Token': token}, options.headers || {});
+  // After a reload the address bar has no token: the cookie the first load set carries it.
+  if (token) options.headers = Object.assign({'X-Rubble-Token': token}, options.headers || {});
   return fetch(path, options);
 }
 

@@ -109,6 +109,13 @@ TEST_F(ViewServerTest, EveryRequestNeedsTheToken) {
   EXPECT_EQ(c.Get("/viewer.js", {{"Cookie", "other=1; " + pair}})->status, 200);
   EXPECT_EQ(c.Get("/viewer.js", {{"Cookie", "x" + pair}})->status, 403);  // another cookie's name
   EXPECT_EQ(c.Get("/api/info", {{"X-Rubble-Token", server->token()}})->status, 200);
+  // A wrong header is refused even beside the right cookie; an empty one (a reloaded page) is no
+  // claim, so the cookie decides.
+  EXPECT_EQ(c.Get("/api/info", {{"X-Rubble-Token", std::string(32, '0')}, {"Cookie", pair}})
+                ->status,
+            403);
+  EXPECT_EQ(c.Get("/api/info", {{"X-Rubble-Token", ""}, {"Cookie", pair}})->status, 200);
+  EXPECT_EQ(c.Get("/api/info", {{"X-Rubble-Token", ""}})->status, 403);
 }
 
 TEST_F(ViewServerTest, FramesAreRenderedAtTheAskedSizeWithTheirLayout) {
