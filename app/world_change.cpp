@@ -26,15 +26,22 @@ sim::GrainModel rescaled(const sim::GrainModel& m, const sim::SceneDef& scene) {
 
 }  // namespace
 
-sim::Result<std::unique_ptr<sim::World>> changedWorld(const sim::World& world,
-                                                      const std::string& assignment) {
-  const sim::SceneDef& before = world.scene();
+sim::Status checkChange(const sim::SceneDef& before, const std::string& assignment) {
   sim::SceneDef scene = before;
-  if (sim::Status s = sim::applyOverride(scene, assignment); !s) return s.error();
+  if (sim::Status s = sim::applyOverride(scene, assignment); !s) return s;
   if (grainsDiffer(before, scene))
     return sim::Error{"'" + assignment +
                       "' changes the grains or their placement, which this pile has already "
                       "chosen: load the scene again with the change"};
+  return sim::okStatus();
+}
+
+sim::Result<std::unique_ptr<sim::World>> changedWorld(const sim::World& world,
+                                                      const std::string& assignment) {
+  const sim::SceneDef& before = world.scene();
+  if (sim::Status s = checkChange(before, assignment); !s) return s.error();
+  sim::SceneDef scene = before;
+  (void)sim::applyOverride(scene, assignment);  // checked just above
   sim::WorldState state = world.save();
   if (scene.backend != before.backend) {
     state.contacts.clear();  // each backend keeps its own contact state

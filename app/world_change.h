@@ -18,4 +18,8 @@ namespace rubble::app {
 sim::Result<std::unique_ptr<sim::World>> changedWorld(const sim::World& world,
                                                       const std::string& assignment);
 
+/// What can be told of `assignment` before a world is at hand: a known key, a valid value, and
+/// not one that chooses the grains or their placement (the same refusal as changedWorld's).
+sim::Status checkChange(const sim::SceneDef& scene, const std::string& assignment);
+
 }  // namespace rubble::app

@@ -76,9 +76,57 @@ sim::Status LiveRun::applyChange(const std::string& assignment) {
   return sim::okStatus();
 }
 
+void LiveRun::applyPending(std::unique_lock<std::mutex>& lock) {
+  std::vector<std::string> sets;
+  sets.swap(pendingSets_);
+  for (const std::string& s : sets) {
+    lock.unlock();
+    const sim::Status applied = applyChange(s);
+    lock.lock();
+    if (applied)
+      changes_.push_back("quake " + std::to_string(quake_) + ": " + s);
+    else
+      message_ = "set " + s + ": " + applied.error().message;
+  }
+}
+
+bool LiveRun::waitBetweenRuns(std::unique_lock<std::mutex>& lock) {
+  // The run loop has returned at a period end and written its checkpoint: a checkpoint asked
+  // for is on disk, a change goes into it; a paused (or finished) run waits here, so neither
+  // moves it on by a quake.
+  while (true) {
+    if (quitting_) return false;
+    if (checkpointWanted_) {
+      checkpointWanted_ = false;
+      message_ = "checkpoint written at quake " + std::to_string(quake_);
+    }
+    if (!pendingSets_.empty()) applyPending(lock);
+    if (!paused_ || stepsLeft_ > 0) break;
+    state_ = finished_ ? "finished" : "paused";
+    wake_.wait(lock, [&] {
+      return quitting_ || !paused_ || stepsLeft_ > 0 || checkpointWanted_ ||
+             !pendingSets_.empty();
+    });
+  }
+  if (finished_) {
+    // Done with the quakes asked for: "run" or "step" asks for more.
+    request_.quakes += stepsLeft_ > 0 ? stepsLeft_ : 100;
+    finished_ = false;
+  }
+  stopFlag_ = false;
+  return true;
+}
+
 void LiveRun::loop() {
   bool resume = false;
   while (true) {
+    if (resume) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (!waitBetweenRuns(lock)) {
+        state_ = "stopped";
+        return;
+      }
+    }
     sim::RunRequest r = request_;
     r.resume = resume;
     if (resume) r.force = false;
@@ -92,46 +140,19 @@ void LiveRun::loop() {
       state_ = paused_ ? "paused" : "running";
     }
     auto out = sim::executeRun(r, hooks);
-    std::unique_lock<std::mutex> lock(mutex_);
+    std::lock_guard<std::mutex> lock(mutex_);
     if (!out || !out->failure.empty()) {
       state_ = "failed";
       message_ = out ? out->failure : out.error().message;
       return;
     }
     resume = true;
-    if (quitting_) {
-      state_ = "stopped";
-      return;
-    }
     if (out->completed) {
-      // Done with the quakes asked for: wait for "run" or "step", which ask for more.
       state_ = "finished";
       message_ = "completed " + std::to_string(request_.quakes) + " quakes";
-      paused_ = true;  // "run" or "step" from here on asks for more
-      wake_.wait(lock, [&] { return quitting_ || !paused_ || stepsLeft_ > 0; });
-      if (quitting_) {
-        state_ = "stopped";
-        return;
-      }
-      request_.quakes += stepsLeft_ > 0 ? stepsLeft_ : 100;
-      stopFlag_ = false;
-      continue;
+      paused_ = true;
+      finished_ = true;
     }
-    // Interrupted at a period end for a checkpoint or a change: apply the changes, resume.
-    checkpointWanted_ = false;
-    std::vector<std::string> sets;
-    sets.swap(pendingSets_);
-    for (const std::string& s : sets) {
-      lock.unlock();
-      const sim::Status applied = applyChange(s);
-      lock.lock();
-      if (applied)
-        changes_.push_back("quake " + std::to_string(quake_) + ": " + s);
-      else
-        message_ = "set " + s + ": " + applied.error().message;
-    }
-    if (sets.empty()) message_ = "checkpoint written at quake " + std::to_string(quake_);
-    stopFlag_ = false;
   }
 }
 
@@ -153,6 +174,9 @@ sim::Status LiveRun::command(const std::string& verb, const std::string& arg) {
     } else if (verb == "set") {
       if (arg.find('=') == std::string::npos)
         return sim::Error{"set needs key=value, e.g. contact.mu=0.5"};
+      // Refused now what is refused anyway (unknown key, bad value, the grains' own keys);
+      // the rest is applied at the next period end.
+      if (sim::Status s = checkChange(request_.scene, arg); !s) return s;
       pendingSets_.push_back(arg);
     } else {
       return sim::Error{"unknown live command '" + verb + "'"};

@@ -43,6 +43,8 @@ class LiveRun : public LiveControl {
   void loop();
   void onPeriodEnd(const sim::SeriesRow& row, const sim::World& world);
   sim::Status applyChange(const std::string& assignment);
+  void applyPending(std::unique_lock<std::mutex>& lock);
+  bool waitBetweenRuns(std::unique_lock<std::mutex>& lock);
 
   sim::RunRequest request_;
   std::shared_ptr<LiveFeed> feed_;
@@ -53,6 +55,7 @@ class LiveRun : public LiveControl {
   bool paused_ = false;
   bool quitting_ = false;
   bool checkpointWanted_ = false;
+  bool finished_ = false;  // the quakes asked for are done; "run" or "step" asks for more
   long stepsLeft_ = -1;  // quakes until the next pause; -1: none planned
   std::vector<std::string> pendingSets_;
   std::vector<std::string> changes_;  // "quake 12: contact.friction=0.5", applied

@@ -9,24 +9,35 @@
 namespace rubble::app::view {
 namespace {
 
+std::string seconds(double t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", t);
+  return text;
+}
+
 // The frame of `other` at the instant of `first`'s frame `index`: the recorded runs' own
 // matching (sim/io/frame_select.h) when both are recorded, else the nearest time.
 sim::Result<std::size_t> matchingFrame(const PanelSource& first, std::size_t index,
                                        const PanelSource& other, std::string& note) {
+  const std::vector<FrameEntry> a = first.frames(), b = other.frames();
+  if (b.empty()) return sim::Error{other.label() + " has no frame yet"};
+  std::size_t best = 0;
   if (first.trajectory() && other.trajectory()) {
     auto picks = sim::matchFrames({first.trajectory(), other.trajectory()}, {index},
                                   {first.label(), other.label()});
     if (picks) return (*picks)[1][0];
-    const double t = first.trajectory()->frames()[index].time;
-    return sim::nearestTimeFrame(*other.trajectory(), t, note);
+    std::string unused;
+    auto nearest = sim::nearestTimeFrame(*other.trajectory(), a[index].time, unused);
+    if (!nearest) return nearest.error();
+    best = *nearest;
+  } else {
+    for (std::size_t i = 1; i < b.size(); ++i)
+      if (std::abs(b[i].time - a[index].time) < std::abs(b[best].time - a[index].time)) best = i;
   }
-  const std::vector<FrameEntry> a = first.frames(), b = other.frames();
-  if (b.empty()) return sim::Error{other.label() + " has no frame yet"};
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < b.size(); ++i)
-    if (std::abs(b[i].time - a[index].time) < std::abs(b[best].time - a[index].time)) best = i;
   if (std::abs(b[best].time - a[index].time) > 1e-6)
-    note += other.label() + ": nearest frame t = " + std::to_string(b[best].time) + " s\n";
+    note += other.label() + " has no frame at t = " + seconds(a[index].time) +
+            " s: showing its nearest, quake " + std::to_string(b[best].quake) + " at t = " +
+            seconds(b[best].time) + " s\n";
   return best;
 }
 
@@ -54,13 +65,23 @@ render::View fittedView(const std::vector<const PanelSource*>& sources) {
   return v;
 }
 
+std::size_t leadPosition(const FrameQuery& query) {
+  if (!query.lead) return 0;
+  if (query.runs.empty()) return *query.lead;
+  // parseFrameQuery checked that the lead is one of the runs shown.
+  return static_cast<std::size_t>(std::find(query.runs.begin(), query.runs.end(), *query.lead) -
+                                  query.runs.begin());
+}
+
 sim::Result<ComposedFrame> composeFrame(const std::vector<const PanelSource*>& sources,
                                         const FrameQuery& query, const render::PictureLook& look) {
   if (sources.empty()) return sim::Error{"no run to show"};
-  const std::size_t count = sources[0]->frames().size();
+  const std::size_t lead = leadPosition(query);
+  if (lead >= sources.size()) return sim::Error{"parameter lead: not a run shown"};
+  const std::size_t count = sources[lead]->frames().size();
   if (query.frame >= count)
     return sim::Error{"parameter frame=" + std::to_string(query.frame) + ": " +
-                      sources[0]->label() + " has frames 0.." +
+                      sources[lead]->label() + " has frames 0.." +
                       std::to_string(count == 0 ? 0 : count - 1)};
   ComposedFrame out;
   std::vector<render::ValueInputs> inputs;
@@ -70,8 +91,8 @@ sim::Result<ComposedFrame> composeFrame(const std::vector<const PanelSource*>& s
   references.reserve(sources.size());
   for (std::size_t k = 0; k < sources.size(); ++k) {
     std::size_t index = query.frame;
-    if (k > 0) {
-      auto m = matchingFrame(*sources[0], query.frame, *sources[k], out.note);
+    if (k != lead) {
+      auto m = matchingFrame(*sources[lead], query.frame, *sources[k], out.note);
       if (!m) return m.error();
       index = *m;
     }

@@ -30,7 +30,9 @@ struct ComposedFrame {
 /// The sources a query shows, in panel order; errors name a run index out of range.
 std::vector<const PanelSource*> shownSources(const std::vector<const PanelSource*>& all,
                                              const FrameQuery& query);
-/// Frame `firstIndex` of the first source and the same instant of the others.
+/// The position, among the shown sources, of the run whose frames query.frame counts.
+std::size_t leadPosition(const FrameQuery& query);
+/// Frame query.frame of the lead source and the same instant of the others.
 sim::Result<ComposedFrame> composeFrame(const std::vector<const PanelSource*>& sources,
                                         const FrameQuery& query, const render::PictureLook& look);
 /// The window every frame of the sources fits in (4 % margin): the default view.

@@ -8,9 +8,9 @@
 namespace rubble::app::view {
 namespace {
 
-const std::vector<std::string> kFrameNames = {"frame", "runs",   "w",        "h",     "cx",
-                                              "cy",    "hw",     "color",    "since", "cmap",
-                                              "marks", "chains", "overlays", "bar",   "fmt"};
+const std::vector<std::string> kFrameNames = {
+    "frame", "runs", "lead",  "w",      "h",        "cx",  "cy", "hw",
+    "color", "since", "cmap", "marks", "chains", "overlays", "bar", "fmt"};
 const std::vector<std::string> kMovieNames = {"from", "to", "every", "fps"};
 
 sim::Status bad(const std::string& name, const std::string& value, const std::string& allowed) {
@@ -82,6 +82,7 @@ sim::Result<FrameQuery> parseFrameQuery(const QueryParams& params, const QueryLi
   const std::optional<std::string>& var = *var##_
   RUBBLE_VIEW_GET("frame", frame);
   RUBBLE_VIEW_GET("runs", runs);
+  RUBBLE_VIEW_GET("lead", lead);
   RUBBLE_VIEW_GET("w", w);
   RUBBLE_VIEW_GET("h", h);
   RUBBLE_VIEW_GET("cx", cx);
@@ -116,6 +117,13 @@ sim::Result<FrameQuery> parseFrameQuery(const QueryParams& params, const QueryLi
       q.runs.push_back(static_cast<std::size_t>(*v));
       start = comma + 1;
     }
+  }
+  if (lead) {
+    auto v = whole("lead", *lead, 0, static_cast<long long>(limits.runs) - 1);
+    if (!v) return v.error();
+    q.lead = static_cast<std::size_t>(*v);
+    if (!q.runs.empty() && std::find(q.runs.begin(), q.runs.end(), *q.lead) == q.runs.end())
+      return bad("lead", *lead, "expected one of the runs shown (runs=" + *runs + ")").error();
   }
   for (auto [name, text, out] : {std::tuple{"w", &w, &q.width}, std::tuple{"h", &h, &q.height}}) {
     if (!*text) continue;

@@ -21,8 +21,10 @@ using QueryParams = std::multimap<std::string, std::string>;
 
 /// What one picture shows.
 struct FrameQuery {
-  std::size_t frame = 0;             ///< index into the first panel's frame list
+  std::size_t frame = 0;             ///< index into the lead run's frame list
   std::vector<std::size_t> runs;     ///< panels, as indices of the opened runs; all when empty
+  std::optional<std::size_t> lead;   ///< the run (opened index, one of runs) whose frames `frame`
+                                     ///< counts; the first shown when absent
   int width = 1024, height = 768;    ///< image size [px]
   std::optional<render::View> view;  ///< window on the world (cx, cy, hw); the run's fitted one
   render::ColorBy color = render::ColorBy::Size;  ///< what the grain colours show
@@ -50,8 +52,8 @@ struct QueryLimits {
   int maxSide = 4096;                  ///< largest width or height [px]
 };
 
-/// Parses a frame request: frame, runs, w, h, cx, cy, hw, color, since, cmap, marks, chains,
-/// overlays, bar, fmt (and, with `extra`, those names too, left to the caller).
+/// Parses a frame request: frame, runs, lead, w, h, cx, cy, hw, color, since, cmap, marks,
+/// chains, overlays, bar, fmt (and, with `extra`, those names too, left to the caller).
 sim::Result<FrameQuery> parseFrameQuery(const QueryParams& params, const QueryLimits& limits,
                                         const std::vector<std::string>& extra = {});
 /// Parses a movie request: the frame parameters and from, to, every, fps.

@@ -73,7 +73,7 @@ class FrameCache {
 std::string queryKey(const FrameQuery& q, const std::vector<const PanelSource*>& shown) {
   std::ostringstream k;
   k.precision(17);
-  k << q.frame << '|' << q.width << 'x' << q.height << '|' << render::colorByName(q.color) << '|'
+  k << q.frame << '|' << (q.lead ? static_cast<long long>(*q.lead) : -1LL) << '|' << q.width << 'x' << q.height << '|' << render::colorByName(q.color) << '|'
     << q.since << '|' << q.colormap << '|' << q.marks << q.chains << q.overlays << q.colorBar
     << q.png;
   if (q.view) k << '|' << q.view->cx << ',' << q.view->cy << ',' << q.view->halfWidth;
@@ -95,6 +95,13 @@ std::string safeName(std::string s) {
   for (char& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
   return s.empty() ? "run" : s;
+}
+
+// A saved file's name starts with the runs it shows: "soft", "soft+box2d".
+std::string namesOf(const std::vector<const PanelSource*>& shown) {
+  std::string out;
+  for (const PanelSource* s : shown) out += (out.empty() ? "" : "+") + safeName(s->label());
+  return out;
 }
 
 }  // namespace
@@ -422,8 +429,8 @@ struct ViewServer::Impl {
   void picture(const FrameQuery& q, httplib::Response& res) {
     auto composed = composeFrame(shownSources(sources, q), q, lookFor(q));
     if (!composed) return sendError(res, 400, composed.error().message);
-    const std::string base = safeName(sources[q.runs.empty() ? 0 : q.runs[0]]->label()) + "_quake" +
-                             std::to_string(composed->frames[0].quake) + "_" +
+    const std::string base = namesOf(shownSources(sources, q)) + "_quake" +
+                             std::to_string(composed->frames[leadPosition(q)].quake) + "_" +
                              render::colorByName(q.color) + "_" + std::to_string(q.width) + "x" +
                              std::to_string(q.height);
     auto name = outputPath(base, ".png");
@@ -443,7 +450,7 @@ struct ViewServer::Impl {
 
   void movie(const MovieQuery& m, httplib::Response& res) {
     const std::vector<const PanelSource*> shown = shownSources(sources, m.look);
-    const std::vector<FrameEntry> entries = shown[0]->frames();
+    const std::vector<FrameEntry> entries = shown[leadPosition(m.look)]->frames();
     std::vector<std::size_t> picks;
     for (std::size_t i = 0, k = 0; i < entries.size(); ++i)
       if (entries[i].quake >= m.from && entries[i].quake <= m.to && k++ % m.every == 0)
@@ -454,7 +461,7 @@ struct ViewServer::Impl {
           "no frame between quakes " + std::to_string(m.from) + " and " + std::to_string(m.to));
     if (m.look.width % 2 || m.look.height % 2)
       return sendError(res, 400, "a movie needs an even width and height (H.264 4:2:0)");
-    const std::string base = safeName(shown[0]->label()) + "_quakes" + std::to_string(m.from) +
+    const std::string base = namesOf(shown) + "_quakes" + std::to_string(m.from) +
                              "-" + std::to_string(m.to) + "_" + render::colorByName(m.look.color);
     auto name = outputPath(base, ".mp4");
     if (!name) return sendError(res, 500, name.error().message);

@@ -29,12 +29,24 @@ function message(text) {
   m.textContent = text || '';
 }
 
-function frames() { return state.info ? state.info.runs[state.runs[0] ?? 0].frames : []; }
+// The slider counts the frames of the shown run that has the most (the longest, or the one with
+// slow-motion frames); the others show their frame at the same instant.
+function leadRun() {
+  if (!state.info) return 0;
+  let best = state.runs[0] ?? 0;
+  for (const k of state.runs)
+    if (state.info.runs[k].frames.length > state.info.runs[best].frames.length) best = k;
+  return best;
+}
+function frames() { return state.info ? state.info.runs[leadRun()].frames : []; }
 
 function frameParams(extra = {}) {
   const p = new URLSearchParams();
   p.set('frame', state.frame);
-  if (state.info.runs.length > 1) p.set('runs', state.runs.join(','));
+  if (state.info.runs.length > 1) {
+    p.set('runs', state.runs.join(','));
+    p.set('lead', leadRun());
+  }
   p.set('color', $('color').value);
   if ($('color').value === 'displacement') p.set('since', $('since').value || '0');
   p.set('cmap', $('cmap').value);
@@ -105,7 +117,11 @@ async function fetchFrame(query) {
 
 function showWhere() {
   const f = frames()[state.frame];
-  if (!f) { $('where').textContent = 'no frame yet'; return; }
+  if (!f) {
+    $('where').textContent = 'no frame yet';
+    message(state.info && state.info.growing ? 'no frame yet: the world has not been shown (run or step it)' : 'this run has no frames');
+    return;
+  }
   const [quake, time, periodEnd, psi] = f;
   $('where').textContent = `quake ${quake}${periodEnd ? '' : ' (during)'} · t = ${time.toFixed(2)} s · Ψ = ${psi.toFixed(3)}`;
   $('slider').value = state.frame;
@@ -259,6 +275,7 @@ function setupPlot() {
   });
 }
 
+let movieRangeEdited = false;
 async function loadInfo() {
   const res = await api('/api/info');
   if (!res.ok) { message(await errorText(res)); return false; }
@@ -267,7 +284,6 @@ async function loadInfo() {
   state.info = info;
   if (first) {
     state.runs = info.runs.map((_, k) => k);
-    $('runs-title').textContent = info.runs.map((r) => `${r.label} (${r.backend}, ${r.grains} grains)`).join(' | ');
     const cmap = $('cmap');
     for (const name of info.colormaps) cmap.add(new Option(name, name, name === 'redblue', name === 'redblue'));
     const box = $('runs');
@@ -277,14 +293,19 @@ async function loadInfo() {
       box.appendChild(l);
     });
     $('runs-section').hidden = info.runs.length < 2;
-    const f = frames();
-    if (f.length) { $('mov-from').value = f[0][0]; $('mov-to').value = f[f.length - 1][0]; }
+    for (const id of ['mov-from', 'mov-to']) $(id).addEventListener('input', () => { movieRangeEdited = true; });
   }
+  // The shell may switch the backend: the title follows.
+  $('runs-title').textContent = info.runs.map((r) => `${r.label} (${r.backend}, ${r.grains} grains)`).join(' | ');
+  // The movie range covers every frame until the user edits it (a growing world keeps adding).
+  const f = frames();
+  if (f.length && !movieRangeEdited) { $('mov-from').value = f[0][0]; $('mov-to').value = f[f.length - 1][0]; }
   $('slider').max = Math.max(0, frames().length - 1);
   $('live').hidden = !info.live;
   $('follow-row').hidden = !info.growing;
   if (info.live) {
     $('live-state').textContent = `${info.live.state} at quake ${info.live.quake} of ${info.live.target}` +
+      (info.live.pending ? ` · ${info.live.pending} request(s) being applied` : '') +
       (info.live.message ? ` · ${info.live.message}` : '') +
       (info.live.changes.length ? ` · changes: ${info.live.changes.join('; ')}` : '');
   }
@@ -349,9 +370,15 @@ function setup() {
       requestFrame();
     });
   $('runs').addEventListener('change', () => {
+    const now = frames()[state.frame];
     state.runs = [...document.querySelectorAll('#runs input:checked')].map((e) => Number(e.dataset.run));
     if (!state.runs.length) state.runs = [0];
-    requestFrame(); drawPsi();
+    // The lead run may have changed: stay at the same instant.
+    const f = frames();
+    $('slider').max = Math.max(0, f.length - 1);
+    let best = 0;
+    if (now) f.forEach((g, i) => { if (Math.abs(g[1] - now[1]) < Math.abs(f[best][1] - now[1])) best = i; });
+    goTo(best);
   });
   $('slider').addEventListener('input', () => goTo(Number($('slider').value)));
   $('first').onclick = () => goTo(0);
@@ -387,6 +414,11 @@ function setup() {
   setup();
   if (!(await loadInfo())) return;
   await loadSeries();
-  if (state.info.growing) { poll(); return; }
+  if (state.info.growing) {
+    // A world being stepped: show the newest frame there is, then follow.
+    if (frames().length) goTo(frames().length - 1); else showWhere();
+    poll();
+    return;
+  }
   goTo(0);
 })();

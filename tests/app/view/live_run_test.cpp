@@ -67,7 +67,33 @@ TEST(LiveRun, StepsPausesChangesAKeyAndLeavesARunDirectory) {
   ASSERT_TRUE(run.command("set", "contact.mu=0.61"));
   auto changed = waitFor(run, [](const sim::Json& j) { return j["changes"].size() == 1; });
   EXPECT_EQ(changed["changes"][0], "quake 1: contact.mu=0.61");
+  // A paused run stays where it is while it takes a change or writes a checkpoint.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  auto still = *sim::parseJson(run.stateJson(), "s");
+  EXPECT_EQ(still["quake"], 1);
+  EXPECT_EQ(still["state"], "paused");
+  EXPECT_EQ(feed->frames().size(), 2u);
+  ASSERT_TRUE(run.command("checkpoint", ""));
+  waitFor(run, [](const sim::Json& j) {
+    return j["message"].get<std::string>().rfind("checkpoint written at quake 1", 0) == 0;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  still = *sim::parseJson(run.stateJson(), "s");
+  EXPECT_EQ(still["quake"], 1);
+  EXPECT_EQ(still["state"], "paused");
+  // Mistakes are refused at once, with the reason, and change nothing.
   EXPECT_FALSE(run.command("set", "no equals sign"));
+  auto unknown = run.command("set", "contact.nonsense=1");
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.error().message.find("contact.nonsense"), std::string::npos);
+  auto fixed = run.command("set", "grains.n_large=7");
+  ASSERT_FALSE(fixed);
+  EXPECT_NE(fixed.error().message.find("changes the grains"), std::string::npos);
+  EXPECT_FALSE(run.command("set", "contact.mu=-3"));
+  EXPECT_EQ(sim::parseJson(run.stateJson(), "s")->at("changes").size(), 1u);
+  // One step from here is one quake.
+  ASSERT_TRUE(run.command("step", ""));
+  waitFor(run, [](const sim::Json& j) { return j["state"] == "paused" && j["quake"] == 2; });
   ASSERT_TRUE(run.command("run", ""));
   auto done = waitFor(run, [](const sim::Json& j) { return j["state"] == "finished"; });
   EXPECT_EQ(done["quake"], 4);

@@ -66,6 +66,10 @@ TEST(ViewQuery, EveryMistakeIsNamed) {
   EXPECT_EQ(messageOf({{"runs", "0,2"}}),
             "parameter runs='0,2': expected run indices 0..1 separated by commas");
   EXPECT_EQ(messageOf({{"runs", ""}}).rfind("parameter runs=''", 0), 0u);
+  EXPECT_EQ(messageOf({{"lead", "2"}}),
+            "parameter lead='2': expected a whole number from 0 to 1");
+  EXPECT_EQ(messageOf({{"runs", "0"}, {"lead", "1"}}),
+            "parameter lead='1': expected one of the runs shown (runs=0)");
   EXPECT_EQ(messageOf({{"color", "rainbow"}}),
             "parameter color='rainbow': expected size, speed, spin, displacement or population");
   EXPECT_EQ(messageOf({{"cmap", "jet"}}), "parameter cmap='jet': expected one of grey, redblue");

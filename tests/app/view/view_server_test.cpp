@@ -284,6 +284,65 @@ TEST_F(ViewServerTest, SavedPicturesAndMoviesAreOfferedForDownload) {
   EXPECT_EQ(c.Post(withToken("/api/movie?from=1&to=1&w=161&h=120"))->status, 400);
 }
 
+// Two runs side by side on one slider: it counts the frames of the run that has more (here the
+// second, with slow motion), and the other shows its frame of the same instant or its nearest.
+TEST_F(ViewServerTest, SideBySideRunsShareOneSliderLedByTheRunWithMoreFrames) {
+  const std::string shorter = (dir / "short").string();
+  const auto made = testing::rubble("run " + (dir / "tiny.toml").string() + " --quakes 1 --out " +
+                                    shorter + " --force");
+  ASSERT_EQ(made.code, 0) << made.output;
+  auto a = openRecordedRun(shorter);
+  auto b = openRecordedRun(run);
+  ASSERT_TRUE(a && b);
+  ViewConfig config;
+  config.port = 0;
+  config.outDir = out + "_two";
+  auto made2 = ViewServer::create(config, {std::move(*a), std::move(*b)});
+  ASSERT_TRUE(made2) << made2.error().message;
+  ViewServer& two = **made2;
+  two.start();
+  httplib::Client c("127.0.0.1", two.port());
+  const std::string t = "&token=" + two.token();
+  auto info = parse(c.Get("/api/info?token=" + two.token())->body);
+  ASSERT_TRUE(info);
+  const sim::Json& longFrames = (*info)["runs"][1]["frames"];
+  ASSERT_EQ((*info)["runs"][0]["frames"].size(), 2u);  // quakes 0 and 1
+  ASSERT_EQ(longFrames.size(), 11u);
+  // Without a lead the first run counts: its two frames only.
+  auto beyond = c.Get("/api/frame?runs=0,1&frame=5&w=200&h=100" + t);
+  EXPECT_EQ(beyond->status, 400);
+  EXPECT_NE(beyond->body.find("short has frames 0..1"), std::string::npos) << beyond->body;
+  // Led by the second run, every one of its frames can be shown, the first run beside it.
+  for (std::size_t k = 0; k < longFrames.size(); ++k) {
+    auto g = c.Get("/api/grains?runs=0,1&lead=1&frame=" + std::to_string(k) + "&w=400&h=200" + t);
+    ASSERT_EQ(g->status, 200) << g->body;
+    auto j = parse(g->body);
+    ASSERT_TRUE(j);
+    const sim::Json& shown = (*j)["frames"];
+    EXPECT_EQ(shown[1]["quake"], longFrames[k][0]) << k;
+    EXPECT_DOUBLE_EQ(shown[1]["time"].get<double>(), longFrames[k][1].get<double>()) << k;
+    // The short run: its own quake 0 or 1, whichever is nearer in time.
+    const double tShown = shown[0]["time"].get<double>(), tLead = longFrames[k][1].get<double>();
+    for (const auto& f : (*info)["runs"][0]["frames"])
+      EXPECT_LE(std::abs(tShown - tLead), std::abs(f[1].get<double>() - tLead) + 1e-9) << k;
+  }
+  // A frame the short run lacks is named in the note, in seconds a person reads.
+  auto late = c.Get("/api/frame?runs=0,1&lead=1&frame=10&w=200&h=100" + t);
+  ASSERT_EQ(late->status, 200);
+  const std::string note = late->get_header_value("X-Rubble-Note");
+  EXPECT_NE(note.find("short has no frame at t = "), std::string::npos) << note;
+  EXPECT_EQ(note.find("000000"), std::string::npos) << note;
+  // The lead must be a run shown.
+  EXPECT_EQ(c.Get("/api/frame?runs=0&lead=1" + t)->status, 400);
+  EXPECT_EQ(c.Get("/api/frame?lead=2" + t)->status, 400);
+  // A saved picture is named after both runs.
+  auto pic = c.Post("/api/picture?runs=0,1&lead=1&frame=10&w=200&h=100" + t);
+  ASSERT_EQ(pic->status, 200) << pic->body;
+  EXPECT_EQ((*parse(pic->body))["file"].get<std::string>().rfind("short+run_quake3_size", 0), 0u)
+      << pic->body;
+  two.stop();
+}
+
 TEST(LiveFeed, ShowsAWorldWithItsExactVelocities) {
   auto scene = sim::parseScene(
       "name = \"tiny\"\n[grains]\nn_large = 5\nn_small = 20\n[quake]\nperiod = 1.0\nduration = "
