@@ -353,7 +353,13 @@ struct ViewServer::Impl {
     });
     http.Post(R"(/api/live/(run|pause|step|checkpoint|set))", [this](const httplib::Request& req,
                                                                      httplib::Response& res) {
-      if (!live) return sendError(res, 409, "this view does not steer its world (the shell does)");
+      if (!live) {
+        bool growing = false;
+        for (const PanelSource* src : sources) growing |= src->growing();
+        return sendError(res, 409,
+                         growing ? "this view does not steer its world (the shell does)"
+                                 : "this view shows recorded runs: there is no world to steer");
+      }
       std::string arg;
       if (req.matches[1] == "set") {
         // Key and value apart: a second '=' inside one query value is not portable.

@@ -69,3 +69,12 @@ add_test(NAME shell.tmux
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shell_tmux_test.sh $<TARGET_FILE:rubble>
           ${CMAKE_BINARY_DIR}/shell_tmux)
 set_tests_properties(shell.tmux PROPERTIES LABELS tmux TIMEOUT 120)
+
+# `rubble view` as started from a terminal: the URL and token, the ssh -L line, the warning off
+# loopback, 403 without the token, Ctrl-C.
+if(TARGET rubble_render)
+  add_test(NAME view.command
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view_command_test.sh $<TARGET_FILE:rubble>
+            ${CMAKE_BINARY_DIR}/view_command)
+  set_tests_properties(view.command PROPERTIES LABELS view TIMEOUT 120)
+endif()

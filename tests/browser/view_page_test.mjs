@@ -81,6 +81,36 @@ try {
   check(/^quake [1-9]/.test(where), `the slider moved to a later quake ("${where}")`);
   check(changedPixels(first, last, stage) > 0.05, 'the picture changed with the frame');
 
+  // The Ψ(n) plot: a click at quake 2 goes to quake 2's period end, and the plot marks it.
+  const psiBox = await page.locator('#psi').boundingBox();
+  const target = await page.evaluate(() => {
+    const {c, x0, x1} = plotBox();
+    const quake = 2, x = x0 + (x1 - x0) * quake / plotRange().qMax;
+    const index = frames().findIndex((f) => f[0] === quake && f[2] === 1);
+    return {x: x * c.getBoundingClientRect().width / c.width, index};
+  });
+  const psiBefore = await shot('view_psi_before.png');
+  await page.mouse.click(psiBox.x + target.x, psiBox.y + psiBox.height / 2);
+  await ready(target.index);
+  check((await page.textContent('#where')).startsWith('quake 2 ·'),
+        `a click on the Ψ plot at quake 2 shows quake 2's period end ("${await page.textContent('#where')}")`);
+  const psiAfter = await shot('view_psi_after.png');
+  // The orange marker (#e67e22, smoothed) moved to quake 2's column.
+  const orange = (png) => {
+    let n = 0;
+    for (let y = Math.ceil(psiBox.y) + 10; y < psiBox.y + psiBox.height - 25; y++) {
+      const p = pixel(png, Math.round(psiBox.x + target.x), y);
+      if (p[0] > 200 && p[1] > 90 && p[1] < 190 && p[0] - p[2] > 100) n++;
+    }
+    return n;
+  };
+  check(orange(psiBefore) < 5 && orange(psiAfter) > 20,
+        `the plot marks the quake shown in orange (quake 2's column: ${orange(psiBefore)} px before, ${orange(psiAfter)} after)`);
+  check(changedPixels(psiBefore, psiAfter, stage) > 0.01, 'the picture changed with the click');
+  await page.locator('#slider').focus();
+  await page.keyboard.press('End');
+  await ready(count - 1);
+
   // Colour by population: large grains blue, small red, where the server says they are.
   await page.selectOption('#color', 'population');
   await page.waitForFunction(() => document.body.dataset.frameState === 'loading' ||

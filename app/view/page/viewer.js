@@ -255,7 +255,8 @@ function drawPsi() {
   $('fit').textContent = fits.join(' · ');
   const f = frames()[state.frame];
   if (f) {
-    g.strokeStyle = '#e67e22'; g.beginPath(); g.moveTo(X(f[0]), y1); g.lineTo(X(f[0]), y0); g.stroke();
+    g.strokeStyle = '#e67e22'; g.lineWidth = 2;
+    g.beginPath(); g.moveTo(X(f[0]), y1); g.lineTo(X(f[0]), y0); g.stroke(); g.lineWidth = 1;
   }
 }
 function setupPlot() {
