@@ -3,6 +3,7 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(rubble_analysis STATIC
   angular_modes.cpp
+  energy_ledger.cpp
   compare_table.cpp
   run_analysis.cpp
   seed_stats.cpp

@@ -29,6 +29,7 @@ rubble_test(sim_physics_tests
     backends/soft/coulomb_test.cpp
     field_motion_test.cpp
     energy_conservation_test.cpp
+    analysis/energy_ledger_test.cpp
     determinism_test.cpp
     io/checkpoint_test.cpp
     world_state_test.cpp
