@@ -12,6 +12,7 @@ endfunction()
 
 rubble_bench(bench_soft_step SOURCES bench_soft_step.cpp LIBS rubble_io rubble_scenes)
 rubble_bench(quake_energy SOURCES quake_energy.cpp LIBS rubble_io)
+rubble_bench(flywheel_study SOURCES flywheel_study.cpp LIBS rubble_io)
 rubble_bench(speed_vs_error SOURCES speed_vs_error.cpp LIBS rubble_io rubble_scenes rubble_plot)
 find_package(Threads REQUIRED)
 target_link_libraries(speed_vs_error PRIVATE Threads::Threads)

@@ -1,0 +1,33 @@
+#!/usr/bin/env python3
+"""Summarises bench/flywheel_study CSVs (docs/FLYWHEELS.md): per file, the rotational energy after
+the initial collapse and at the last period end, and the means over quakes 1..N of what each phase
+did to it (ΔE_rot of the quake, the collapse and the rest), the rest phase's spin-down time of
+Σ J|ω| against the flywheel estimate, the sliding fraction at rest and the torques' coherence in
+the collapse. Run: bench/flywheel_table.py FILE.csv [...]  (prints a markdown table)."""
+import csv
+import math
+import sys
+
+
+def mean(v):
+    v = [x for x in v if x == x]
+    return sum(v) / len(v) if v else float("nan")
+
+
+print("| run | E_rot after collapse 0 [J] | E_rot at last period end [J] | ΔE_rot quake [J] | "
+      "ΔE_rot collapse [J] | ΔE_rot rest [J] | spin-down [s] | flywheel est. [s] | ratio | "
+      "α_S at rest | torque coherence (collapse) | E_trans at period end [J] |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+for path in sys.argv[1:]:
+    rows = list(csv.DictReader(open(path)))
+    f = lambda phase, key: [float(r[key]) for r in rows if r["phase"] == phase and int(r["quake"]) > 0]
+    first = [r for r in rows if int(r["quake"]) == 0]
+    last = rows[-1]
+    d = lambda phase: mean([float(r["rot1"]) - float(r["rot0"]) for r in rows
+                            if r["phase"] == phase and int(r["quake"]) > 0])
+    sd, fw = mean(f("rest", "spin_down_time")), mean(f("rest", "flywheel_time"))
+    ends = [float(r["trans1"]) for r in rows if r["phase"] == "rest" and int(r["quake"]) > 0]
+    name = path.rsplit("/", 1)[-1].removesuffix(".csv")
+    print(f"| {name} | {float(first[-1]['rot1']):.3g} | {float(last['rot1']):.3g} | {d('quake'):+.3g} | "
+          f"{d('collapse'):+.3g} | {d('rest'):+.3g} | {sd:.3g} | {fw:.3g} | {sd / fw if fw else math.nan:.3g} | "
+          f"{mean(f('rest', 'alpha_s_end')):.3f} | {mean(f('collapse', 'torque_coherence')):.2f} | {mean(ends):.3g} |")
