@@ -7,8 +7,11 @@
 //   rest      [t_c, (N + 1) T]             the pile otherwise still
 // and for each phase it writes one CSV row: rotational energy and spin at both ends, the torques'
 // work on rotation, what normal law and sliding dissipated, the mean sliding fraction, how
-// one-signed each grain's torque was, and in the rest phase the spin-down time of Σ J|ω| against
-// the flywheel estimate Σ J|ω| / Σ μ f_n (R_i + R_j).
+// one-signed each grain's torque was (torque_coherence = Σ_i |∫τ_i dt| / Σ_i ∫|τ_i| dt), whether
+// the torques reinforce the spin a grain already has (corr_spin: correlation over grains of ∫τ_i dt
+// with J_i ω_i at the phase's start) and push each grain the same way every quake (corr_previous:
+// with ∫τ_i dt of the same phase one quake earlier), and in the rest phase the spin-down time of
+// Σ J|ω| against the flywheel estimate Σ J|ω| / Σ μ f_n (R_i + R_j).
 //
 // Run: build/bench/flywheel_study SCENE --quakes N [--set key=value ...] [--out FILE.csv]
 // (rest detection is switched off: the ledger needs every step).
@@ -43,6 +46,26 @@ double slope(const std::vector<double>& t, const std::vector<double>& y) {
   return d > 0 ? (n * sty - st * sy) / d : std::nan("");
 }
 
+// Pearson correlation of a and b over grains (nan if either is constant).
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  const double n = static_cast<double>(a.size());
+  if (a.size() != b.size() || a.size() < 2) return std::nan("");
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ma += a[i];
+    mb += b[i];
+  }
+  ma /= n;
+  mb /= n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sab += (a[i] - ma) * (b[i] - mb);
+    saa += (a[i] - ma) * (a[i] - ma);
+    sbb += (b[i] - mb) * (b[i] - mb);
+  }
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : std::nan("");
+}
+
 struct Phase {
   std::int64_t quake = 0;
   const char* name = "";
@@ -53,6 +76,7 @@ struct Phase {
   double alphaSum = 0.0;
   std::int64_t samples = 0;
   std::vector<double> impulse, impulseAbs;  // per grain: ∫τ dt and ∫|τ| dt over the phase
+  std::vector<double> spinStart;            // per grain: J ω when the phase opened
   std::vector<double> ts, absSpin;          // samples for the spin-down fit
   double flywheelSum = 0.0;
   std::int64_t flywheelSamples = 0;
@@ -68,6 +92,9 @@ void open(Phase& p, std::int64_t quake, const char* name, const World& w, const 
   p.alphaSum = 0.0;
   p.samples = 0;
   p.impulse.assign(w.model().size(), 0.0);
+  p.spinStart.assign(w.model().size(), 0.0);
+  for (std::size_t i = 0; i < w.model().size(); ++i)
+    if (w.model().invInertia[i] > 0) p.spinStart[i] = w.model().inertia[i] * w.state().omega[i];
   p.impulseAbs.assign(w.model().size(), 0.0);
   p.ts.clear();
   p.absSpin.clear();
@@ -75,7 +102,10 @@ void open(Phase& p, std::int64_t quake, const char* name, const World& w, const 
   p.flywheelSamples = 0;
 }
 
-void close(const Phase& p, const World& w, const EnergyLedger& l, FILE* out) {
+// previous = the torque impulses of the same phase one quake earlier (empty if none): their
+// correlation with this phase's says whether the torques push each grain the same way every quake.
+void close(const Phase& p, const World& w, const EnergyLedger& l, FILE* out,
+           std::vector<double>& previous) {
   const LedgerEnergy& e = l.now();
   const LedgerSpin& s = l.spin();
   const LedgerFlows& f = l.flows();
@@ -93,15 +123,17 @@ void close(const Phase& p, const World& w, const EnergyLedger& l, FILE* out) {
       p.flywheelSamples > 0 ? p.flywheelSum / static_cast<double>(p.flywheelSamples) : std::nan("");
   std::fprintf(out,
                "%lld,%s,%.4f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-               "%.6g,%.4f,%.4f,%.4f,%.6g,%.6g,%.3g,%.3g\n",
+               "%.6g,%.4f,%.4f,%.4f,%.6g,%.6g,%.3g,%.3g,%.4f,%.4f\n",
                static_cast<long long>(p.quake), p.name, p.t0, w.time(), p.e0.rotational,
                e.rotational, f.rotation - p.f0.rotation, e.translational, p.s0.spin, s.spin,
                p.s0.absSpin, s.absSpin, s.orbital, f.normal - p.f0.normal, f.sliding - p.f0.sliding,
                f.parting - p.f0.parting, f.quake - p.f0.quake, e.normalSpring + e.tangentialSpring,
                p.samples ? p.alphaSum / static_cast<double>(p.samples) : std::nan(""),
                s.contacts ? static_cast<double>(s.sliding) / static_cast<double>(s.contacts) : 0.0,
-               abs > 0 ? net / abs : std::nan(""), spinDown, flywheel, l.closure(), l.bound());
+               abs > 0 ? net / abs : std::nan(""), spinDown, flywheel, l.closure(), l.bound(),
+               correlation(p.impulse, p.spinStart), correlation(p.impulse, previous));
   std::fflush(out);
+  previous = p.impulse;
 }
 
 }  // namespace
@@ -150,12 +182,19 @@ int main(int argc, char** argv) {
   std::fprintf(out,
                "quake,phase,t0,t1,rot0,rot1,rot_work,trans1,spin0,spin1,abs_spin0,abs_spin1,"
                "orbital1,d_normal,d_sliding,d_parting,w_quake,springs1,alpha_s_mean,alpha_s_end,"
-               "torque_coherence,spin_down_time,flywheel_time,closure,bound\n");
+               "torque_coherence,spin_down_time,flywheel_time,closure,bound,corr_spin,"
+               "corr_previous\n");
   const auto wallStart = std::chrono::steady_clock::now();
   EnergyLedger ledger(w);
   const GrainModel& m = w.model();
   const double TS = scene->quake.duration, dt = w.dt();
   Phase p;
+  std::vector<double> lastQuake, lastCollapse, lastRest;  // impulses one quake earlier
+  auto previous = [&]() -> std::vector<double>& {
+    return std::string(p.name) == "quake"  ? lastQuake
+           : std::string(p.name) == "rest" ? lastRest
+                                           : lastCollapse;
+  };
   open(p, 0, "collapse", w, ledger);
   double peak = 0.0, peakTime = 0.0;     // translational energy's peak in this period and when
   double mr2Before = 0.0, mr2Max = 0.0;  // Σ m r² before the quake and at its widest
@@ -202,19 +241,19 @@ int main(int argc, char** argv) {
     // The quake phase runs one step past each edge, so that both halves of each switch of the
     // World's window-averaged field sample (0 at the edge) fall inside it.
     if (stage == 0 && k == quakeSteps + 1) {
-      close(p, w, ledger, out);
+      close(p, w, ledger, out, previous());
       open(p, w.period(), "collapse", w, ledger);
       stage = 1;
       mr2Max = mr2();
     } else if (stage == 1 && k % 100 == 0 && ledger.now().translational < 0.01 * peak &&
                w.time() > peakTime &&
                (w.period() == 0 || mr2() < mr2Before + 0.1 * (mr2Max - mr2Before))) {
-      close(p, w, ledger, out);  // fallen back and still
+      close(p, w, ledger, out, previous());  // fallen back and still
       open(p, w.period(), "rest", w, ledger);
       stage = 2;
     }
     if (TS > 0 && k == S - 1) {  // one step before the next quake
-      close(p, w, ledger, out);
+      close(p, w, ledger, out, previous());
       if (w.period() + 1 > quakes) break;
       open(p, w.period() + 1, "quake", w, ledger);
       stage = 0;

@@ -16,11 +16,13 @@ def mean(v):
 
 print("| run | E_rot after collapse 0 [J] | E_rot at last period end [J] | ΔE_rot quake [J] | "
       "ΔE_rot collapse [J] | ΔE_rot rest [J] | spin-down [s] | flywheel est. [s] | ratio | "
-      "α_S at rest | torque coherence (collapse) | E_trans at period end [J] |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "α_S at rest | torque coherence (collapse) | corr(∫τ, Jω) collapse | corr(∫τ, previous ∫τ) collapse | "
+      "E_trans at period end [J] |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for path in sys.argv[1:]:
     rows = list(csv.DictReader(open(path)))
     f = lambda phase, key: [float(r[key]) for r in rows if r["phase"] == phase and int(r["quake"]) > 0]
+    opt = lambda phase, key: f"{mean(f(phase, key)):.2f}" if key in rows[0] else "–"
     first = [r for r in rows if int(r["quake"]) == 0]
     last = rows[-1]
     d = lambda phase: mean([float(r["rot1"]) - float(r["rot0"]) for r in rows
@@ -30,4 +32,5 @@ for path in sys.argv[1:]:
     name = path.rsplit("/", 1)[-1].removesuffix(".csv")
     print(f"| {name} | {float(first[-1]['rot1']):.3g} | {float(last['rot1']):.3g} | {d('quake'):+.3g} | "
           f"{d('collapse'):+.3g} | {d('rest'):+.3g} | {sd:.3g} | {fw:.3g} | {sd / fw if fw else math.nan:.3g} | "
-          f"{mean(f('rest', 'alpha_s_end')):.3f} | {mean(f('collapse', 'torque_coherence')):.2f} | {mean(ends):.3g} |")
+          f"{mean(f('rest', 'alpha_s_end')):.3f} | {mean(f('collapse', 'torque_coherence')):.2f} | "
+          f"{opt('collapse', 'corr_spin')} | {opt('collapse', 'corr_previous')} | {mean(ends):.3g} |")
