@@ -11,7 +11,8 @@
 // the torques reinforce the spin a grain already has (corr_spin: correlation over grains of ∫τ_i dt
 // with J_i ω_i at the phase's start) and push each grain the same way every quake (corr_previous:
 // with ∫τ_i dt of the same phase one quake earlier), and in the rest phase the spin-down time of
-// Σ J|ω| against the flywheel estimate Σ J|ω| / Σ μ f_n (R_i + R_j).
+// Σ J|ω| against the flywheel estimate Σ J|ω| / Σ μ f_n (R_i + R_j); gearing at the phase's end
+// (LedgerSpin::gearing: 0 when touching neighbours turn like meshed gears, 1 when unrelated).
 //
 // Run: build/bench/flywheel_study SCENE --quakes N [--set key=value ...] [--out FILE.csv]
 // (rest detection is switched off: the ledger needs every step).
@@ -123,7 +124,7 @@ void close(const Phase& p, const World& w, const EnergyLedger& l, FILE* out,
       p.flywheelSamples > 0 ? p.flywheelSum / static_cast<double>(p.flywheelSamples) : std::nan("");
   std::fprintf(out,
                "%lld,%s,%.4f,%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
-               "%.6g,%.4f,%.4f,%.4f,%.6g,%.6g,%.3g,%.3g,%.4f,%.4f\n",
+               "%.6g,%.4f,%.4f,%.4f,%.6g,%.6g,%.3g,%.3g,%.4f,%.4f,%.4f\n",
                static_cast<long long>(p.quake), p.name, p.t0, w.time(), p.e0.rotational,
                e.rotational, f.rotation - p.f0.rotation, e.translational, p.s0.spin, s.spin,
                p.s0.absSpin, s.absSpin, s.orbital, f.normal - p.f0.normal, f.sliding - p.f0.sliding,
@@ -131,7 +132,7 @@ void close(const Phase& p, const World& w, const EnergyLedger& l, FILE* out,
                p.samples ? p.alphaSum / static_cast<double>(p.samples) : std::nan(""),
                s.contacts ? static_cast<double>(s.sliding) / static_cast<double>(s.contacts) : 0.0,
                abs > 0 ? net / abs : std::nan(""), spinDown, flywheel, l.closure(), l.bound(),
-               correlation(p.impulse, p.spinStart), correlation(p.impulse, previous));
+               correlation(p.impulse, p.spinStart), correlation(p.impulse, previous), s.gearing());
   std::fflush(out);
   previous = p.impulse;
 }
@@ -183,7 +184,7 @@ int main(int argc, char** argv) {
                "quake,phase,t0,t1,rot0,rot1,rot_work,trans1,spin0,spin1,abs_spin0,abs_spin1,"
                "orbital1,d_normal,d_sliding,d_parting,w_quake,springs1,alpha_s_mean,alpha_s_end,"
                "torque_coherence,spin_down_time,flywheel_time,closure,bound,corr_spin,"
-               "corr_previous\n");
+               "corr_previous,gearing\n");
   const auto wallStart = std::chrono::steady_clock::now();
   EnergyLedger ledger(w);
   const GrainModel& m = w.model();

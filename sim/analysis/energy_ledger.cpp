@@ -13,6 +13,10 @@ double LedgerSpin::flywheelTime() const {
   return brakeTorque > 0.0 ? absSpin / brakeTorque : std::numeric_limits<double>::infinity();
 }
 
+double LedgerSpin::gearing() const {
+  return spinSpeed2 > 0.0 ? spinSlip2 / spinSpeed2 : std::numeric_limits<double>::quiet_NaN();
+}
+
 double stepFieldCoefficient(const World& world, double t) {
   const double h = 0.5 * world.dt();
   return -world.schedule().meanSign(t - h, t + h) * world.scene().field.g / world.rAst();
@@ -202,6 +206,11 @@ void EnergyLedger::measure(const World& world, bool first) {
     e.normalSpring += 0.5 * kn_ * delta * delta;
     e.tangentialSpring += 0.5 * kt_ * hc.xi * hc.xi;
     sp.brakeTorque += mu_ * now.fn * (m.radius[i] + m.radius[j]);
+    if (rotation) {
+      const double ui = s.omega[i] * m.radius[i], uj = s.omega[j] * m.radius[j];
+      sp.spinSlip2 += (ui + uj) * (ui + uj);
+      sp.spinSpeed2 += ui * ui + uj * uj;
+    }
     ++sp.contacts;
     if (std::abs(kt_ * hc.xi) >= mu_ * now.fn * (1.0 - 1e-12)) ++sp.sliding;
     next_.push_back(now);

@@ -46,16 +46,22 @@ struct LedgerFlows {
 
 /// Spin of the pile at one step.
 struct LedgerSpin {
-  double spin = 0.0;          ///< Σ J ω over grains with finite J [kg m²/s]
-  double absSpin = 0.0;       ///< Σ J |ω| [kg m²/s]: the flywheel reservoir, whatever the signs
-  double orbital = 0.0;       ///< Σ m (x v_y - y v_x) about O [kg m²/s]
-  double brakeTorque = 0.0;   ///< Σ over touching pairs of μ f_n (R_i + R_j) [N m]: the torque
-                              ///< that would brake every spin if every contact slid against it
+  double spin = 0.0;         ///< Σ J ω over grains with finite J [kg m²/s]
+  double absSpin = 0.0;      ///< Σ J |ω| [kg m²/s]: the flywheel reservoir, whatever the signs
+  double orbital = 0.0;      ///< Σ m (x v_y - y v_x) about O [kg m²/s]
+  double brakeTorque = 0.0;  ///< Σ over touching pairs of μ f_n (R_i + R_j) [N m]: the torque
+                             ///< that would brake every spin if every contact slid against it
+  double spinSlip2 = 0.0;  ///< Σ over touching pairs of (ω_i R_i + ω_j R_j)² [m²/s²]: the slip
+                           ///< the spins alone make at the contacts
+  double spinSpeed2 = 0.0;    ///< Σ over touching pairs of (ω_i R_i)² + (ω_j R_j)² [m²/s²]
   std::int64_t contacts = 0;  ///< touching pairs
   std::int64_t sliding = 0;   ///< of which at the Coulomb limit (|k_t ξ| = μ f_n)
   /// Flywheel spin-down time Σ J|ω| / Σ μ f_n (R_i + R_j) [s] (docs/ENERGY_LEDGER.md); +inf
   /// when nothing brakes.
   double flywheelTime() const;
+  /// spinSlip2 / spinSpeed2: 1 when neighbours' spins are unrelated, 0 when every pair turns like
+  /// meshed gears (ω_i R_i = -ω_j R_j, no slip), 2 when neighbours turn together; nan without spin.
+  double gearing() const;
 };
 
 class EnergyLedger {

@@ -156,5 +156,25 @@ TEST(EnergyLedger, QuakeWorkOnGrainsAtRestIsTheFieldsPrediction) {
               1e-12 * expected);
 }
 
+TEST(EnergyLedger, GearingTellsMeshedFromCoRotatingNeighbours) {
+  // Two touching grains, R = 0.5 and 1: meshed gears (ω_i R_i = -ω_j R_j) make no slip, spins of
+  // one sense make the sum of both surface speeds.
+  auto gearing = [](double wi, double wj) {
+    GrainModel m;
+    m.add(0.5, false, 1.0, 1.0);
+    m.add(1.0, true, 1.0, 1.0);
+    GrainState s;
+    s.resize(2);
+    s.x[1] = 1.49;  // overlap 0.01
+    s.omega[0] = wi;
+    s.omega[1] = wj;
+    auto w = testing::makeWorld(testing::contactOnlyScene(), m, s);
+    return EnergyLedger(*w).spin().gearing();
+  };
+  EXPECT_NEAR(gearing(0.2, -0.1), 0.0, 1e-12);
+  EXPECT_NEAR(gearing(0.2, 0.1), 2.0, 1e-12);
+  EXPECT_NEAR(gearing(0.2, 0.0), 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace rubble::sim
