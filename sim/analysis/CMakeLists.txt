@@ -5,6 +5,7 @@ add_library(rubble_analysis STATIC
   angular_modes.cpp
   energy_ledger.cpp
   compare_table.cpp
+  lack_of_fit.cpp
   run_analysis.cpp
   seed_stats.cpp
   segregation_fit.cpp
