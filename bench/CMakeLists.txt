@@ -10,7 +10,17 @@ function(rubble_bench name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
 endfunction()
 
-rubble_bench(bench_soft_step SOURCES bench_soft_step.cpp LIBS rubble_io rubble_scenes)
+# The frozen pre-change soft backend, for side-by-side timing only (bench/baseline/soft_baseline.h);
+# at -O3 like the solver's hot files (sim/CMakeLists.txt).
+add_library(rubble_soft_baseline STATIC baseline/soft_baseline.cpp)
+target_link_libraries(rubble_soft_baseline PUBLIC rubble_sim)
+target_include_directories(rubble_soft_baseline PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set_source_files_properties(baseline/soft_baseline.cpp
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
+rubble_bench(bench_soft_step SOURCES bench_soft_step.cpp LIBS rubble_io rubble_scenes
+  rubble_soft_baseline)
+rubble_bench(step_instructions SOURCES step_instructions.cpp LIBS rubble_io rubble_scenes
+  rubble_soft_baseline)
 rubble_bench(quake_energy SOURCES quake_energy.cpp LIBS rubble_io)
 rubble_bench(speed_vs_error SOURCES speed_vs_error.cpp LIBS rubble_io rubble_scenes rubble_plot)
 find_package(Threads REQUIRED)

@@ -1,24 +1,43 @@
-// Microseconds per step of the soft backend on the paper's 1000-grain reference scene, single
-// thread: during the initial collapse (many fast contacts forming) and at rest (dense contacts);
-// and per grain-step on squeezed rings of growing size. Scenes from tests/scenes (shared with
-// the tests). After each timed loop, a further untimed stretch runs with World::setProfiling on
-// and reports where the time goes, per stage, as counters (profile_*_us: µs per step).
-// Run: build/bench/bench_soft_step; docs/PERFORMANCE.md gives the figures and the machine.
+// Microseconds per step of the soft backend on the paper's 1000-grain reference scene: during the
+// initial collapse (many fast contacts forming) and at rest (dense contacts), the solver beside
+// the frozen pre-change solver (bench/baseline, "baseline:1"), in one run; and per grain-step on
+// squeezed rings of growing size. Scenes from tests/scenes (shared with the tests). After each
+// timed loop of the solver, a further untimed stretch runs with World::setProfiling on and
+// reports where the time goes, per stage, as counters (profile_*_us: µs per step).
+// Run: build/bench/bench_soft_step [--benchmark_repetitions=5
+// --benchmark_enable_random_interleaving=true] docs/PERFORMANCE.md gives the figures, the command
+// and the machine.
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
+#include "baseline/soft_baseline.h"
 #include "scenes/piles.h"
+#include "sim/placement.h"
+#include "sim/state_hash.h"
 #include "sim/world.h"
 
 namespace {
 
+using rubble::sim::Result;
 using rubble::sim::StepProfile;
 using rubble::sim::World;
 
-std::unique_ptr<World> unwrap(rubble::sim::Result<std::unique_ptr<World>> w, benchmark::State& st) {
+// The reference pile with the solver (baseline = false) or the pre-change copy (true).
+Result<std::unique_ptr<World>> referencePile(bool baseline) {
+  if (!baseline) return rubble::scenes::referencePile();
+  auto scene = rubble::scenes::referenceScene();
+  if (!scene) return scene.error();
+  rubble::sim::GrainModel model = rubble::sim::drawGrains(*scene);
+  rubble::sim::GrainState state = rubble::sim::placeOnRings(*scene, model);
+  return World::create(*scene, std::move(model), std::move(state),
+                       rubble::bench::baseline::makeBaselineSoftBackend(*scene));
+}
+
+std::unique_ptr<World> unwrap(Result<std::unique_ptr<World>> w, benchmark::State& st) {
   if (!w) {
     st.SkipWithError(w.error().message.c_str());
     return nullptr;
@@ -42,25 +61,37 @@ void profileCounters(World& world, int steps, benchmark::State& st) {
 
 // Steps 1000 .. 9000 of the initial collapse: grains falling inwards, contacts forming.
 void BM_SoftStepCollapse(benchmark::State& st) {
-  auto world = unwrap(rubble::scenes::referencePile(), st);
+  const bool baseline = st.range(0) != 0;
+  auto world = unwrap(referencePile(baseline), st);
   if (!world) return;
   for (int i = 0; i < 1000; ++i) world->step();
   for (auto _ : st) world->step();
   st.counters["contacts"] = static_cast<double>(world->backend().totals().contacts);
-  profileCounters(*world, 2000, st);
+  if (!baseline) profileCounters(*world, 2000, st);
 }
-BENCHMARK(BM_SoftStepCollapse)->Unit(benchmark::kMicrosecond)->Iterations(8000);
+BENCHMARK(BM_SoftStepCollapse)
+    ->ArgName("baseline")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(8000);
 
 // The pile settling after quake 1 (t = 20 s .. 24 s): a dense contact network, ~1300 contacts.
 void BM_SoftStepAtRest(benchmark::State& st) {
-  auto world = unwrap(rubble::scenes::referencePile(), st);
+  const bool baseline = st.range(0) != 0;
+  auto world = unwrap(referencePile(baseline), st);
   if (!world) return;
   while (world->time() < 20.0) world->step();
   for (auto _ : st) world->step();
   st.counters["contacts"] = static_cast<double>(world->backend().totals().contacts);
-  profileCounters(*world, 2000, st);
+  if (!baseline) profileCounters(*world, 2000, st);
 }
-BENCHMARK(BM_SoftStepAtRest)->Unit(benchmark::kMicrosecond)->Iterations(8000);
+BENCHMARK(BM_SoftStepAtRest)
+    ->ArgName("baseline")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(8000);
 
 // Linear scaling of the neighbour search and the kernels: scenes::squeezedRings(n), the same
 // contact structure at every size. Time per grain-step should not grow with n.
@@ -76,6 +107,29 @@ void BM_SoftGrainStep(benchmark::State& st) {
 }
 BENCHMARK(BM_SoftGrainStep)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond)->Iterations(200);
 
+// The baseline must be the same computation: both step the reference pile through its collapse
+// and quake 1 to the same bits, or the comparison means nothing.
+bool baselineAgrees() {
+  auto now = referencePile(false), before = referencePile(true);
+  if (!now || !before) return false;
+  while ((*now)->time() < 14.0) {
+    (*now)->step();
+    (*before)->step();
+  }
+  const bool same =
+      rubble::sim::stateHash((*now)->state()) == rubble::sim::stateHash((*before)->state());
+  std::printf("baseline and solver after %lld steps: %s\n",
+              static_cast<long long>((*now)->stepsTaken()), same ? "the same bits" : "DIFFERENT");
+  return same;
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (!baselineAgrees()) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -37,12 +37,19 @@ Result<std::unique_ptr<World>> World::create(const SceneDef& scene) {
 
 Result<std::unique_ptr<World>> World::create(const SceneDef& scene, GrainModel model,
                                              GrainState state) {
-  if (model.size() != state.size() || model.size() == 0)
-    return Error{"the world needs at least one grain and a state for every grain"};
   auto backend = createBackend(scene);
   if (!backend) return backend.error();
+  return create(scene, std::move(model), std::move(state), std::move(backend.value()));
+}
+
+Result<std::unique_ptr<World>> World::create(const SceneDef& scene, GrainModel model,
+                                             GrainState state, std::unique_ptr<Backend> backend) {
+  if (model.size() != state.size() || model.size() == 0)
+    return Error{"the world needs at least one grain and a state for every grain"};
+  if (!backend || !findBackend(scene.backend))
+    return Error{"the world needs a backend and a known scene.backend for its time step"};
   std::unique_ptr<World> w(
-      new World(scene, std::move(model), std::move(state), std::move(backend.value())));
+      new World(scene, std::move(model), std::move(state), std::move(backend)));
   return w;
 }
 

@@ -41,6 +41,10 @@ class World {
   /// Uses the given grains instead of the ring placement (tests, checkpoints).
   static Result<std::unique_ptr<World>> create(const SceneDef& scene, GrainModel model,
                                                GrainState state);
+  /// Uses the given grains and a backend that is not in the backend table (a benchmark's
+  /// baseline); its time step is the table's for scene.backend.
+  static Result<std::unique_ptr<World>> create(const SceneDef& scene, GrainModel model,
+                                               GrainState state, std::unique_ptr<Backend> backend);
 
   /// Advances by one step. Phases: (1) at a period boundary, open the next period (reset the
   /// backend's counters, Backend::beginPeriod); (2) if rest detection is on and the pile is still,
