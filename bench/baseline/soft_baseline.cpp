@@ -1,12 +1,11 @@
 // BASELINE, NOT THE SOLVER: see soft_baseline.h. A frozen copy of sim/backends/soft and
-// sim/neighbor_list as they were before the speed work (git: the commit that added this file);
-// only renamed into one file and fitted to the current Backend interface.
+// sim/neighbor_list as they were before the speed work (git: the commit that added this file),
+// gathered into one file; only the Backend interface it implements may follow the solver's.
 
 #include "baseline/soft_baseline.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <string>
 
 #include "sim/central_field.h"
@@ -395,10 +394,17 @@ void contactForces(const ContactParams& params, const PairArrays& pairs, const G
 using Kernel = void (*)(const ContactParams&, const PairArrays&, const GrainArrays&, double,
                         ContactTotals&);
 
+template <class Normal>
+Kernel pick(bool rotation, bool sliding) {
+  if (rotation)
+    return sliding ? &contactForces<Normal, true, true> : &contactForces<Normal, true, false>;
+  return sliding ? &contactForces<Normal, false, true> : &contactForces<Normal, false, false>;
+}
+
 class BaselineSoftBackend final : public Backend {
  public:
   explicit BaselineSoftBackend(const SceneDef& scene);
-  std::string_view name() const override { return "soft"; }
+  std::string_view name() const override { return "soft-baseline"; }
   void attach(const GrainModel& model, GrainState& state, double c) override;
   void step(const StepInput& in, const GrainModel& model, GrainState& state) override;
   void contacts(const GrainModel& model, const GrainState& state,
@@ -406,15 +412,19 @@ class BaselineSoftBackend final : public Backend {
   ContactTotals totals() const override { return totals_; }
   void resetCounters() override;
   double contactEnergy(const GrainModel& model, const GrainState& state) const override;
-  std::vector<std::uint8_t> saveHistory() const override;
-  Status restoreHistory(const std::vector<std::uint8_t>& bytes) override;
-  void setProfile(sim::StepProfile*) override {}
+  void saveContacts(std::vector<ContactHistoryEntry>& out) const override;
+  Status restore(const GrainModel& model, const GrainState& state,
+                 const std::vector<ContactHistoryEntry>& contacts,
+                 const ContactTotals& counters) override;
+  void setProfile(StepProfile*) override {}
 
  private:
   /// The pair kernel's view of the neighbour list.
   PairArrays pairs();
   /// The pair kernel's view of the grain arrays.
   GrainArrays grains(const GrainModel& model, GrainState& state) const;
+  /// What attach() and restore() both derive from the grains: radii, kernel, neighbour list.
+  void prepare(const GrainModel& model, const GrainState& state);
 
   ContactParams params_;
   bool attractive_ = false;
@@ -426,13 +436,6 @@ class BaselineSoftBackend final : public Backend {
   std::vector<double> invRadius_;  // 1/R_i [1/m]; length n
   std::vector<double> vpx_, vpy_;  // predicted v(t+dt) for the dashpot [m/s]; length n
 };
-
-template <class Normal>
-Kernel pick(bool rotation, bool sliding) {
-  if (rotation)
-    return sliding ? &contactForces<Normal, true, true> : &contactForces<Normal, true, false>;
-  return sliding ? &contactForces<Normal, false, true> : &contactForces<Normal, false, false>;
-}
 
 }  // namespace
 
@@ -457,6 +460,16 @@ GrainArrays BaselineSoftBackend::grains(const GrainModel& model, GrainState& s) 
 }
 
 void BaselineSoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
+  prepare(model, state);
+  // Forces at the current positions; dt = 0: no slip accumulates at attach.
+  std::fill(state.fx.begin(), state.fx.end(), 0.0);
+  std::fill(state.fy.begin(), state.fy.end(), 0.0);
+  std::fill(state.torque.begin(), state.torque.end(), 0.0);
+  addCentralField(model, state, c);
+  kernel_(params_, pairs(), grains(model, state), 0.0, totals_);
+}
+
+void BaselineSoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   const std::size_t n = model.size();
   invRadius_.resize(n);
   for (std::size_t i = 0; i < n; ++i) invRadius_[i] = 1.0 / model.radius[i];
@@ -469,12 +482,6 @@ void BaselineSoftBackend::attach(const GrainModel& model, GrainState& state, dou
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
   list_.build(model, state);
-  // Forces at the current positions; dt = 0: no slip accumulates at attach.
-  std::fill(state.fx.begin(), state.fx.end(), 0.0);
-  std::fill(state.fy.begin(), state.fy.end(), 0.0);
-  std::fill(state.torque.begin(), state.torque.end(), 0.0);
-  addCentralField(model, state, c);
-  kernel_(params_, pairs(), grains(model, state), 0.0, totals_);
 }
 
 void BaselineSoftBackend::step(const StepInput& in, const GrainModel& model, GrainState& s) {
@@ -530,40 +537,32 @@ double BaselineSoftBackend::contactEnergy(const GrainModel& model, const GrainSt
   return e;
 }
 
-std::vector<std::uint8_t> BaselineSoftBackend::saveHistory() const {
-  // Records (i, j, ξ) for every touching pair, as raw little-endian bytes.
-  std::vector<std::uint8_t> bytes;
+void BaselineSoftBackend::saveContacts(std::vector<ContactHistoryEntry>& out) const {
+  out.clear();
   const double* hist = list_.history();
-  for (std::size_t k = 0; k < list_.size(); ++k) {
-    if (!list_.touching()[k]) continue;
-    const std::uint32_t ij[2] = {list_.first()[k], list_.second()[k]};
-    const std::size_t at = bytes.size();
-    bytes.resize(at + sizeof ij + sizeof(double));
-    std::memcpy(bytes.data() + at, ij, sizeof ij);
-    std::memcpy(bytes.data() + at + sizeof ij, &hist[k], sizeof(double));
-  }
-  return bytes;
+  for (std::size_t k = 0; k < list_.size(); ++k)
+    if (list_.touching()[k]) out.push_back({list_.first()[k], list_.second()[k], hist[k]});
 }
 
-Status BaselineSoftBackend::restoreHistory(const std::vector<std::uint8_t>& bytes) {
-  constexpr std::size_t kRecord = 2 * sizeof(std::uint32_t) + sizeof(double);
-  if (bytes.size() % kRecord != 0) return Error{"soft contact history has a truncated record"};
+Status BaselineSoftBackend::restore(const GrainModel& model, const GrainState& state,
+                                    const std::vector<ContactHistoryEntry>& contacts,
+                                    const ContactTotals& counters) {
+  // The touching flags and ξ are exactly what the saved list held: a pair touched at the last
+  // force evaluation iff it overlapped at the saved positions, which are the positions here.
+  prepare(model, state);
   double* hist = list_.history();
   std::size_t k = 0;
-  for (std::size_t at = 0; at < bytes.size(); at += kRecord) {
-    std::uint32_t ij[2];
-    double xi;
-    std::memcpy(ij, bytes.data() + at, sizeof ij);
-    std::memcpy(&xi, bytes.data() + at + sizeof ij, sizeof xi);
+  for (const ContactHistoryEntry& c : contacts) {
     while (k < list_.size() &&
-           (list_.first()[k] < ij[0] || (list_.first()[k] == ij[0] && list_.second()[k] < ij[1])))
+           (list_.first()[k] < c.i || (list_.first()[k] == c.i && list_.second()[k] < c.j)))
       ++k;
-    if (k == list_.size() || list_.first()[k] != ij[0] || list_.second()[k] != ij[1])
-      return Error{"soft contact history names pair (" + std::to_string(ij[0]) + ", " +
-                   std::to_string(ij[1]) + ") that is not near in the saved state"};
-    hist[k] = xi;
+    if (k == list_.size() || list_.first()[k] != c.i || list_.second()[k] != c.j)
+      return Error{"soft contact history names pair (" + std::to_string(c.i) + ", " +
+                   std::to_string(c.j) + "), which is not near in the saved state"};
+    hist[k] = c.xi;
     list_.touching()[k] = 1;
   }
+  totals_ = counters;
   return okStatus();
 }
 

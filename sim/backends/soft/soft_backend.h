@@ -23,8 +23,10 @@ class SoftBackend final : public Backend {
   ContactTotals totals() const override { return totals_; }
   void resetCounters() override;
   double contactEnergy(const GrainModel& model, const GrainState& state) const override;
-  std::vector<std::uint8_t> saveHistory() const override;
-  Status restoreHistory(const std::vector<std::uint8_t>& bytes) override;
+  void saveContacts(std::vector<ContactHistoryEntry>& out) const override;
+  Status restore(const GrainModel& model, const GrainState& state,
+                 const std::vector<ContactHistoryEntry>& contacts,
+                 const ContactTotals& counters) override;
   void setProfile(StepProfile* profile) override { profile_ = profile; }
 
   /// Neighbour-list rebuilds so far (benchmarks, tests).
@@ -35,6 +37,8 @@ class SoftBackend final : public Backend {
   PairArrays pairs();
   /// The pair kernel's view of the grain arrays.
   GrainArrays grains(const GrainModel& model, GrainState& state) const;
+  /// What attach() and restore() both derive from the grains: radii, kernel, neighbour list.
+  void prepare(const GrainModel& model, const GrainState& state);
 
   ContactParams params_;
   bool attractive_ = false;

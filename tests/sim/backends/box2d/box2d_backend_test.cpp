@@ -15,6 +15,7 @@
 #include "scenes/piles.h"
 #include "scenes/two_grains.h"
 #include "sim/io/checkpoint.h"
+#include "sim/state_hash.h"
 #include "sim/world.h"
 
 namespace rubble::sim::box2d {
