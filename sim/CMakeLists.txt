@@ -16,16 +16,22 @@ add_library(rubble_sim STATIC
   stability.cpp
   state_hash.cpp
   step_profile.cpp
+  worker_pool.cpp
   world.cpp
   backends/soft/contact_forces.cpp
+  backends/soft/isa.cpp
   backends/soft/soft_backend.cpp
 )
 rubble_expose_headers(rubble_sim sim EXCLUDE io analysis)
 # The stepping hot path at -O3 so its O(n) sweeps vectorise (GCC 12's -O2 cost model refuses
 # loops that need an epilogue). Element-wise IEEE operations only: the bits do not change.
+# -fno-math-errno and -fno-trapping-math let loops with square roots, divisions and selects
+# vectorise (sqrt need not set errno; an operation whose result a select discards may be
+# evaluated anyway). Neither changes a value: IEEE results are the same, only errno and the
+# exception flags, which rubble never reads, differ. Not -ffast-math, which would.
 set_source_files_properties(backends/soft/soft_backend.cpp backends/soft/contact_forces.cpp
   neighbor_list.cpp
-  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>;-fno-math-errno;-fno-trapping-math")
 
 if(RUBBLE_WITH_BOX2D)
   find_package(box2d 2.4.1...<3.0 QUIET)  # 2.4.1: per-fixture restitution threshold; 3.x is another API

@@ -55,6 +55,8 @@ struct InitDef {
 struct SoftDef {
   double skin = 0.3;         ///< Verlet-list skin [m]; list rebuilt when a grain moves skin/2
   bool trackSliding = true;  ///< count sliding contact-steps for α_S
+  int threads = 1;           ///< threads a step runs on (0 = the machine's cores, fewer for
+                             ///< small piles); every count gives the same bits
 };
 
 /// Box2D backend tuning (sim/backends/box2d).

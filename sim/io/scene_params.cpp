@@ -74,6 +74,9 @@ const Param kParams[] = {
      "Verlet-list skin; rebuilt when a grain moves skin/2", RUBBLE_REF(soft.skin)},
     {"soft.track_sliding", ParamKind::Bool, 0, 1, "", "count sliding contact-steps for alpha_S",
      RUBBLE_REF(soft.trackSliding)},
+    {"soft.threads", ParamKind::Int, 0, 1024, "",
+     "threads a step runs on (0 = the machine's cores, fewer for small piles); same bits for any",
+     RUBBLE_REF(soft.threads)},
 
     {"box2d.dt", ParamKind::Double, 1e-6, 0.1, "s", "Box2D time step; rigid contacts",
      RUBBLE_REF(box2d.dt)},

@@ -16,6 +16,14 @@ sim::SceneDef smallPileScene(int n, const std::string& backend) {
   return s;
 }
 
+sim::SceneDef quakePileScene(int n, const std::string& backend) {
+  sim::SceneDef s = smallPileScene(n, backend);
+  s.field.g = 9.0;
+  s.quake.period = 3.0;
+  s.quake.duration = 2.5;
+  return s;
+}
+
 sim::Result<std::unique_ptr<sim::World>> smallPile(int n, const std::string& backend) {
   return sim::World::create(smallPileScene(n, backend));
 }

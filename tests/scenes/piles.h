@@ -17,6 +17,12 @@ sim::SceneDef smallPileScene(int n, const std::string& backend = "soft");
 /// smallPileScene(n, backend) placed on rings.
 sim::Result<std::unique_ptr<sim::World>> smallPile(int n, const std::string& backend = "soft");
 
+/// n grains as smallPileScene, under a long, strong quake that flings the surface grains far out
+/// (g = 9, T = 3 s, T_S = 2.5 s: for 200 grains a grain at rest at R_ast reaches 2.5 R_ast
+/// 2.2 s into quake 1): for tests of what happens when grains leave the pile (neighbour-list
+/// rebuilds, far cells).
+sim::SceneDef quakePileScene(int n, const std::string& backend = "soft");
+
 /// The scene's ring placement stepped through the initial collapse to the end of period 0: a
 /// settled pile at t = T (an error if a step fails).
 sim::Result<std::unique_ptr<sim::World>> settledPile(const sim::SceneDef& scene);

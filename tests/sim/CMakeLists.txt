@@ -20,6 +20,7 @@ rubble_test(sim_unit_tests
     backends/soft/contact_law_test.cpp
     backends/soft/contact_forces_test.cpp
     step_profile_test.cpp
+    worker_pool_test.cpp
   LIBS rubble_io rubble_scenes)
 
 # Physics against analytic values (paper model), and determinism/restart.

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <ostream>
@@ -14,6 +15,7 @@
 
 #include "scenes/piles.h"
 #include "scenes/two_grains.h"
+#include "sim/backends/soft/soft_backend.h"
 #include "sim/state_hash.h"
 #include "test_worlds.h"
 
@@ -38,6 +40,51 @@ TEST(Determinism, SeedChangesTheOutcome) {
   auto w = testing::makeWorld(other);
   for (int k = 0; k < 6000; ++k) w->step();
   EXPECT_NE(stateHash(w->state()), runAndHash());
+}
+
+// The soft backend's threads (soft.threads, parts of the grains: contact_forces.h) change no bit:
+// on the determinism scene, and on a pile whose quake flings grains far out of it (many list
+// rebuilds, pairs that change parts).
+std::uint64_t hashWithThreads(SceneDef scene, int threads, int steps, double* reach = nullptr) {
+  scene.soft.threads = threads;
+  auto w = testing::makeWorld(scene);
+  if (!w) return 0;
+  double farthest = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    EXPECT_NE(w->step(), StepOutcome::Failed) << w->failure();
+    if (reach && k % 100 == 0)
+      for (std::size_t i = 0; i < w->state().size(); ++i)
+        farthest = std::max(farthest, std::hypot(w->state().x[i], w->state().y[i]) / w->rAst());
+  }
+  if (reach) *reach = farthest;
+  return stateHash(w->state());
+}
+
+TEST(Determinism, ThreadsGiveTheBitsOfOneThread) {
+  const SceneDef pile = scenes::smallPileScene(200);
+  EXPECT_EQ(hashWithThreads(pile, 2, 6000), 0xe0fce5025d9696d8ULL);  // the pinned hash above
+}
+
+TEST(Determinism, ThreadsGiveTheBitsOfOneThreadWhenAQuakeFlingsGrainsOut) {
+  const SceneDef quake = scenes::quakePileScene(200);
+  double reach = 0.0;
+  const std::uint64_t one = hashWithThreads(quake, 1, 10400, &reach);  // to t = 5.2 s: quake 1
+  EXPECT_GT(reach, 2.0);  // grains did fly out to beyond twice R_ast
+  EXPECT_EQ(hashWithThreads(quake, 2, 10400), one);
+  EXPECT_EQ(hashWithThreads(quake, 3, 10400), one);
+}
+
+// The vectorised loops compiled for each instruction set this CPU has (isa.h) give the bits of the
+// baseline SSE2 build.
+TEST(Determinism, EveryInstructionSetGivesThePinnedBits) {
+  for (soft::Isa isa : {soft::Isa::kSse2, soft::Isa::kAvx2, soft::Isa::kAvx512}) {
+    if (!soft::isaSupported(isa)) continue;
+    auto w = testing::made(scenes::smallPile(200));
+    ASSERT_TRUE(w);
+    dynamic_cast<soft::SoftBackend&>(w->backend()).useIsa(isa);
+    for (int k = 0; k < 6000; ++k) w->step();
+    EXPECT_EQ(stateHash(w->state()), 0xe0fce5025d9696d8ULL) << soft::isaName(isa);
+  }
 }
 
 // One pinned hash per shared scene (tests/scenes) and backend, after a fixed number of steps

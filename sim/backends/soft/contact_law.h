@@ -45,8 +45,10 @@ struct Attractive {
 /// γ v_n < 0 also stops abruptly at separation: at the first separated sample, τ' = |δ|/|v_n| after
 /// it, the missing impulse is γ v_n (dt/2 - τ'). Both make the collision's impulse exact to O(dt²).
 /// τ, the time since a fresh contact began (δ grew from 0 at the approach speed v_n), at most dt.
+/// (Written without branches, every operation evaluated, so that the pair loop vectorises.)
 inline double onsetTime(double delta, double vn, double dt) {
-  return (vn > 0.0 && delta < vn * dt) ? delta / vn : dt;
+  const double tau = delta / vn;
+  return ((vn > 0.0) & (delta < vn * dt)) ? tau : dt;
 }
 
 /// Result of the Cundall tangential spring for one step.
@@ -59,14 +61,15 @@ struct Tangential {
 /// Cundall spring with Coulomb cap (paper eq. 2 with min for max): trial F_t = -k_t ξ; if
 /// |k_t ξ| >= μ f_n the contact slides, |F_t| = μ f_n and ξ is shortened to match. ξ lies along
 /// the current tangent, so storing it as a scalar turns it with the contact normal.
+/// (Written without branches, as onsetTime.)
 inline Tangential cundall(const ContactParams& p, double xi, double fn) {
   const double trial = -p.kt * xi;
   const double limit = p.mu * fn;
-  if (std::abs(trial) >= limit) {
-    const double f = std::copysign(limit, trial);
-    return {f, -f / p.kt, true};
-  }
-  return {trial, xi, false};
+  const bool slides = std::abs(trial) >= limit;
+  const double capped = std::copysign(limit, trial);
+  const double f = slides ? capped : trial;
+  const double shortened = -f / p.kt;
+  return {f, slides ? shortened : xi, slides};
 }
 
 }  // namespace rubble::sim::soft

@@ -5,6 +5,7 @@
 
 #include "sim/backends/soft/verlet.h"
 #include "sim/central_field.h"
+#include "sim/step_profile.h"
 
 namespace rubble::sim::soft {
 
@@ -16,15 +17,18 @@ SoftBackend::SoftBackend(const SceneDef& scene) {
   attractive_ = scene.contact.attractiveDashpot;
   trackSliding_ = scene.soft.trackSliding;
   skin_ = scene.soft.skin;
+  threadsWanted_ = scene.soft.threads;
 }
+
+SoftBackend::~SoftBackend() = default;
 
 PairArrays SoftBackend::pairs() {
   return {list_.size(), list_.first(), list_.second(), list_.history(), list_.touching()};
 }
 
 GrainArrays SoftBackend::grains(const GrainModel& model, GrainState& s) const {
-  return {s.x.data(),        s.y.data(),  s.vx.data(), s.vy.data(),
-          s.omega.data(),    vpx_.data(), vpy_.data(), model.radius.data(),
+  return {s.x.data(),        s.y.data(),  ux_.data(),  uy_.data(),
+          uw_.data(),        vpx_.data(), vpy_.data(), model.radius.data(),
           invRadius_.data(), s.fx.data(), s.fy.data(), s.torque.data()};
 }
 
@@ -35,50 +39,179 @@ void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
   std::fill(state.fy.begin(), state.fy.end(), 0.0);
   std::fill(state.torque.begin(), state.torque.end(), 0.0);
   addCentralField(model, state, c);
-  kernel_(params_, pairs(), grains(model, state), 0.0, totals_);
+  for (Part& part : parts_) snapshotIncoming(part);
+  const PairArrays view = pairs();
+  const GrainArrays g = grains(model, state);
+  for (Part& part : parts_) {
+    part.totals = totals_;
+    kernel_(params_, view, part.view, g, 0.0, part.totals, part.scratch);
+  }
+  combineTotals();
 }
 
 void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   const std::size_t n = model.size();
   invRadius_.resize(n);
   for (std::size_t i = 0; i < n; ++i) invRadius_[i] = 1.0 / model.radius[i];
-  const bool rotation =
+  rotation_ =
       std::any_of(model.invInertia.begin(), model.invInertia.end(), [](double v) { return v > 0; });
-  kernel_ = contactKernel(attractive_, rotation, trackSliding_);
-  vpx_ = state.vx;
-  vpy_ = state.vy;
+  kernel_ = contactKernel(attractive_, rotation_, trackSliding_, isa_);
+  // At attach the pair loop reads the velocities as they are: half-step = predicted = v.
+  vpx_ = ux_ = state.vx;
+  vpy_ = uy_ = state.vy;
+  uw_ = state.omega;
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
   list_.build(model, state);
+  useThreads(threadsWanted_);
 }
 
-// One velocity Verlet step (verlet.h), in its four stages.
-void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState& s) {
-  const std::size_t n = model.size();
-  const bool timed = profile_ != nullptr;
-  int stale = 0;
+void SoftBackend::useIsa(Isa isa) {
+  isa_ = isaSupported(isa) ? isa : Isa::kSse2;
+  kernel_ = contactKernel(attractive_, rotation_, trackSliding_, isa_);
+}
+
+void SoftBackend::useThreads(int threads) {
+  threadsWanted_ = threads;
+  // Below a few hundred grains per part a step is too short to share: the syncs would cost more.
+  constexpr int kGrainsPerPart = 400;
+  const int useful = std::max<int>(1, static_cast<int>(invRadius_.size()) / kGrainsPerPart);
+  const int parts = threads > 0 ? threads : resolveThreads(0, useful);
+  if (parts != this->threads() || !pool_)
+    pool_ = parts > 1 ? std::make_unique<WorkerPool>(parts) : nullptr;
+  parts_.resize(static_cast<std::size_t>(parts));
+  if (!invRadius_.empty()) partition();
+}
+
+void SoftBackend::partition() {
+  const std::size_t n = invRadius_.size(), count = list_.size(), parts = parts_.size();
+  const std::uint32_t* first = list_.first();
+  const std::uint32_t* second = list_.second();
+  // Work of a part ~ its grains (the sweeps) + its pairs (the pair loop): cut where the sum of
+  // both, counted in list order, crosses each part's share.
+  const double total = static_cast<double>(n + count);
+  std::vector<std::uint32_t>& bounds = bounds_;
+  bounds.assign(parts + 1, 0);
+  bounds[parts] = static_cast<std::uint32_t>(n);
+  std::size_t k = 0;
+  std::size_t t = 1;
+  for (std::size_t i = 0; i < n && t < parts; ++i) {
+    while (k < count && first[k] == i) ++k;
+    if (static_cast<double>(i + 1 + k) >= total * static_cast<double>(t) / parts)
+      bounds[t++] = static_cast<std::uint32_t>(i + 1);
+  }
+  for (; t < parts; ++t) bounds[t] = static_cast<std::uint32_t>(n);
+  std::size_t pair = 0;
+  for (std::size_t p = 0; p < parts; ++p) {
+    Part& part = parts_[p];
+    part.view.grainBegin = bounds[p];
+    part.view.grainEnd = bounds[p + 1];
+    part.view.pairBegin = pair;
+    while (pair < count && first[pair] < part.view.grainEnd) ++pair;
+    part.view.pairEnd = pair;
+    part.incoming.clear();
+  }
+  if (parts > 1) {
+    std::size_t owner = 0;  // the part holding first[k]: non-decreasing in k
+    for (std::size_t q = 0; q < count; ++q) {
+      while (first[q] >= bounds[owner + 1]) ++owner;
+      if (second[q] < bounds[owner + 1]) continue;
+      std::size_t target = owner + 1;
+      while (second[q] >= bounds[target + 1]) ++target;
+      parts_[target].incoming.push_back(static_cast<std::uint32_t>(q));
+    }
+  }
+  for (Part& part : parts_)
+    part.scratch.reserve(part.incoming.size() + part.view.pairEnd - part.view.pairBegin);
+}
+
+void SoftBackend::snapshotIncoming(Part& part) {
+  const std::size_t m = part.incoming.size();
+  part.incomingHistory.resize(m);
+  part.incomingTouching.resize(m);
+  for (std::size_t s = 0; s < m; ++s) {
+    part.incomingHistory[s] = list_.history()[part.incoming[s]];
+    part.incomingTouching[s] = list_.touching()[part.incoming[s]];
+  }
+  part.view.incoming = part.incoming.data();
+  part.view.incomingCount = m;
+  part.view.incomingHistory = part.incomingHistory.data();
+  part.view.incomingTouching = part.incomingTouching.data();
+}
+
+void SoftBackend::combineTotals() {
+  std::int64_t contacts = 0, sliding = 0;
+  for (const Part& part : parts_) {
+    contacts += part.totals.contacts;
+    sliding += part.totals.sliding;
+  }
+  totals_.contacts = contacts;
+  totals_.contactSteps += contacts;
+  if (trackSliding_) {
+    totals_.sliding = sliding;
+    totals_.slidingSteps += sliding;
+  }
+  for (const Part& part : parts_)  // in part order: the first pair in list order keeps the max
+    if (part.totals.maxOverlapRatio > totals_.maxOverlapRatio) {
+      totals_.maxOverlapRatio = part.totals.maxOverlapRatio;
+      totals_.worstI = part.totals.worstI;
+      totals_.worstJ = part.totals.worstJ;
+    }
+}
+
+// One velocity Verlet step (verlet.h) of part p, in its four stages; the stage times are those
+// of part 0, waits for the other parts included.
+void SoftBackend::stepPart(int p, const StepInput& in, const GrainModel& model, GrainState& s) {
+  Part& part = parts_[static_cast<std::size_t>(p)];
+  StepProfile* profile = p == 0 ? profile_ : nullptr;
+  const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
   {  // (1) opening kick, drift, the field force at the new positions
-    StageTimer t(timed ? &profile_->integrateSeconds : nullptr);
-    stale = kickDriftField(n, in.dt, in.fieldEnd, list_.staleLimit2(), model.invMass.data(),
-                           model.invInertia.data(), model.mass.data(), list_.xBuild(),
-                           list_.yBuild(), s.x.data(), s.y.data(), s.angle.data(), s.vx.data(),
-                           s.vy.data(), s.omega.data(), s.fx.data(), s.fy.data(), s.torque.data(),
-                           vpx_.data(), vpy_.data());
+    StageTimer t(profile ? &profile->integrateSeconds : nullptr);
+    part.stale = kickDriftField(
+        end - begin, in.dt, in.fieldEnd, list_.staleLimit2(), model.invMass.data() + begin,
+        model.invInertia.data() + begin, model.mass.data() + begin, list_.xBuild() + begin,
+        list_.yBuild() + begin, s.vx.data() + begin, s.vy.data() + begin, s.omega.data() + begin,
+        s.x.data() + begin, s.y.data() + begin, s.angle.data() + begin, ux_.data() + begin,
+        uy_.data() + begin, uw_.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
+        s.torque.data() + begin, vpx_.data() + begin, vpy_.data() + begin);
+    snapshotIncoming(part);  // no part writes pair state before the barrier
+    if (pool_) pool_->barrier();
   }
+  bool stale = false;
+  for (const Part& q : parts_) stale = stale || q.stale;
   if (stale) {  // (2) rebuild the pairs once a grain has moved skin/2 since the last build
-    StageTimer t(timed ? &profile_->neighborSeconds : nullptr);
-    list_.build(model, s);
-    if (timed) ++profile_->neighborBuilds;
+    StageTimer t(profile ? &profile->neighborSeconds : nullptr);
+    if (p == 0) {
+      list_.build(model, s);
+      partition();
+      if (profile) ++profile->neighborBuilds;
+    }
+    if (pool_) pool_->barrier();
+    snapshotIncoming(part);
+    if (pool_) pool_->barrier();
   }
-  {  // (3) contact forces over the listed pairs
-    StageTimer t(timed ? &profile_->contactSeconds : nullptr);
-    kernel_(params_, pairs(), grains(model, s), in.dt, totals_);
+  {  // (3) contact forces over the part's pairs
+    StageTimer t(profile ? &profile->contactSeconds : nullptr);
+    part.totals = totals_;
+    kernel_(params_, pairs(), part.view, grains(model, s), in.dt, part.totals, part.scratch);
   }
-  {  // (4) closing kick with the forces at t + dt
-    StageTimer t(timed ? &profile_->integrateSeconds : nullptr);
-    closingKick(n, 0.5 * in.dt, model.invMass.data(), model.invInertia.data(), s.fx.data(),
-                s.fy.data(), s.torque.data(), s.vx.data(), s.vy.data(), s.omega.data());
+  {  // (4) closing kick with the forces at t + dt, over the part's grains (after a rebuild, the
+     // new partition's)
+    StageTimer t(profile ? &profile->integrateSeconds : nullptr);
+    const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
+    closingKick(end - begin, 0.5 * in.dt, model.invMass.data() + begin,
+                model.invInertia.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
+                s.torque.data() + begin, ux_.data() + begin, uy_.data() + begin, uw_.data() + begin,
+                s.vx.data() + begin, s.vy.data() + begin, s.omega.data() + begin);
   }
+}
+
+void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState& s) {
+  if (pool_)
+    pool_->run([&](int p) { stepPart(p, in, model, s); });
+  else
+    stepPart(0, in, model, s);
+  combineTotals();
 }
 
 void SoftBackend::resetCounters() {

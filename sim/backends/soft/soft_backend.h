@@ -1,20 +1,24 @@
 #pragma once
 // The soft-sphere backend: exactly the paper's model (docs/PHYSICS.md), velocity Verlet at dt
-// (verlet.h), the pair kernel over a Verlet neighbour list (contact_forces.h, sim/neighbor_list.h),
-// struct-of-arrays, no allocation inside a step.
+// (verlet.h), the pair loop over a Verlet neighbour list (contact_forces.h, sim/neighbor_list.h),
+// struct-of-arrays, no allocation inside a step once the buffers have grown. soft.threads parts of
+// consecutive grains step in parallel with the same bits as one (contact_forces.h says how).
 
 #include <memory>
 
 #include "sim/backend.h"
 #include "sim/backends/soft/contact_forces.h"
 #include "sim/backends/soft/contact_law.h"
+#include "sim/backends/soft/isa.h"
 #include "sim/neighbor_list.h"
+#include "sim/worker_pool.h"
 
 namespace rubble::sim::soft {
 
 class SoftBackend final : public Backend {
  public:
   explicit SoftBackend(const SceneDef& scene);
+  ~SoftBackend() override;
   std::string_view name() const override { return "soft"; }
   void attach(const GrainModel& model, GrainState& state, double c) override;
   void step(const StepInput& in, const GrainModel& model, GrainState& state) override;
@@ -29,27 +33,62 @@ class SoftBackend final : public Backend {
                  const ContactTotals& counters) override;
   void setProfile(StepProfile* profile) override { profile_ = profile; }
 
+  /// Runs the vectorised loops with this instruction set (if the CPU has it; else SSE2). The
+  /// default is the widest the CPU has; every choice gives the same bits (tests, benchmarks).
+  void useIsa(Isa isa);
+  Isa isa() const { return isa_; }
+  /// Steps in `threads` parts (0 = automatic, resolveThreads); the same bits for any number.
+  void useThreads(int threads);
+  /// Parts the steps run in.
+  int threads() const { return pool_ ? pool_->parts() : 1; }
   /// Neighbour-list rebuilds so far (benchmarks, tests).
   std::int64_t listBuilds() const { return list_.builds(); }
 
  private:
-  /// The pair kernel's view of the neighbour list.
+  /// One part of a step: consecutive grains, their rows of the list, the incoming pairs.
+  struct Part {
+    PairPart view;                        // what the pair loop sees of it
+    std::vector<std::uint32_t> incoming;  // pairs (i, j): i before the part, j in it
+    std::vector<double> incomingHistory;  // their ξ at the start of the step [m]
+    std::vector<std::uint8_t> incomingTouching;
+    ContactScratch scratch;
+    ContactTotals totals;  // this step's statistics of the part's rows
+    int stale = 0;         // a grain of the part moved past skin/2
+  };
+
+  /// The pair loop's view of the neighbour list.
   PairArrays pairs();
-  /// The pair kernel's view of the grain arrays.
+  /// The pair loop's view of the grain arrays.
   GrainArrays grains(const GrainModel& model, GrainState& state) const;
-  /// What attach() and restore() both derive from the grains: radii, kernel, neighbour list.
+  /// What attach() and restore() both derive from the grains: radii, kernel, neighbour list,
+  /// room for the grain records, the parts.
   void prepare(const GrainModel& model, const GrainState& state);
+  /// Cuts the grains into parts of about equal work and lists each part's incoming pairs.
+  void partition();
+  /// Copies the incoming pairs' state before anyone writes it this step.
+  void snapshotIncoming(Part& part);
+  /// Step of part p (all parts run it at once; pool_->barrier() syncs them).
+  void stepPart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
+  /// Adds the parts' statistics to totals_, in part order.
+  void combineTotals();
 
   ContactParams params_;
   bool attractive_ = false;
   bool trackSliding_ = true;
   double skin_ = 0.3;
+  bool rotation_ = true;  // some grain has 1/J > 0
+  Isa isa_ = bestIsa();
+  int threadsWanted_ = 1;  // soft.threads (0 = automatic)
   ContactKernel kernel_ = nullptr;
   NeighborList list_;
   ContactTotals totals_;
-  StepProfile* profile_ = nullptr;  // stage times go here when profiling is on
-  std::vector<double> invRadius_;   // 1/R_i [1/m]; length n
-  std::vector<double> vpx_, vpy_;   // predicted v(t+dt) for the dashpot [m/s]; length n
+  StepProfile* profile_ = nullptr;     // stage times go here when profiling is on
+  std::vector<double> invRadius_;      // 1/R_i [1/m]; length n
+  std::vector<double> vpx_, vpy_;      // predicted v(t+dt) for the dashpot [m/s]; length n
+  std::vector<double> ux_, uy_, uw_;   // half-step velocities v(t+dt/2) [m/s], ω [rad/s]; n
+  std::vector<Part> parts_;            // one per thread
+  std::vector<std::uint32_t> bounds_;  // first grain of each part, then n
+  std::unique_ptr<WorkerPool> pool_;   // nullptr for one thread
 };
 
 /// Factory used by the backend table.

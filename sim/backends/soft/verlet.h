@@ -24,29 +24,34 @@ namespace rubble::sim::soft {
 
 /// Opening kick by dt/2, drift by dt, the predicted velocity v + a dt for the dashpot, and the
 /// field force c m r at the new positions, which starts the new force sum (torque zeroed).
+/// The half-step velocities go to ux, uy, uw, not to the state's velocities: those hold v(t)
+/// until the closing kick, so that the pair loop's threads can read every grain's half-step
+/// velocity while another thread's closing kick writes v(t + dt).
 /// Returns nonzero if a grain is now more than √limit2 [m] from its position at the last list
 /// build (xb, yb): then the neighbour list is stale. An OR reduction vectorises; a max would not.
 inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
                           const double* __restrict im, const double* __restrict ij,
                           const double* __restrict mass, const double* __restrict xb,
-                          const double* __restrict yb, double* __restrict x, double* __restrict y,
-                          double* __restrict th, double* __restrict vx, double* __restrict vy,
-                          double* __restrict w, double* __restrict fx, double* __restrict fy,
-                          double* __restrict tq, double* __restrict vpx, double* __restrict vpy) {
+                          const double* __restrict yb, const double* __restrict vx,
+                          const double* __restrict vy, const double* __restrict w,
+                          double* __restrict x, double* __restrict y, double* __restrict th,
+                          double* __restrict ux, double* __restrict uy, double* __restrict uw,
+                          double* __restrict fx, double* __restrict fy, double* __restrict tq,
+                          double* __restrict vpx, double* __restrict vpy) {
   const double h = 0.5 * dt;
   int stale = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double ax = fx[i] * im[i], ay = fy[i] * im[i], al = tq[i] * ij[i];
     vpx[i] = vx[i] + dt * ax;
     vpy[i] = vy[i] + dt * ay;
-    const double ux = vx[i] + h * ax, uy = vy[i] + h * ay, uw = w[i] + h * al;
-    vx[i] = ux;
-    vy[i] = uy;
-    w[i] = uw;
-    const double nx = x[i] + dt * ux, ny = y[i] + dt * uy;
+    const double hx = vx[i] + h * ax, hy = vy[i] + h * ay, hw = w[i] + h * al;
+    ux[i] = hx;
+    uy[i] = hy;
+    uw[i] = hw;
+    const double nx = x[i] + dt * hx, ny = y[i] + dt * hy;
     x[i] = nx;
     y[i] = ny;
-    th[i] += dt * uw;
+    th[i] += dt * hw;
     const double ex = nx - xb[i], ey = ny - yb[i];
     stale |= ex * ex + ey * ey > limit2;
     fx[i] = centralFieldForce(c, mass[i], nx);
@@ -56,15 +61,18 @@ inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
   return stale;
 }
 
-/// Closing kick by h = dt/2 with the forces and torques at t + dt.
+/// Closing kick by h = dt/2 with the forces and torques at t + dt: v(t + dt) from the half-step
+/// velocities u.
 inline void closingKick(std::size_t n, double h, const double* __restrict im,
                         const double* __restrict ij, const double* __restrict fx,
                         const double* __restrict fy, const double* __restrict tq,
-                        double* __restrict vx, double* __restrict vy, double* __restrict w) {
+                        const double* __restrict ux, const double* __restrict uy,
+                        const double* __restrict uw, double* __restrict vx, double* __restrict vy,
+                        double* __restrict w) {
   for (std::size_t i = 0; i < n; ++i) {
-    vx[i] += h * fx[i] * im[i];
-    vy[i] += h * fy[i] * im[i];
-    w[i] += h * tq[i] * ij[i];
+    vx[i] = ux[i] + h * fx[i] * im[i];
+    vy[i] = uy[i] + h * fy[i] * im[i];
+    w[i] = uw[i] + h * tq[i] * ij[i];
   }
 }
 

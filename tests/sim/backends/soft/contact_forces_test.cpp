@@ -24,11 +24,16 @@ struct OnePair {
   std::uint8_t touching = 1;  // an established contact unless a test says otherwise
   ContactTotals totals;
 
-  void run(bool attractive, bool rotation, double dt) {
+  void run(bool attractive, bool rotation, double dt, Isa isa = Isa::kSse2) {
     const PairArrays pairs{1, &first, &second, &xi, &touching};
     const GrainArrays g{x.data(),   y.data(), vx.data(),   vy.data(), w.data(),  vpx.data(),
                         vpy.data(), r.data(), invR.data(), fx.data(), fy.data(), tq.data()};
-    contactKernel(attractive, rotation, true)(p, pairs, g, dt, totals);
+    PairPart all;  // one part: both grains, the one pair, nothing incoming
+    all.grainEnd = 2;
+    all.pairEnd = 1;
+    ContactScratch scratch;
+    scratch.reserve(1);
+    contactKernel(attractive, rotation, true, isa)(p, pairs, all, g, dt, totals, scratch);
   }
 };
 
@@ -123,6 +128,109 @@ TEST(ContactForces, AttractiveLawAddsTheRestOfThePullWhenAPairParts) {
   EXPECT_NEAR(c.fx[0], 4.5, 1e-8);
   EXPECT_NEAR(c.fx[1], -4.5, 1e-8);
   EXPECT_EQ(c.touching, 0);
+}
+
+// Every compiled instruction set gives the scalar bits, on every case above (isa.h).
+TEST(ContactForces, EveryInstructionSetGivesTheSameBits) {
+  auto cases = [](OnePair& c, int which) {
+    c.vy = {0.2 + 50.0 * (which == 1), 0.0};
+    c.w = {1.0, 0.0};
+    if (which == 2) {  // fresh
+      c.x = {0.0, 0.9999};
+      c.touching = 0;
+    }
+    if (which == 3) {  // parting
+      c.x = {0.0, 1.0001};
+      c.vpx = {-0.5, 0.0};
+    }
+  };
+  for (Isa isa : {Isa::kAvx2, Isa::kAvx512}) {
+    if (!isaSupported(isa)) continue;
+    for (int which = 0; which < 4; ++which)
+      for (bool attractive : {false, true}) {
+        OnePair a, b;
+        cases(a, which);
+        cases(b, which);
+        a.run(attractive, true, 1e-3, Isa::kSse2);
+        b.run(attractive, true, 1e-3, isa);
+        for (int g = 0; g < 2; ++g) {
+          EXPECT_EQ(a.fx[g], b.fx[g]) << isaName(isa) << " case " << which;
+          EXPECT_EQ(a.fy[g], b.fy[g]) << isaName(isa) << " case " << which;
+          EXPECT_EQ(a.tq[g], b.tq[g]) << isaName(isa) << " case " << which;
+        }
+        EXPECT_EQ(a.xi, b.xi);
+        EXPECT_EQ(a.touching, b.touching);
+      }
+  }
+}
+
+// Three grains in a row, touching 0-1 and 1-2, cut into parts {0} and {1, 2}: pair (0, 1) is
+// part 0's row and part 1's incoming pair. The parts, run one after the other, give grain by
+// grain the forces of one part, and only the owner writes the pair's state.
+TEST(ContactForces, PartsGiveTheForcesOfOneLoop) {
+  const ContactParams p{1e4, 30.0, 2000.0, 0.5};
+  struct Run {
+    std::vector<double> x{0.0, 0.99, 1.975}, y{0.0, 0.01, -0.02};
+    std::vector<double> vx{0.1, 0.0, -0.2}, vy{0.3, -0.1, 0.0}, w{1.0, -2.0, 0.5};
+    std::vector<double> vpx{0.5, 0.0, -0.4}, vpy{0.1, 0.2, 0.0};
+    std::vector<double> r{0.5, 0.5, 0.5}, invR{2.0, 2.0, 2.0};
+    std::vector<double> fx{1.0, 2.0, 3.0}, fy{-1.0, 0.5, 0.25}, tq{0.0, 0.0, 0.0};
+    std::vector<std::uint32_t> first{0, 1}, second{1, 2};
+    std::vector<double> xi{1e-4, -2e-4};
+    std::vector<std::uint8_t> touching{1, 1};
+  };
+  auto arrays = [](Run& u) {
+    return GrainArrays{u.x.data(),    u.y.data(),   u.vx.data(),  u.vy.data(),
+                       u.w.data(),    u.vpx.data(), u.vpy.data(), u.r.data(),
+                       u.invR.data(), u.fx.data(),  u.fy.data(),  u.tq.data()};
+  };
+  const ContactKernel kernel = contactKernel(false, true, true, Isa::kSse2);
+  Run one, two;
+  {
+    const PairArrays pairs{2, one.first.data(), one.second.data(), one.xi.data(),
+                           one.touching.data()};
+    PairPart all;
+    all.grainEnd = 3;
+    all.pairEnd = 2;
+    ContactScratch scratch;
+    scratch.reserve(2);
+    ContactTotals totals;
+    kernel(p, pairs, all, arrays(one), 1e-3, totals, scratch);
+    EXPECT_EQ(totals.contacts, 2);
+  }
+  {
+    const PairArrays pairs{2, two.first.data(), two.second.data(), two.xi.data(),
+                           two.touching.data()};
+    const std::uint32_t incoming[] = {0};
+    const double incomingXi[] = {two.xi[0]};
+    const std::uint8_t incomingTouching[] = {two.touching[0]};
+    PairPart p0, p1;
+    p0.grainEnd = 1;
+    p0.pairEnd = 1;
+    p1.grainBegin = 1;
+    p1.grainEnd = 3;
+    p1.pairBegin = 1;
+    p1.pairEnd = 2;
+    p1.incoming = incoming;
+    p1.incomingCount = 1;
+    p1.incomingHistory = incomingXi;
+    p1.incomingTouching = incomingTouching;
+    ContactScratch s0, s1;
+    s0.reserve(2);
+    s1.reserve(2);
+    ContactTotals t0, t1;
+    kernel(p, pairs, p0, arrays(two), 1e-3, t0, s0);
+    kernel(p, pairs, p1, arrays(two), 1e-3, t1, s1);
+    EXPECT_EQ(t0.contacts, 1);  // each pair counted once, by its owner
+    EXPECT_EQ(t1.contacts, 1);
+  }
+  for (int g = 0; g < 3; ++g) {
+    EXPECT_EQ(one.fx[g], two.fx[g]) << g;
+    EXPECT_EQ(one.fy[g], two.fy[g]) << g;
+    EXPECT_EQ(one.tq[g], two.tq[g]) << g;
+  }
+  EXPECT_EQ(one.xi, two.xi);
+  EXPECT_NE(one.fx[1], 2.0);  // the contacts did act
 }
 
 }  // namespace
