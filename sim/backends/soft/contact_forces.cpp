@@ -24,6 +24,8 @@ struct LawBlock {
   alignas(64) double invRmax[kBlock];    // max(1/R_i, 1/R_j) [1/m]
   alignas(64) double hist[kBlock];       // ξ at the last step [m]
   alignas(64) std::int64_t old[kBlock];  // touched at the last step
+  alignas(64) std::uint32_t i[kBlock];   // the pair's grains, for adding the forces
+  alignas(64) std::uint32_t j[kBlock];
   // Outputs.
   alignas(64) double fx[kBlock];           // force on i [N] (j gets the opposite)
   alignas(64) double fy[kBlock];           // force on i [N]
@@ -44,13 +46,26 @@ void ContactScratch::reserve(std::size_t pairs) {
 
 namespace {
 
-// (1) Whether pair (i, j) is engaged: it touches now, or touched at the last step (its contact
-// ends now). A pair that touched neither then nor now has ξ = 0 and no force: skipping it changes
-// nothing. A NaN distance counts as touching, as a plain loop would take it.
-inline int engaged(const GrainArrays& g, std::uint32_t i, std::uint32_t j, std::uint8_t touched) {
-  const double dx = g.x[j] - g.x[i], dy = g.y[j] - g.y[i];
-  const double rsum = g.radius[i] + g.radius[j];
-  return (!(dx * dx + dy * dy >= rsum * rsum)) | touched;
+// (1) The pairs among `slots` (list indices, or places in an incoming list: `pair` maps them to
+// list indices) that touch now or touched at the last step, compacted into `out` in order. A pair
+// that touched neither then nor now has ξ = 0 and no force: skipping it changes nothing. A NaN
+// distance counts as touching, as a plain loop would take it. No branch (about half the listed
+// pairs touch, in no pattern a branch predictor could learn) and restrict-qualified arrays, so
+// the loop is a few loads and compares per pair.
+[[gnu::always_inline]] inline std::size_t engagedPairs(
+    std::size_t begin, std::size_t end, const std::uint32_t* __restrict pair,
+    const std::uint32_t* __restrict first, const std::uint32_t* __restrict second,
+    const double* __restrict rsum, const std::uint8_t* __restrict touched,
+    const double* __restrict x, const double* __restrict y, std::uint32_t* __restrict out) {
+  std::size_t m = 0;
+  for (std::size_t s = begin; s < end; ++s) {
+    const std::uint32_t k = pair ? pair[s] : static_cast<std::uint32_t>(s);
+    const std::uint32_t i = first[k], j = second[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i], r = rsum[k];
+    out[m] = static_cast<std::uint32_t>(s);
+    m += (!(dx * dx + dy * dy >= r * r)) | touched[s];
+  }
+  return m;
 }
 
 // The law for one pair of the block, kFresh: a contact that began within this step (its onset
@@ -95,15 +110,17 @@ template <class Normal, bool kRotation, bool kIncoming>
     const std::uint32_t s = slots[l];
     const std::uint32_t k = kIncoming ? part.incoming[s] : s;
     const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+    b.i[l] = i;
+    b.j[l] = j;
     b.dx[l] = g.x[j] - g.x[i];
     b.dy[l] = g.y[j] - g.y[i];
-    b.rsum[l] = g.radius[i] + g.radius[j];
+    b.rsum[l] = pairs.radiusSum[k];
     b.dvx[l] = g.vx[i] - g.vx[j];
     b.dvy[l] = g.vy[i] - g.vy[j];
     b.dvpx[l] = g.vpx[i] - g.vpx[j];
     b.dvpy[l] = g.vpy[i] - g.vpy[j];
-    if constexpr (kRotation) b.wr[l] = g.omega[i] * g.radius[i] + g.omega[j] * g.radius[j];
-    b.invRmax[l] = std::max(g.invRadius[i], g.invRadius[j]);
+    if constexpr (kRotation) b.wr[l] = g.omegaR[i] + g.omegaR[j];
+    b.invRmax[l] = pairs.invRadiusMax[k];
     b.hist[l] = kIncoming ? part.incomingHistory[s] : pairs.history[k];
     b.old[l] = kIncoming ? part.incomingTouching[s] : pairs.touching[k];
   }
@@ -149,11 +166,11 @@ struct Pull {
   double x, y;
 };
 inline Pull partingPull(const ContactParams& p, const GrainArrays& g, std::uint32_t i,
-                        std::uint32_t j, double dt, double invDt) {
+                        std::uint32_t j, double rsum, double dt, double invDt) {
   const double dx = g.x[j] - g.x[i], dy = g.y[j] - g.y[i];
   const double d = std::sqrt(dx * dx + dy * dy), nx = dx / d, ny = dy / d;
   const double vn = (g.vpx[i] - g.vpx[j]) * nx + (g.vpy[i] - g.vpy[j]) * ny;
-  const double after = onsetTime(d - (g.radius[i] + g.radius[j]), -vn, dt);
+  const double after = onsetTime(d - rsum, -vn, dt);
   const double fn = p.gamma * vn * (0.5 - after * invDt);
   return {fn * nx, fn * ny};
 }
@@ -176,18 +193,12 @@ class PartLoop {
   void run() {
     std::uint32_t* list = scratch_.engaged();
     // Incoming pairs first: their second grains get these shares before any from own rows.
-    std::size_t m = 0;
-    for (std::size_t s = 0; s < part_.incomingCount; ++s) {
-      const std::uint32_t k = part_.incoming[s];
-      list[m] = static_cast<std::uint32_t>(s);
-      m += engaged(g_, pairs_.first[k], pairs_.second[k], part_.incomingTouching[s]);
-    }
+    std::size_t m =
+        engagedPairs(0, part_.incomingCount, part_.incoming, pairs_.first, pairs_.second,
+                     pairs_.radiusSum, part_.incomingTouching, g_.x, g_.y, list);
     blocks<true>(list, m);
-    m = 0;
-    for (std::size_t k = part_.pairBegin; k < part_.pairEnd; ++k) {
-      list[m] = static_cast<std::uint32_t>(k);
-      m += engaged(g_, pairs_.first[k], pairs_.second[k], pairs_.touching[k]);
-    }
+    m = engagedPairs(part_.pairBegin, part_.pairEnd, nullptr, pairs_.first, pairs_.second,
+                     pairs_.radiusSum, pairs_.touching, g_.x, g_.y, list);
     blocks<false>(list, m);
     flushRow();
     totals_.contacts = touching_;
@@ -210,82 +221,110 @@ class PartLoop {
         gatherAndLawAvx2<Normal, kRotation, kIncoming>(p_, pairs_, part_, g_, slots, m, b, dt_);
       else
         gatherAndLawSse2<Normal, kRotation, kIncoming>(p_, pairs_, part_, g_, slots, m, b, dt_);
-      for (std::size_t l = 0; l < m; ++l) {
-        if constexpr (kIncoming)
-          incomingShare(part_.incoming[slots[l]], b, l);
-        else
-          ownPair(slots[l], b, l);
-      }
+      if constexpr (kIncoming)
+        incomingBlock(b, m);
+      else
+        ownBlock(slots, b, m);
     }
   }
 
-  // (4) An incoming pair: only its second grain (ours) gets its force; the pair's state and
-  // statistics belong to the part that holds its first grain.
-  void incomingShare(std::uint32_t k, const LawBlock& b, std::size_t l) {
-    const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
-    if (!b.now[l]) {
-      if constexpr (Normal::kAttractive) {
-        if (dt_ > 0.0) {
-          const Pull pull = partingPull(p_, g_, i, j, dt_, invDt_);
-          g_.fx[j] += pull.x;
-          g_.fy[j] += pull.y;
-        }
-      }
-      return;
-    }
-    g_.fx[j] -= b.fx[l];
-    g_.fy[j] -= b.fy[l];
-    if constexpr (kRotation) g_.torque[j] += g_.radius[j] * b.ft[l];
-  }
-
-  // (4) A pair of our rows. Rows come in order of i, and within row i only its pairs touch grain
-  // i's sums: they are added in registers and stored when the row ends (the same additions, in
-  // the same order). The second grain gets its share in memory unless a later part holds it.
-  void ownPair(std::uint32_t k, const LawBlock& b, std::size_t l) {
-    const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
-    if (i != row_) {
-      flushRow();
-      row_ = i;
-      rowX_ = g_.fx[i];
-      rowY_ = g_.fy[i];
-      rowT_ = g_.torque[i];
-    }
-    const bool ours = j < part_.grainEnd;
-    if (!b.now[l]) {  // touched at the last step, not now: the contact is over
-      if constexpr (Normal::kAttractive) {
-        if (dt_ > 0.0) {  // just parted: the rest of the dashpot's pull
-          const Pull pull = partingPull(p_, g_, i, j, dt_, invDt_);
-          rowX_ -= pull.x;
-          rowY_ -= pull.y;
-          if (ours) {
-            g_.fx[j] += pull.x;
-            g_.fy[j] += pull.y;
+  // (4) Incoming pairs: only their second grains (ours) get their forces; the pairs' state and
+  // statistics belong to the part that holds their first grains.
+  void incomingBlock(const LawBlock& b, std::size_t m) {
+    double* __restrict fx = g_.fx;
+    double* __restrict fy = g_.fy;
+    double* __restrict tq = g_.torque;
+    const double* __restrict rad = g_.radius;
+    for (std::size_t l = 0; l < m; ++l) {
+      const std::uint32_t i = b.i[l], j = b.j[l];
+      if (!b.now[l]) {
+        if constexpr (Normal::kAttractive) {
+          if (dt_ > 0.0) {
+            const Pull pull = partingPull(p_, g_, i, j, b.rsum[l], dt_, invDt_);
+            fx[j] += pull.x;
+            fy[j] += pull.y;
           }
         }
+        continue;
       }
-      pairs_.history[k] = 0.0;  // the history dies with the contact
-      pairs_.touching[k] = 0;
-      return;
+      fx[j] -= b.fx[l];
+      fy[j] -= b.fy[l];
+      if constexpr (kRotation) tq[j] += rad[j] * b.ft[l];
     }
-    pairs_.touching[k] = 1;
-    pairs_.history[k] = b.xi[l];
-    rowX_ += b.fx[l];
-    rowY_ += b.fy[l];
-    if (ours) {
-      g_.fx[j] -= b.fx[l];
-      g_.fy[j] -= b.fy[l];
+  }
+
+  // (4) Pairs of our rows. Rows come in order of i, and within row i only its pairs touch grain
+  // i's sums: they are added in registers and stored when the row ends (the same additions, in
+  // the same order). The second grain gets its share in memory unless a later part holds it.
+  void ownBlock(const std::uint32_t* slots, const LawBlock& b, std::size_t m) {
+    double* __restrict fx = g_.fx;
+    double* __restrict fy = g_.fy;
+    double* __restrict tq = g_.torque;
+    const double* __restrict rad = g_.radius;
+    double* __restrict hist = pairs_.history;
+    std::uint8_t* __restrict touch = pairs_.touching;
+    const std::uint32_t grainEnd = part_.grainEnd;
+    std::uint32_t row = row_;
+    double rx = rowX_, ry = rowY_, rt = rowT_;
+    std::int64_t touching = 0, sliding = 0;
+    double maxRatio = maxRatio_;
+    for (std::size_t l = 0; l < m; ++l) {
+      const std::uint32_t k = slots[l], i = b.i[l], j = b.j[l];
+      if (i != row) {
+        if (row != kNoRow) {
+          fx[row] = rx;
+          fy[row] = ry;
+          tq[row] = rt;
+        }
+        row = i;
+        rx = fx[i];
+        ry = fy[i];
+        rt = tq[i];
+      }
+      const bool ours = j < grainEnd;
+      if (!b.now[l]) {  // touched at the last step, not now: the contact is over
+        if constexpr (Normal::kAttractive) {
+          if (dt_ > 0.0) {  // just parted: the rest of the dashpot's pull
+            const Pull pull = partingPull(p_, g_, i, j, b.rsum[l], dt_, invDt_);
+            rx -= pull.x;
+            ry -= pull.y;
+            if (ours) {
+              fx[j] += pull.x;
+              fy[j] += pull.y;
+            }
+          }
+        }
+        hist[k] = 0.0;  // the history dies with the contact
+        touch[k] = 0;
+        continue;
+      }
+      touch[k] = 1;
+      hist[k] = b.xi[l];
+      rx += b.fx[l];
+      ry += b.fy[l];
+      if (ours) {
+        fx[j] -= b.fx[l];
+        fy[j] -= b.fy[l];
+      }
+      if constexpr (kRotation) {
+        rt += rad[i] * b.ft[l];
+        if (ours) tq[j] += rad[j] * b.ft[l];
+      }
+      ++touching;
+      if constexpr (kSliding) sliding += b.slide[l];
+      if (b.ratio[l] > maxRatio) {  // rarely taken: the running maximum only grows
+        maxRatio = b.ratio[l];
+        totals_.worstI = i;
+        totals_.worstJ = j;
+      }
     }
-    if constexpr (kRotation) {
-      rowT_ += g_.radius[i] * b.ft[l];
-      if (ours) g_.torque[j] += g_.radius[j] * b.ft[l];
-    }
-    ++touching_;
-    if constexpr (kSliding) sliding_ += b.slide[l];
-    if (b.ratio[l] > maxRatio_) {  // rarely taken: the running maximum only grows
-      maxRatio_ = b.ratio[l];
-      totals_.worstI = i;
-      totals_.worstJ = j;
-    }
+    row_ = row;
+    rowX_ = rx;
+    rowY_ = ry;
+    rowT_ = rt;
+    touching_ += touching;
+    sliding_ += sliding;
+    maxRatio_ = maxRatio;
   }
 
   void flushRow() {

@@ -45,6 +45,8 @@ struct PairArrays {
   const std::uint32_t* second = nullptr;  ///< grain j of each pair
   double* history = nullptr;              ///< tangential displacement ξ [m], updated
   std::uint8_t* touching = nullptr;       ///< 1 if the pair overlapped at the last step, updated
+  const double* radiusSum = nullptr;      ///< R_i + R_j [m] (constant while the list lives)
+  const double* invRadiusMax = nullptr;   ///< max(1/R_i, 1/R_j) [1/m] (likewise)
 };
 
 /// The share of the list one call handles: its grains, their rows, and the incoming pairs.
@@ -60,18 +62,18 @@ struct PairPart {
 
 /// The grain arrays the kernel reads, and the force sums it adds to; each of length n.
 struct GrainArrays {
-  const double* x = nullptr;          ///< position at t + dt [m]
-  const double* y = nullptr;          ///< position at t + dt [m]
-  const double* vx = nullptr;         ///< half-step velocity v(t + dt/2) [m/s] (tangential slip)
-  const double* vy = nullptr;         ///< half-step velocity v(t + dt/2) [m/s]
-  const double* omega = nullptr;      ///< half-step angular velocity [rad/s]
-  const double* vpx = nullptr;        ///< predicted velocity v(t + dt) [m/s] (dashpot)
-  const double* vpy = nullptr;        ///< predicted velocity v(t + dt) [m/s]
-  const double* radius = nullptr;     ///< R_i [m]
-  const double* invRadius = nullptr;  ///< 1/R_i [1/m]
-  double* fx = nullptr;               ///< force sum [N], added to
-  double* fy = nullptr;               ///< force sum [N], added to
-  double* torque = nullptr;           ///< torque sum [N m], added to
+  const double* x = nullptr;       ///< position at t + dt [m]
+  const double* y = nullptr;       ///< position at t + dt [m]
+  const double* vx = nullptr;      ///< half-step velocity v(t + dt/2) [m/s] (tangential slip)
+  const double* vy = nullptr;      ///< half-step velocity v(t + dt/2) [m/s]
+  const double* omegaR = nullptr;  ///< ω R of the half step: the spin's contact-point speed
+                                   ///< [m/s]
+  const double* vpx = nullptr;     ///< predicted velocity v(t + dt) [m/s] (dashpot)
+  const double* vpy = nullptr;     ///< predicted velocity v(t + dt) [m/s]
+  const double* radius = nullptr;  ///< R_i [m]
+  double* fx = nullptr;            ///< force sum [N], added to
+  double* fy = nullptr;            ///< force sum [N], added to
+  double* torque = nullptr;        ///< torque sum [N m], added to
 };
 
 struct LawBlock;

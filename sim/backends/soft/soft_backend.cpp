@@ -23,13 +23,13 @@ SoftBackend::SoftBackend(const SceneDef& scene) {
 SoftBackend::~SoftBackend() = default;
 
 PairArrays SoftBackend::pairs() {
-  return {list_.size(), list_.first(), list_.second(), list_.history(), list_.touching()};
+  return {list_.size(),     list_.first(),     list_.second(),      list_.history(),
+          list_.touching(), radiusSum_.data(), invRadiusMax_.data()};
 }
 
 GrainArrays SoftBackend::grains(const GrainModel& model, GrainState& s) const {
-  return {s.x.data(),        s.y.data(),  ux_.data(),  uy_.data(),
-          uw_.data(),        vpx_.data(), vpy_.data(), model.radius.data(),
-          invRadius_.data(), s.fx.data(), s.fy.data(), s.torque.data()};
+  return {s.x.data(),  s.y.data(),          ux_.data(),  uy_.data(),  uwr_.data(),    vpx_.data(),
+          vpy_.data(), model.radius.data(), s.fx.data(), s.fy.data(), s.torque.data()};
 }
 
 void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
@@ -60,9 +60,12 @@ void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   vpx_ = ux_ = state.vx;
   vpy_ = uy_ = state.vy;
   uw_ = state.omega;
+  uwr_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) uwr_[i] = state.omega[i] * model.radius[i];
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
   list_.build(model, state);
+  pairConstants(model);
   useThreads(threadsWanted_);
 }
 
@@ -125,6 +128,17 @@ void SoftBackend::partition() {
     part.scratch.reserve(part.incoming.size() + part.view.pairEnd - part.view.pairBegin);
 }
 
+void SoftBackend::pairConstants(const GrainModel& model) {
+  const std::size_t count = list_.size();
+  radiusSum_.resize(count);
+  invRadiusMax_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t i = list_.first()[k], j = list_.second()[k];
+    radiusSum_[k] = model.radius[i] + model.radius[j];
+    invRadiusMax_[k] = std::max(invRadius_[i], invRadius_[j]);
+  }
+}
+
 void SoftBackend::snapshotIncoming(Part& part) {
   const std::size_t m = part.incoming.size();
   part.incomingHistory.resize(m);
@@ -170,10 +184,11 @@ void SoftBackend::stepPart(int p, const StepInput& in, const GrainModel& model, 
     part.stale = kickDriftField(
         end - begin, in.dt, in.fieldEnd, list_.staleLimit2(), model.invMass.data() + begin,
         model.invInertia.data() + begin, model.mass.data() + begin, list_.xBuild() + begin,
-        list_.yBuild() + begin, s.vx.data() + begin, s.vy.data() + begin, s.omega.data() + begin,
-        s.x.data() + begin, s.y.data() + begin, s.angle.data() + begin, ux_.data() + begin,
-        uy_.data() + begin, uw_.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
-        s.torque.data() + begin, vpx_.data() + begin, vpy_.data() + begin);
+        list_.yBuild() + begin, model.radius.data() + begin, s.vx.data() + begin,
+        s.vy.data() + begin, s.omega.data() + begin, s.x.data() + begin, s.y.data() + begin,
+        s.angle.data() + begin, ux_.data() + begin, uy_.data() + begin, uw_.data() + begin,
+        uwr_.data() + begin, s.fx.data() + begin, s.fy.data() + begin, s.torque.data() + begin,
+        vpx_.data() + begin, vpy_.data() + begin);
     snapshotIncoming(part);  // no part writes pair state before the barrier
     if (pool_) pool_->barrier();
   }
@@ -183,6 +198,7 @@ void SoftBackend::stepPart(int p, const StepInput& in, const GrainModel& model, 
     StageTimer t(profile ? &profile->neighborSeconds : nullptr);
     if (p == 0) {
       list_.build(model, s);
+      pairConstants(model);
       partition();
       if (profile) ++profile->neighborBuilds;
     }

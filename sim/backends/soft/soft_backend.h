@@ -63,6 +63,8 @@ class SoftBackend final : public Backend {
   /// What attach() and restore() both derive from the grains: radii, kernel, neighbour list,
   /// room for the grain records, the parts.
   void prepare(const GrainModel& model, const GrainState& state);
+  /// R_i + R_j and max(1/R_i, 1/R_j) of every listed pair (after each build).
+  void pairConstants(const GrainModel& model);
   /// Cuts the grains into parts of about equal work and lists each part's incoming pairs.
   void partition();
   /// Copies the incoming pairs' state before anyone writes it this step.
@@ -82,13 +84,15 @@ class SoftBackend final : public Backend {
   ContactKernel kernel_ = nullptr;
   NeighborList list_;
   ContactTotals totals_;
-  StepProfile* profile_ = nullptr;     // stage times go here when profiling is on
-  std::vector<double> invRadius_;      // 1/R_i [1/m]; length n
-  std::vector<double> vpx_, vpy_;      // predicted v(t+dt) for the dashpot [m/s]; length n
-  std::vector<double> ux_, uy_, uw_;   // half-step velocities v(t+dt/2) [m/s], ω [rad/s]; n
-  std::vector<Part> parts_;            // one per thread
-  std::vector<std::uint32_t> bounds_;  // first grain of each part, then n
-  std::unique_ptr<WorkerPool> pool_;   // nullptr for one thread
+  StepProfile* profile_ = nullptr;    // stage times go here when profiling is on
+  std::vector<double> invRadius_;     // 1/R_i [1/m]; length n
+  std::vector<double> vpx_, vpy_;     // predicted v(t+dt) for the dashpot [m/s]; length n
+  std::vector<double> ux_, uy_, uw_;  // half-step velocities v(t+dt/2) [m/s], ω [rad/s]; n
+  std::vector<double> uwr_;           // half-step ω R [m/s]; length n
+  std::vector<double> radiusSum_, invRadiusMax_;  // pair constants; length: listed pairs
+  std::vector<Part> parts_;                       // one per thread
+  std::vector<std::uint32_t> bounds_;             // first grain of each part, then n
+  std::unique_ptr<WorkerPool> pool_;              // nullptr for one thread
 };
 
 /// Factory used by the backend table.

@@ -24,7 +24,8 @@ namespace rubble::sim::soft {
 
 /// Opening kick by dt/2, drift by dt, the predicted velocity v + a dt for the dashpot, and the
 /// field force c m r at the new positions, which starts the new force sum (torque zeroed).
-/// The half-step velocities go to ux, uy, uw, not to the state's velocities: those hold v(t)
+/// The half-step velocities go to ux, uy, uw (and ω R to uwr, the contact-point speed of the
+/// spin, for the pair loop), not to the state's velocities: those hold v(t)
 /// until the closing kick, so that the pair loop's threads can read every grain's half-step
 /// velocity while another thread's closing kick writes v(t + dt).
 /// Returns nonzero if a grain is now more than √limit2 [m] from its position at the last list
@@ -32,12 +33,13 @@ namespace rubble::sim::soft {
 inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
                           const double* __restrict im, const double* __restrict ij,
                           const double* __restrict mass, const double* __restrict xb,
-                          const double* __restrict yb, const double* __restrict vx,
-                          const double* __restrict vy, const double* __restrict w,
-                          double* __restrict x, double* __restrict y, double* __restrict th,
-                          double* __restrict ux, double* __restrict uy, double* __restrict uw,
-                          double* __restrict fx, double* __restrict fy, double* __restrict tq,
-                          double* __restrict vpx, double* __restrict vpy) {
+                          const double* __restrict yb, const double* __restrict rad,
+                          const double* __restrict vx, const double* __restrict vy,
+                          const double* __restrict w, double* __restrict x, double* __restrict y,
+                          double* __restrict th, double* __restrict ux, double* __restrict uy,
+                          double* __restrict uw, double* __restrict uwr, double* __restrict fx,
+                          double* __restrict fy, double* __restrict tq, double* __restrict vpx,
+                          double* __restrict vpy) {
   const double h = 0.5 * dt;
   int stale = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -48,6 +50,7 @@ inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
     ux[i] = hx;
     uy[i] = hy;
     uw[i] = hw;
+    uwr[i] = hw * rad[i];
     const double nx = x[i] + dt * hx, ny = y[i] + dt * hy;
     x[i] = nx;
     y[i] = ny;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,9 +26,11 @@ struct OnePair {
   ContactTotals totals;
 
   void run(bool attractive, bool rotation, double dt, Isa isa = Isa::kSse2) {
-    const PairArrays pairs{1, &first, &second, &xi, &touching};
-    const GrainArrays g{x.data(),   y.data(), vx.data(),   vy.data(), w.data(),  vpx.data(),
-                        vpy.data(), r.data(), invR.data(), fx.data(), fy.data(), tq.data()};
+    const double rsum = r[0] + r[1], invRmax = std::max(invR[0], invR[1]);
+    const PairArrays pairs{1, &first, &second, &xi, &touching, &rsum, &invRmax};
+    const std::vector<double> wr{w[0] * r[0], w[1] * r[1]};  // ω R, as the opening sweep gives
+    const GrainArrays g{x.data(),   y.data(), vx.data(), vy.data(), wr.data(), vpx.data(),
+                        vpy.data(), r.data(), fx.data(), fy.data(), tq.data()};
     PairPart all;  // one part: both grains, the one pair, nothing incoming
     all.grainEnd = 2;
     all.pairEnd = 1;
@@ -173,22 +176,29 @@ TEST(ContactForces, PartsGiveTheForcesOfOneLoop) {
     std::vector<double> x{0.0, 0.99, 1.975}, y{0.0, 0.01, -0.02};
     std::vector<double> vx{0.1, 0.0, -0.2}, vy{0.3, -0.1, 0.0}, w{1.0, -2.0, 0.5};
     std::vector<double> vpx{0.5, 0.0, -0.4}, vpy{0.1, 0.2, 0.0};
-    std::vector<double> r{0.5, 0.5, 0.5}, invR{2.0, 2.0, 2.0};
+    std::vector<double> r{0.5, 0.5, 0.5}, wr{0.0, 0.0, 0.0};
+    std::vector<double> rsum{1.0, 1.0}, invRmax{2.0, 2.0};
     std::vector<double> fx{1.0, 2.0, 3.0}, fy{-1.0, 0.5, 0.25}, tq{0.0, 0.0, 0.0};
     std::vector<std::uint32_t> first{0, 1}, second{1, 2};
     std::vector<double> xi{1e-4, -2e-4};
     std::vector<std::uint8_t> touching{1, 1};
   };
   auto arrays = [](Run& u) {
-    return GrainArrays{u.x.data(),    u.y.data(),   u.vx.data(),  u.vy.data(),
-                       u.w.data(),    u.vpx.data(), u.vpy.data(), u.r.data(),
-                       u.invR.data(), u.fx.data(),  u.fy.data(),  u.tq.data()};
+    for (int g = 0; g < 3; ++g) u.wr[g] = u.w[g] * u.r[g];
+    return GrainArrays{u.x.data(),  u.y.data(),   u.vx.data(),  u.vy.data(),
+                       u.wr.data(), u.vpx.data(), u.vpy.data(), u.r.data(),
+                       u.fx.data(), u.fy.data(),  u.tq.data()};
   };
   const ContactKernel kernel = contactKernel(false, true, true, Isa::kSse2);
   Run one, two;
   {
-    const PairArrays pairs{2, one.first.data(), one.second.data(), one.xi.data(),
-                           one.touching.data()};
+    const PairArrays pairs{2,
+                           one.first.data(),
+                           one.second.data(),
+                           one.xi.data(),
+                           one.touching.data(),
+                           one.rsum.data(),
+                           one.invRmax.data()};
     PairPart all;
     all.grainEnd = 3;
     all.pairEnd = 2;
@@ -199,8 +209,13 @@ TEST(ContactForces, PartsGiveTheForcesOfOneLoop) {
     EXPECT_EQ(totals.contacts, 2);
   }
   {
-    const PairArrays pairs{2, two.first.data(), two.second.data(), two.xi.data(),
-                           two.touching.data()};
+    const PairArrays pairs{2,
+                           two.first.data(),
+                           two.second.data(),
+                           two.xi.data(),
+                           two.touching.data(),
+                           two.rsum.data(),
+                           two.invRmax.data()};
     const std::uint32_t incoming[] = {0};
     const double incomingXi[] = {two.xi[0]};
     const std::uint8_t incomingTouching[] = {two.touching[0]};
