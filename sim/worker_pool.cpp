@@ -5,8 +5,8 @@
 namespace rubble::sim {
 namespace {
 
-// Spins this many times (a few microseconds) before a waiting thread gives up its core.
-constexpr int kSpins = 4000;
+// Spins this many times (several microseconds) before a waiting thread gives up its core.
+constexpr int kSpins = 20000;
 
 inline void pause() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -16,29 +16,33 @@ inline void pause() {
 
 }  // namespace
 
-WorkerPool::WorkerPool(int parts) : parts_(std::max(1, parts)) {
-  threads_.reserve(parts_ - 1);
-  for (int p = 1; p < parts_; ++p) threads_.emplace_back([this, p] { work(p); });
+WorkerPool::WorkerPool(int threads) : threads_(std::max(1, threads)) {
+  workers_.reserve(threads_ - 1);
+  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this] { work(); });
 }
 
 WorkerPool::~WorkerPool() {
   stop_.store(true, std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
-  for (std::thread& t : threads_) t.join();
+  for (std::thread& t : workers_) t.join();
 }
 
-void WorkerPool::run(const std::function<void(int)>& job) {
-  if (parts_ == 1) {
-    job(0);
+void WorkerPool::forEach(int parts, const std::function<void(int)>& job) {
+  if (threads_ == 1 || parts <= 1) {
+    for (int p = 0; p < parts; ++p) job(p);
     return;
   }
+  // Every part of the previous job is done (the wait below), so no thread touches these.
   job_ = &job;
-  finished_.store(0, std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_release);
+  parts_ = parts;
+  done_.store(0, std::memory_order_relaxed);
+  const std::uint32_t generation = generation_.load(std::memory_order_relaxed) + 1;
+  claim_.store(static_cast<std::uint64_t>(generation) << 32, std::memory_order_release);
+  generation_.store(generation, std::memory_order_release);
   generation_.notify_all();
-  job(0);
-  for (int spin = 0; finished_.load(std::memory_order_acquire) < parts_ - 1; ++spin) {
+  claimParts(generation);
+  for (int spin = 0; done_.load(std::memory_order_acquire) < parts; ++spin) {
     if (spin < kSpins)
       pause();
     else
@@ -46,26 +50,26 @@ void WorkerPool::run(const std::function<void(int)>& job) {
   }
 }
 
-void WorkerPool::barrier() {
-  if (parts_ == 1) return;
-  const std::uint64_t round = barrierRound_.load(std::memory_order_acquire);
-  if (arrived_.fetch_add(1, std::memory_order_acq_rel) == parts_ - 1) {
-    arrived_.store(0, std::memory_order_relaxed);
-    barrierRound_.fetch_add(1, std::memory_order_release);
-    return;
-  }
-  for (int spin = 0; barrierRound_.load(std::memory_order_acquire) == round; ++spin) {
-    if (spin < kSpins)
-      pause();
-    else
-      std::this_thread::yield();
-  }
-}
-
-void WorkerPool::work(int part) {
-  std::uint64_t seen = 0;
+void WorkerPool::claimParts(std::uint32_t generation) {
+  std::uint64_t c = claim_.load(std::memory_order_acquire);
   for (;;) {
-    std::uint64_t now = generation_.load(std::memory_order_acquire);
+    // A worker late for an earlier job sees another generation and claims nothing.
+    if (static_cast<std::uint32_t>(c >> 32) != generation) return;
+    const int part = static_cast<int>(c & 0xffffffffu);
+    if (part >= parts_) return;
+    if (!claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel,
+                                      std::memory_order_acquire))
+      continue;
+    (*job_)(part);
+    done_.fetch_add(1, std::memory_order_release);
+    c = claim_.load(std::memory_order_acquire);
+  }
+}
+
+void WorkerPool::work() {
+  std::uint32_t seen = 0;
+  for (;;) {
+    std::uint32_t now = generation_.load(std::memory_order_acquire);
     for (int spin = 0; now == seen && spin < kSpins; ++spin) {
       pause();
       now = generation_.load(std::memory_order_acquire);
@@ -76,8 +80,7 @@ void WorkerPool::work(int part) {
     }
     seen = now;
     if (stop_.load(std::memory_order_relaxed)) return;
-    (*job_)(part);
-    finished_.fetch_add(1, std::memory_order_release);
+    claimParts(now);
   }
 }
 

@@ -1,10 +1,11 @@
 #pragma once
-// A fixed set of threads that run one job split into parts, for the solver's steps: part 0 on
-// the calling thread, parts 1.. on workers that stay alive between jobs. Made for jobs of a few
-// microseconds (one time step): workers and barriers spin briefly before they sleep or yield, so
-// a job starts and syncs in well under a microsecond when the cores are free. Nothing here knows
-// about physics, and nothing here decides what is summed in which order: a job that gives each
-// part its own data and combines them in part order gives the same bits for any number of parts.
+// A fixed set of threads for the solver's steps: a job is a number of parts, each run exactly once
+// by whichever thread claims it first, the calling thread included. Made for jobs of a few
+// microseconds (half a time step): workers spin briefly before they sleep, so a job starts in well
+// under a microsecond when the cores are free; and because parts are claimed, not assigned, a
+// worker that wakes late or is descheduled (a shared machine) holds up only a part it has already
+// claimed. Nothing here decides what is summed in which order: a job whose parts each write their
+// own data, combined afterwards in part order, gives the same bits on any number of threads.
 
 #include <atomic>
 #include <cstdint>
@@ -16,34 +17,34 @@ namespace rubble::sim {
 
 class WorkerPool {
  public:
-  /// parts >= 1: the calling thread plus parts - 1 workers.
-  explicit WorkerPool(int parts);
+  /// threads >= 1: the calling thread plus threads - 1 workers.
+  explicit WorkerPool(int threads);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  /// Number of parts a job is split into (typ. 1-2 on the project's machines).
-  int parts() const { return parts_; }
-  /// Runs job(part) for every part, part 0 on this thread; returns when all have returned.
-  void run(const std::function<void(int part)>& job);
-  /// Called by every part of a running job: returns once all parts have called it (the
-  /// writes of each part before it are then visible to all).
-  void barrier();
+  /// Threads that run parts (typ. 1-2 on the project's machines).
+  int threads() const { return threads_; }
+  /// Runs job(part) once for every part in [0, parts), in any order and on any thread; returns
+  /// when all have returned (their writes are then visible to the caller).
+  void forEach(int parts, const std::function<void(int part)>& job);
 
  private:
-  void work(int part);
+  void work();
+  // Claims and runs parts of job `generation` until none is left.
+  void claimParts(std::uint32_t generation);
 
-  int parts_;
-  std::vector<std::thread> threads_;
+  int threads_;
+  std::vector<std::thread> workers_;
   const std::function<void(int)>* job_ = nullptr;
-  std::atomic<std::uint64_t> generation_{0};  // bumped to start a job; workers wait on it
-  std::atomic<int> finished_{0};              // workers done with the current job
-  std::atomic<int> arrived_{0};               // parts at the current barrier
-  std::atomic<std::uint64_t> barrierRound_{0};
+  int parts_ = 0;
+  std::atomic<std::uint64_t> claim_{0};       // job generation << 32 | next part to claim
+  std::atomic<int> done_{0};                  // parts finished in the current job
+  std::atomic<std::uint32_t> generation_{0};  // bumped per job; idle workers sleep on it
   std::atomic<bool> stop_{false};
 };
 
-/// The parts to use for `threads` (0 = automatic: this machine's cores, at most `useful`).
+/// Threads to use for `threads` (0 = automatic: this machine's cores, at most `useful`).
 int resolveThreads(int threads, int useful);
 
 }  // namespace rubble::sim

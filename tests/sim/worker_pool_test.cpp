@@ -1,5 +1,5 @@
-// The worker pool runs every part of a job once, and its barrier makes each part's writes
-// before it visible to all parts after it.
+// The worker pool runs every part of a job exactly once, on any of its threads, and the parts'
+// writes are visible to the caller when forEach returns.
 
 #include "sim/worker_pool.h"
 
@@ -11,32 +11,28 @@
 namespace rubble::sim {
 namespace {
 
-TEST(WorkerPool, RunsEveryPartOnceAndReturnsWhenAllAreDone) {
-  for (int parts : {1, 2, 3}) {
-    WorkerPool pool(parts);
-    EXPECT_EQ(pool.parts(), parts);
-    std::vector<int> runs(parts, 0);
-    for (int job = 0; job < 1000; ++job) pool.run([&](int p) { ++runs[p]; });
-    for (int p = 0; p < parts; ++p) EXPECT_EQ(runs[p], 1000) << parts << " parts, part " << p;
+TEST(WorkerPool, RunsEveryPartExactlyOnce) {
+  for (int threads : {1, 2, 3}) {
+    WorkerPool pool(threads);
+    EXPECT_EQ(pool.threads(), threads);
+    for (int parts : {1, 2, 5}) {
+      std::vector<std::atomic<int>> runs(parts);
+      for (int job = 0; job < 500; ++job) pool.forEach(parts, [&](int p) { ++runs[p]; });
+      for (int p = 0; p < parts; ++p)
+        EXPECT_EQ(runs[p].load(), 500) << threads << " threads, " << parts << " parts, part " << p;
+    }
   }
 }
 
-TEST(WorkerPool, BarrierPublishesEveryPartsWrites) {
-  const int parts = 3;
-  WorkerPool pool(parts);
-  std::vector<long> slot(parts, 0);
-  std::atomic<int> mismatches{0};
-  for (int job = 0; job < 500; ++job)
-    pool.run([&](int p) {
-      for (int round = 0; round < 4; ++round) {
-        slot[p] = 1000L * job + round;
-        pool.barrier();
-        for (int q = 0; q < parts; ++q)
-          if (slot[q] != 1000L * job + round) ++mismatches;
-        pool.barrier();  // nobody writes the next round before everyone has read this one
-      }
-    });
-  EXPECT_EQ(mismatches.load(), 0);
+TEST(WorkerPool, PartsWritesAreVisibleWhenForEachReturns) {
+  WorkerPool pool(2);
+  std::vector<long> slot(4, 0);
+  int mismatches = 0;
+  for (int job = 1; job <= 2000; ++job) {
+    pool.forEach(4, [&](int p) { slot[p] = 10L * job + p; });
+    for (int p = 0; p < 4; ++p) mismatches += slot[p] != 10L * job + p;
+  }
+  EXPECT_EQ(mismatches, 0);
 }
 
 TEST(WorkerPool, AutomaticCountIsTheCoresButNoMoreThanUseful) {

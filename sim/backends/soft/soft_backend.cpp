@@ -1,7 +1,9 @@
 #include "sim/backends/soft/soft_backend.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "sim/backends/soft/verlet.h"
 #include "sim/central_field.h"
@@ -80,8 +82,7 @@ void SoftBackend::useThreads(int threads) {
   constexpr int kGrainsPerPart = 400;
   const int useful = std::max<int>(1, static_cast<int>(invRadius_.size()) / kGrainsPerPart);
   const int parts = threads > 0 ? threads : resolveThreads(0, useful);
-  if (parts != this->threads() || !pool_)
-    pool_ = parts > 1 ? std::make_unique<WorkerPool>(parts) : nullptr;
+  if (parts != this->threads()) pool_ = parts > 1 ? std::make_unique<WorkerPool>(parts) : nullptr;
   parts_.resize(static_cast<std::size_t>(parts));
   if (!invRadius_.empty()) partition();
 }
@@ -173,60 +174,82 @@ void SoftBackend::combineTotals() {
     }
 }
 
-// One velocity Verlet step (verlet.h) of part p, in its four stages; the stage times are those
-// of part 0, waits for the other parts included.
-void SoftBackend::stepPart(int p, const StepInput& in, const GrainModel& model, GrainState& s) {
+// Stage (1) of part p: opening kick, drift, the field force at the new positions; and the copy of
+// the part's incoming pair state, which no part writes before stage (3).
+void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, GrainState& s) {
   Part& part = parts_[static_cast<std::size_t>(p)];
-  StepProfile* profile = p == 0 ? profile_ : nullptr;
   const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
-  {  // (1) opening kick, drift, the field force at the new positions
-    StageTimer t(profile ? &profile->integrateSeconds : nullptr);
-    part.stale = kickDriftField(
-        end - begin, in.dt, in.fieldEnd, list_.staleLimit2(), model.invMass.data() + begin,
-        model.invInertia.data() + begin, model.mass.data() + begin, list_.xBuild() + begin,
-        list_.yBuild() + begin, model.radius.data() + begin, s.vx.data() + begin,
-        s.vy.data() + begin, s.omega.data() + begin, s.x.data() + begin, s.y.data() + begin,
-        s.angle.data() + begin, ux_.data() + begin, uy_.data() + begin, uw_.data() + begin,
-        uwr_.data() + begin, s.fx.data() + begin, s.fy.data() + begin, s.torque.data() + begin,
-        vpx_.data() + begin, vpy_.data() + begin);
-    snapshotIncoming(part);  // no part writes pair state before the barrier
-    if (pool_) pool_->barrier();
-  }
-  bool stale = false;
-  for (const Part& q : parts_) stale = stale || q.stale;
-  if (stale) {  // (2) rebuild the pairs once a grain has moved skin/2 since the last build
-    StageTimer t(profile ? &profile->neighborSeconds : nullptr);
-    if (p == 0) {
-      list_.build(model, s);
-      pairConstants(model);
-      partition();
-      if (profile) ++profile->neighborBuilds;
-    }
-    if (pool_) pool_->barrier();
-    snapshotIncoming(part);
-    if (pool_) pool_->barrier();
-  }
-  {  // (3) contact forces over the part's pairs
-    StageTimer t(profile ? &profile->contactSeconds : nullptr);
-    part.totals = totals_;
-    kernel_(params_, pairs(), part.view, grains(model, s), in.dt, part.totals, part.scratch);
-  }
-  {  // (4) closing kick with the forces at t + dt, over the part's grains (after a rebuild, the
-     // new partition's)
-    StageTimer t(profile ? &profile->integrateSeconds : nullptr);
-    const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
-    closingKick(end - begin, 0.5 * in.dt, model.invMass.data() + begin,
-                model.invInertia.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
-                s.torque.data() + begin, ux_.data() + begin, uy_.data() + begin, uw_.data() + begin,
-                s.vx.data() + begin, s.vy.data() + begin, s.omega.data() + begin);
+  part.stale = kickDriftField(
+      end - begin, in.dt, in.fieldEnd, list_.staleLimit2(), model.invMass.data() + begin,
+      model.invInertia.data() + begin, model.mass.data() + begin, list_.xBuild() + begin,
+      list_.yBuild() + begin, model.radius.data() + begin, s.vx.data() + begin, s.vy.data() + begin,
+      s.omega.data() + begin, s.x.data() + begin, s.y.data() + begin, s.angle.data() + begin,
+      ux_.data() + begin, uy_.data() + begin, uw_.data() + begin, uwr_.data() + begin,
+      s.fx.data() + begin, s.fy.data() + begin, s.torque.data() + begin, vpx_.data() + begin,
+      vpy_.data() + begin);
+  snapshotIncoming(part);
+}
+
+// Stages (3) and (4) of part p: contact forces over the part's pairs, then the closing kick of
+// its grains (their forces are complete: no other part adds to them).
+void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model, GrainState& s) {
+  Part& part = parts_[static_cast<std::size_t>(p)];
+  const auto t0 = std::chrono::steady_clock::now();
+  part.totals = totals_;
+  kernel_(params_, pairs(), part.view, grains(model, s), in.dt, part.totals, part.scratch);
+  const auto t1 = std::chrono::steady_clock::now();
+  const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
+  closingKick(end - begin, 0.5 * in.dt, model.invMass.data() + begin,
+              model.invInertia.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
+              s.torque.data() + begin, ux_.data() + begin, uy_.data() + begin, uw_.data() + begin,
+              s.vx.data() + begin, s.vy.data() + begin, s.omega.data() + begin);
+  if (profile_) {
+    part.contactSeconds = std::chrono::duration<double>(t1 - t0).count();
+    part.kickSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
 }
 
+// One velocity Verlet step (verlet.h) in its four stages, the parts of (1) and of (3)-(4) on the
+// worker threads. With several threads, the wall time of (3)-(4) goes to the profile's contact
+// and integration fields in the ratio of the parts' own times.
 void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState& s) {
-  if (pool_)
-    pool_->run([&](int p) { stepPart(p, in, model, s); });
-  else
-    stepPart(0, in, model, s);
+  const int parts = static_cast<int>(parts_.size());
+  auto forEachPart = [&](const std::function<void(int)>& job) {
+    if (pool_)
+      pool_->forEach(parts, job);
+    else
+      job(0);
+  };
+  {  // (1) opening kick, drift, the field force at the new positions
+    StageTimer t(profile_ ? &profile_->integrateSeconds : nullptr);
+    forEachPart([&](int p) { openPart(p, in, model, s); });
+  }
+  bool stale = false;
+  for (const Part& part : parts_) stale = stale || part.stale;
+  if (stale) {  // (2) rebuild the pairs once a grain has moved skin/2 since the last build
+    StageTimer t(profile_ ? &profile_->neighborSeconds : nullptr);
+    list_.build(model, s);
+    pairConstants(model);
+    partition();
+    for (Part& part : parts_) snapshotIncoming(part);
+    if (profile_) ++profile_->neighborBuilds;
+  }
+  {  // (3) contact forces, (4) closing kick
+    const auto t0 = std::chrono::steady_clock::now();
+    forEachPart([&](int p) { closePart(p, in, model, s); });
+    if (profile_) {
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      double contact = 0.0, kick = 0.0;
+      for (const Part& part : parts_) {
+        contact += part.contactSeconds;
+        kick += part.kickSeconds;
+      }
+      const double share = contact + kick > 0.0 ? contact / (contact + kick) : 1.0;
+      profile_->contactSeconds += wall * share;
+      profile_->integrateSeconds += wall * (1.0 - share);
+    }
+  }
   combineTotals();
 }
 

@@ -40,7 +40,7 @@ class SoftBackend final : public Backend {
   /// Steps in `threads` parts (0 = automatic, resolveThreads); the same bits for any number.
   void useThreads(int threads);
   /// Parts the steps run in.
-  int threads() const { return pool_ ? pool_->parts() : 1; }
+  int threads() const { return pool_ ? pool_->threads() : 1; }
   /// Neighbour-list rebuilds so far (benchmarks, tests).
   std::int64_t listBuilds() const { return list_.builds(); }
 
@@ -52,8 +52,9 @@ class SoftBackend final : public Backend {
     std::vector<double> incomingHistory;  // their ξ at the start of the step [m]
     std::vector<std::uint8_t> incomingTouching;
     ContactScratch scratch;
-    ContactTotals totals;  // this step's statistics of the part's rows
-    int stale = 0;         // a grain of the part moved past skin/2
+    ContactTotals totals;                            // this step's statistics of the part's rows
+    int stale = 0;                                   // a grain of the part moved past skin/2
+    double contactSeconds = 0.0, kickSeconds = 0.0;  // its last (3) and (4), when profiling
   };
 
   /// The pair loop's view of the neighbour list.
@@ -69,8 +70,10 @@ class SoftBackend final : public Backend {
   void partition();
   /// Copies the incoming pairs' state before anyone writes it this step.
   void snapshotIncoming(Part& part);
-  /// Step of part p (all parts run it at once; pool_->barrier() syncs them).
-  void stepPart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
+  /// Stage (1) of a step for part p.
+  void openPart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
+  /// Stages (3) and (4) of a step for part p.
+  void closePart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
   /// Adds the parts' statistics to totals_, in part order.
   void combineTotals();
 
