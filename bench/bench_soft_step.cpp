@@ -12,10 +12,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 
 #include "baseline/soft_baseline.h"
 #include "scenes/piles.h"
+#include "sim/backends/soft/soft_backend.h"
 #include "sim/placement.h"
 #include "sim/state_hash.h"
 #include "sim/world.h"
@@ -26,9 +28,15 @@ using rubble::sim::Result;
 using rubble::sim::StepProfile;
 using rubble::sim::World;
 
-// The reference pile with the solver (baseline = false) or the pre-change copy (true).
-Result<std::unique_ptr<World>> referencePile(bool baseline) {
-  if (!baseline) return rubble::scenes::referencePile();
+// The reference pile with the solver on `threads` threads (baseline = false) or the pre-change
+// copy (true, one thread).
+Result<std::unique_ptr<World>> referencePile(bool baseline, int threads = 1) {
+  if (!baseline) {
+    auto scene = rubble::scenes::referenceScene();
+    if (!scene) return scene.error();
+    scene->soft.threads = threads;
+    return World::create(*scene);
+  }
   auto scene = rubble::scenes::referenceScene();
   if (!scene) return scene.error();
   rubble::sim::GrainModel model = rubble::sim::drawGrains(*scene);
@@ -59,10 +67,19 @@ void profileCounters(World& world, int steps, benchmark::State& st) {
   world.setProfiling(false);
 }
 
+// Resident memory of this process [bytes] (Linux /proc/self/statm). Freed memory is not given
+// back, so the growth it shows is a lower bound for all but the first and largest world.
+double residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  double pages = 0.0, resident = 0.0;
+  statm >> pages >> resident;
+  return resident * 4096.0;
+}
+
 // Steps 1000 .. 9000 of the initial collapse: grains falling inwards, contacts forming.
 void BM_SoftStepCollapse(benchmark::State& st) {
   const bool baseline = st.range(0) != 0;
-  auto world = unwrap(referencePile(baseline), st);
+  auto world = unwrap(referencePile(baseline, static_cast<int>(st.range(1))), st);
   if (!world) return;
   for (int i = 0; i < 1000; ++i) world->step();
   for (auto _ : st) world->step();
@@ -70,16 +87,18 @@ void BM_SoftStepCollapse(benchmark::State& st) {
   if (!baseline) profileCounters(*world, 2000, st);
 }
 BENCHMARK(BM_SoftStepCollapse)
-    ->ArgName("baseline")
-    ->Arg(1)
-    ->Arg(0)
+    ->ArgNames({"baseline", "threads"})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Args({0, 2})
     ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
     ->Iterations(8000);
 
 // The pile settling after quake 1 (t = 20 s .. 24 s): a dense contact network, ~1300 contacts.
 void BM_SoftStepAtRest(benchmark::State& st) {
   const bool baseline = st.range(0) != 0;
-  auto world = unwrap(referencePile(baseline), st);
+  auto world = unwrap(referencePile(baseline, static_cast<int>(st.range(1))), st);
   if (!world) return;
   while (world->time() < 20.0) world->step();
   for (auto _ : st) world->step();
@@ -87,25 +106,48 @@ void BM_SoftStepAtRest(benchmark::State& st) {
   if (!baseline) profileCounters(*world, 2000, st);
 }
 BENCHMARK(BM_SoftStepAtRest)
-    ->ArgName("baseline")
-    ->Arg(1)
-    ->Arg(0)
+    ->ArgNames({"baseline", "threads"})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Args({0, 2})
     ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
     ->Iterations(8000);
 
 // Linear scaling of the neighbour search and the kernels: scenes::squeezedRings(n), the same
-// contact structure at every size. Time per grain-step should not grow with n.
+// contact structure at every size, a static steady state (no implosion). Time per grain-step
+// should not grow with n; bytes_per_grain is the resident memory the world added, per grain.
 void BM_SoftGrainStep(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
+  const double before = residentBytes();
   auto world = unwrap(rubble::scenes::squeezedRings(n), st);
   if (!world) return;
+  auto& soft = dynamic_cast<rubble::sim::soft::SoftBackend&>(world->backend());
+  soft.useThreads(static_cast<int>(st.range(1)));
+  world->step();
+  st.counters["resident_bytes_per_grain"] = (residentBytes() - before) / n;
   for (auto _ : st) world->step();
   st.counters["ns_per_grain_step"] =
       benchmark::Counter(static_cast<double>(st.iterations()) * n * 1e-9,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   st.counters["contacts_per_grain"] = static_cast<double>(world->backend().totals().contacts) / n;
+  st.counters["held_bytes_per_grain"] =
+      static_cast<double>(rubble::sim::memoryBytes(world->model(), world->state()) +
+                          soft.memoryBytes()) /
+      n;
 }
-BENCHMARK(BM_SoftGrainStep)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond)->Iterations(200);
+void grainStepArgs(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"n", "threads"});
+  for (int threads : {1, 2})
+    for (int n : {1000, 10000, 100000, 1000000}) b->Args({n, threads});
+}
+// A fixed number of steps: the rings start to fall in the field, so a longer run would time
+// another structure.
+BENCHMARK(BM_SoftGrainStep)
+    ->Apply(grainStepArgs)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime()
+    ->Iterations(100);
 
 // The baseline must be the same computation: both step the reference pile through its collapse
 // and quake 1 to the same bits, or the comparison means nothing.

@@ -22,6 +22,8 @@ struct StepInput {
   double fieldEnd = 0.0;   ///< field coefficient c (F = c m r) sampled at t + dt: the mean of
                            ///< -s g/R_ast over [t + dt/2, t + 3dt/2]; for velocity Verlet
   double fieldMean = 0.0;  ///< mean of -s g/R_ast over [t, t + dt]; for first-order schemes
+  double drag = 0.0;       ///< β [1/s] of an extra drag F = -β m v on every grain this step
+                           ///< (init.collapse_damping in period 0; 0 otherwise)
 };
 
 /// One grain-grain contact as the backend sees it now.

@@ -24,4 +24,17 @@ void GrainState::resize(std::size_t n) {
   for (auto* v : {&x, &y, &vx, &vy, &angle, &omega, &fx, &fy, &torque}) v->assign(n, 0.0);
 }
 
+namespace {
+template <class T>
+std::size_t held(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+std::size_t memoryBytes(const GrainModel& m, const GrainState& s) {
+  return held(m.radius) + held(m.mass) + held(m.invMass) + held(m.inertia) + held(m.invInertia) +
+         held(m.large) + held(s.x) + held(s.y) + held(s.vx) + held(s.vy) + held(s.angle) +
+         held(s.omega) + held(s.fx) + held(s.fy) + held(s.torque);
+}
+
 }  // namespace rubble::sim

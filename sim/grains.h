@@ -36,4 +36,7 @@ struct GrainState {
   void resize(std::size_t n);
 };
 
+/// Bytes the arrays of a model and a state hold (their capacity): memory per grain, benchmarks.
+std::size_t memoryBytes(const GrainModel& model, const GrainState& state);
+
 }  // namespace rubble::sim

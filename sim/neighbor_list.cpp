@@ -115,4 +115,16 @@ void NeighborList::build(const GrainModel& model, const GrainState& state) {
   }
 }
 
+std::size_t NeighborList::memoryBytes() const {
+  std::size_t bytes = 0;
+  for (const auto* v :
+       {&first_, &second_, &oldFirst_, &oldSecond_, &bucketStart_, &bucketGrains_, &candidates_})
+    bytes += v->capacity() * sizeof(std::uint32_t);
+  for (const auto* v : {&history_, &oldHistory_, &xBuild_, &yBuild_})
+    bytes += v->capacity() * sizeof(double);
+  bytes += (touching_.capacity() + oldTouching_.capacity()) * sizeof(std::uint8_t);
+  bytes += (cellX_.capacity() + cellY_.capacity()) * sizeof(std::int64_t);
+  return bytes;
+}
+
 }  // namespace rubble::sim

@@ -31,6 +31,8 @@ class NeighborList {
   std::size_t size() const { return first_.size(); }
   /// Rebuilds since configure().
   std::int64_t builds() const { return builds_; }
+  /// Bytes its buffers hold (capacity).
+  std::size_t memoryBytes() const;
 
   const std::uint32_t* first() const { return first_.data(); }
   const std::uint32_t* second() const { return second_.data(); }

@@ -45,10 +45,14 @@ struct QuakeDef {
 
 /// Initial ring placement (paper §II: concentric rings about O, mixed sizes).
 struct InitDef {
-  std::uint64_t seed = 1;      ///< seed of the radii and the shuffle (mt19937_64)
-  double gap = 0.05;           ///< clearance between neighbours on and across rings [m]
-  double relaxOverlap = 0.01;  ///< before stepping, relax overlaps above this fraction of the
-                               ///< smaller radius by steepest descent (0 = never)
+  std::uint64_t seed = 1;        ///< seed of the radii and the shuffle (mt19937_64)
+  double gap = 0.05;             ///< clearance between neighbours on and across rings [m]
+  double relaxOverlap = 0.01;    ///< before stepping, relax overlaps above this fraction of the
+                                 ///< smaller radius by steepest descent (0 = never)
+  double collapseDamping = 0.0;  ///< β [1/s]: an extra drag -β m v on every grain during the
+                                 ///< initial collapse (period 0) only; 0 = the paper's collapse.
+                                 ///< Large piles implode without it (docs/PERFORMANCE.md):
+                                 ///< typ. 8 sqrt(g/R_ast), 1 /s for 10^4 grains
 };
 
 /// Soft-sphere backend tuning (sim/backends/soft).

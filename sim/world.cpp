@@ -194,6 +194,7 @@ StepOutcome World::step() {
   in.dt = dt_;
   in.fieldEnd = fieldSample(t + dt_);
   in.fieldMean = -schedule_.meanSign(t, t + dt_) * gain_;
+  in.drag = period_ == 0 ? scene_.init.collapseDamping : 0.0;
   backend_->step(in, model_, state_);  // (4)
   if (profiling_) ++profile_.steps;
   ++stepInPeriod_;  // (5)

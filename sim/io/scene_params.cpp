@@ -69,6 +69,10 @@ const Param kParams[] = {
     {"init.relax_overlap", ParamKind::Double, 0, 1, "",
      "relax initial overlaps above this fraction of the smaller radius before stepping (0 = off)",
      RUBBLE_REF(init.relaxOverlap)},
+    {"init.collapse_damping", ParamKind::Double, 0, 1e3, "1/s",
+     "extra drag -beta m v on every grain in the initial collapse only (0 = the paper's); large "
+     "piles implode without it",
+     RUBBLE_REF(init.collapseDamping)},
 
     {"soft.skin", ParamKind::Double, 1e-3, 100, "m",
      "Verlet-list skin; rebuilt when a grain moves skin/2", RUBBLE_REF(soft.skin)},

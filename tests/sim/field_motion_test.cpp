@@ -69,5 +69,31 @@ TEST(FieldMotion, QuakeInjectsTheEnergyTheFieldPredicts) {
   EXPECT_NEAR(energy() - before, expected, 0.01 * expected);
 }
 
+// init.collapse_damping: a drag -β m v during the initial collapse only. A lone grain in the field
+// is then a damped oscillator, x'' + β x' + ω² x = 0, whose amplitude decays as exp(-β t/2)
+// (β << ω); once period 0 is over it oscillates undamped again.
+TEST(FieldMotion, CollapseDampingActsInPeriodZeroOnly) {
+  SceneDef scene;
+  scene.field.g = 1.0;
+  scene.field.rAst = 1.0;  // ω = 1 /s: about two oscillations in a period of 12.5 s
+  scene.quake.duration = 0.0;
+  scene.init.collapseDamping = 0.05;
+  auto w = testing::made(scenes::loneGrain(scene, 10.0));
+  ASSERT_TRUE(w);
+  auto energy = [&] {  // ½ v² + ½ ω² x² per unit mass
+    const GrainState& s = w->state();
+    return 0.5 * (s.vx[0] * s.vx[0] + s.x[0] * s.x[0]);
+  };
+  const double e0 = energy();
+  while (w->step() != StepOutcome::PeriodEnd) {
+  }
+  const double e1 = energy();
+  // Energy ∝ amplitude² decays as exp(-β t), to O(β/ω) over a fraction of an oscillation.
+  EXPECT_NEAR(e1 / e0, std::exp(-0.05 * 12.5), 0.05 * std::exp(-0.05 * 12.5));
+  while (w->step() != StepOutcome::PeriodEnd) {
+  }
+  EXPECT_NEAR(energy(), e1, 1e-6 * e1);  // no drag after the collapse
+}
+
 }  // namespace
 }  // namespace rubble::sim

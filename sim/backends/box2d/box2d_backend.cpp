@@ -157,6 +157,11 @@ void Box2dBackend::step(const StepInput& in, const GrainModel& model, GrainState
     std::fill(s.fx.begin(), s.fx.end(), 0.0);
     std::fill(s.fy.begin(), s.fy.end(), 0.0);
     addCentralField(model, s, in.fieldMean);  // (1)
+    if (in.drag > 0.0)  // the damped initial collapse: -β m v at the step's start
+      for (std::size_t i = 0; i < n; ++i) {
+        s.fx[i] -= in.drag * model.mass[i] * s.vx[i];
+        s.fy[i] -= in.drag * model.mass[i] * s.vy[i];
+      }
     for (std::size_t i = 0; i < n; ++i)
       bodies_[i]->ApplyForceToCenter(
           b2Vec2(static_cast<float>(s.fx[i]), static_cast<float>(s.fy[i])), false);

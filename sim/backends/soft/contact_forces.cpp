@@ -40,6 +40,10 @@ ContactScratch::ContactScratch() : block_(std::make_unique<LawBlock>()) {}
 ContactScratch::~ContactScratch() = default;
 ContactScratch::ContactScratch(ContactScratch&&) noexcept = default;
 
+std::size_t ContactScratch::memoryBytes() const {
+  return engaged_.capacity() * sizeof(std::uint32_t) + sizeof(LawBlock);
+}
+
 void ContactScratch::reserve(std::size_t pairs) {
   if (engaged_.size() < pairs) engaged_.resize(pairs);
 }

@@ -88,6 +88,8 @@ class ContactScratch {
   /// Room for `pairs` engaged pairs.
   void reserve(std::size_t pairs);
   std::uint32_t* engaged() { return engaged_.data(); }
+  /// Bytes it holds.
+  std::size_t memoryBytes() const;
   LawBlock& block() { return *block_; }
 
  private:

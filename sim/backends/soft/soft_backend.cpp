@@ -179,14 +179,27 @@ void SoftBackend::combineTotals() {
 void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, GrainState& s) {
   Part& part = parts_[static_cast<std::size_t>(p)];
   const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
-  part.stale = kickDriftField(
-      end - begin, in.dt, in.fieldEnd, list_.staleLimit2(), model.invMass.data() + begin,
-      model.invInertia.data() + begin, model.mass.data() + begin, list_.xBuild() + begin,
-      list_.yBuild() + begin, model.radius.data() + begin, s.vx.data() + begin, s.vy.data() + begin,
-      s.omega.data() + begin, s.x.data() + begin, s.y.data() + begin, s.angle.data() + begin,
-      ux_.data() + begin, uy_.data() + begin, uw_.data() + begin, uwr_.data() + begin,
-      s.fx.data() + begin, s.fy.data() + begin, s.torque.data() + begin, vpx_.data() + begin,
-      vpy_.data() + begin);
+  const double* im = model.invMass.data() + begin;
+  const double* ij = model.invInertia.data() + begin;
+  const double* mass = model.mass.data() + begin;
+  const double* xb = list_.xBuild() + begin;
+  const double* yb = list_.yBuild() + begin;
+  const double* rad = model.radius.data() + begin;
+  if (in.drag > 0.0)
+    part.stale = kickDriftFieldDrag(
+        end - begin, in.dt, in.fieldEnd, in.drag, list_.staleLimit2(), im, ij, mass,
+        model.inertia.data() + begin, xb, yb, rad, s.vx.data() + begin, s.vy.data() + begin,
+        s.omega.data() + begin, s.x.data() + begin, s.y.data() + begin, s.angle.data() + begin,
+        ux_.data() + begin, uy_.data() + begin, uw_.data() + begin, uwr_.data() + begin,
+        s.fx.data() + begin, s.fy.data() + begin, s.torque.data() + begin, vpx_.data() + begin,
+        vpy_.data() + begin);
+  else
+    part.stale = kickDriftField(
+        end - begin, in.dt, in.fieldEnd, list_.staleLimit2(), im, ij, mass, xb, yb, rad,
+        s.vx.data() + begin, s.vy.data() + begin, s.omega.data() + begin, s.x.data() + begin,
+        s.y.data() + begin, s.angle.data() + begin, ux_.data() + begin, uy_.data() + begin,
+        uw_.data() + begin, uwr_.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
+        s.torque.data() + begin, vpx_.data() + begin, vpy_.data() + begin);
   snapshotIncoming(part);
 }
 
@@ -251,6 +264,18 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
     }
   }
   combineTotals();
+}
+
+std::size_t SoftBackend::memoryBytes() const {
+  std::size_t bytes = list_.memoryBytes();
+  for (const auto* v :
+       {&invRadius_, &vpx_, &vpy_, &ux_, &uy_, &uw_, &uwr_, &radiusSum_, &invRadiusMax_})
+    bytes += v->capacity() * sizeof(double);
+  for (const Part& part : parts_)
+    bytes += part.incoming.capacity() * sizeof(std::uint32_t) +
+             part.incomingHistory.capacity() * sizeof(double) + part.incomingTouching.capacity() +
+             part.scratch.memoryBytes();
+  return bytes;
 }
 
 void SoftBackend::resetCounters() {

@@ -41,6 +41,8 @@ class SoftBackend final : public Backend {
   void useThreads(int threads);
   /// Parts the steps run in.
   int threads() const { return pool_ ? pool_->threads() : 1; }
+  /// Bytes the backend holds: its arrays, the neighbour list, the parts' buffers (benchmarks).
+  std::size_t memoryBytes() const;
   /// Neighbour-list rebuilds so far (benchmarks, tests).
   std::int64_t listBuilds() const { return list_.builds(); }
 

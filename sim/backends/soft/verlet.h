@@ -64,6 +64,28 @@ inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
   return stale;
 }
 
+/// kickDriftField with an extra drag -β m v(t + dt) added to the new force sum and -β J ω to the
+/// new torque (β = drag [1/s]; v(t + dt) the predicted velocity, as for the dashpot; ω the
+/// half-step one, as for the slip): the damped initial collapse (SceneDef::init.collapseDamping).
+/// A separate sweep, so that β = 0 runs the undamped one.
+inline int kickDriftFieldDrag(
+    std::size_t n, double dt, double c, double drag, double limit2, const double* __restrict im,
+    const double* __restrict ij, const double* __restrict mass, const double* __restrict inertia,
+    const double* __restrict xb, const double* __restrict yb, const double* __restrict rad,
+    const double* __restrict vx, const double* __restrict vy, const double* __restrict w,
+    double* __restrict x, double* __restrict y, double* __restrict th, double* __restrict ux,
+    double* __restrict uy, double* __restrict uw, double* __restrict uwr, double* __restrict fx,
+    double* __restrict fy, double* __restrict tq, double* __restrict vpx, double* __restrict vpy) {
+  const int stale = kickDriftField(n, dt, c, limit2, im, ij, mass, xb, yb, rad, vx, vy, w, x, y, th,
+                                   ux, uy, uw, uwr, fx, fy, tq, vpx, vpy);
+  for (std::size_t i = 0; i < n; ++i) {
+    fx[i] -= drag * mass[i] * vpx[i];
+    fy[i] -= drag * mass[i] * vpy[i];
+    if (ij[i] > 0.0) tq[i] -= drag * inertia[i] * uw[i];  // frozen grains (J = ∞) do not turn
+  }
+  return stale;
+}
+
 /// Closing kick by h = dt/2 with the forces and torques at t + dt: v(t + dt) from the half-step
 /// velocities u.
 inline void closingKick(std::size_t n, double h, const double* __restrict im,
