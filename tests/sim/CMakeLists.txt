@@ -5,6 +5,9 @@ rubble_test(sim_unit_tests
     quake_schedule_test.cpp
     io/atomic_file_test.cpp
     io/export_formats_test.cpp
+    io/vtk_export_test.cpp
+    io/sweep_spec_test.cpp
+    io/point_table_test.cpp
     placement_test.cpp
     random_test.cpp
     observables_test.cpp
@@ -32,6 +35,7 @@ rubble_test(sim_physics_tests
     energy_conservation_test.cpp
     determinism_test.cpp
     io/checkpoint_test.cpp
+    world_state_test.cpp
   LIBS rubble_io rubble_scenes
   LABELS physics)
 
