@@ -1,4 +1,4 @@
-// rubble run SCENE [--quakes N] [--out DIR] [--set key=value ...] [--resume] [--force]
+// rubble run SCENE [--quakes N] [--out DIR] [--set key=value ...] [--threads N] [--resume] [--force]
 //                  [--frames-quakes 10,11 [--frames-every 0.05s]] [--frames-contacts] [--no-frames]
 
 #include <cstdio>
@@ -22,6 +22,7 @@ struct RunArgs {
   std::string framesQuakes, framesEvery = "0.05s";
   bool framesContacts = false, noFrames = false;
   bool profile = false;
+  int threads = -1;  ///< --threads N (-1: not given, the scene's soft.threads)
 };
 
 sim::FramePlan framePlan(const RunArgs& a) {
@@ -55,6 +56,7 @@ int execute(const RunArgs& a) {
   req.checkpointSeconds = a.checkpointSeconds;
   req.frames = framePlan(a);
   req.profile = a.profile;
+  req.threads = a.threads;
   if (a.resume) {
     if (a.out.empty() || !a.scene.path.empty() || !a.scene.sets.empty() || !a.scene.backend.empty())
       return fail("run",
@@ -63,7 +65,9 @@ int execute(const RunArgs& a) {
                   kExitUsage);
     req.outDir = a.out;
   } else {
-    auto scene = loadScene(a.scene);
+    SceneArgs sceneArgs = a.scene;
+    if (a.threads >= 0) sceneArgs.sets.push_back("soft.threads=" + std::to_string(a.threads));
+    auto scene = loadScene(sceneArgs);
     if (!scene) return fail("run", scene.error().message, kExitUsage);
     req.scene = *scene;
     req.sceneSource = a.scene.path;
@@ -138,6 +142,12 @@ Action defineRun(CLI::App& app) {
   app.add_flag("--profile", a->profile,
                "time every stage of the step (neighbour list, contacts, integration, "
                "observation) and print the table");
+  app.add_option("--threads", a->threads,
+                 "threads the soft solver steps on, the same as --set soft.threads=N (default: "
+                 "the scene's soft.threads, 1 unless it says otherwise; 0 = every core). Any "
+                 "number gives the same bits. Use 1 when several runs share the machine (a "
+                 "sweep): a descheduled thread holds up the whole step. Also on --resume")
+      ->check(wholeIn(0LL, 1024LL));
   // A resumed run records as it started: the trajectory holds the recording plan.
   for (CLI::Option* o : {fq, fe, fc, nf}) resume->excludes(o);
   return [a] { return execute(*a); };

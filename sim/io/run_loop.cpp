@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "sim/analysis/series_recorder.h"
+#include "sim/backends/soft/soft_backend.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/checkpoint.h"
 #include "sim/io/frame_recorder.h"
@@ -93,6 +94,9 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
   if (!start) return start.error();
   std::unique_ptr<World> world = std::move(start->world);
   world->setProfiling(req.profile);
+  if (req.threads >= 0)
+    if (auto* soft = dynamic_cast<soft::SoftBackend*>(&world->backend()))
+      soft->useThreads(req.threads);  // no bit changes (contact_forces.h)
   out.resumedRows = static_cast<std::int64_t>(start->series.size());
 
   // Every run checks its time step before it steps (docs/STABILITY.md).

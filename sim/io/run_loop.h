@@ -31,6 +31,8 @@ struct RunRequest {
   FramePlan frames;                 ///< trajectory frames to record (ignored on resume: the
                                     ///< trajectory's stored plan wins)
   bool profile = false;             ///< time every stage (World::setProfiling); RunOutcome::profile
+  int threads = -1;                 ///< soft backend's threads (-1: the scene's soft.threads; on
+                                    ///< resume, the checkpoint's); the same bits for any number
 };
 
 /// What the caller hears while the run goes on.

@@ -46,6 +46,39 @@ TEST_F(RunCommand, ResumeGivesTheSameSeriesAsAStraightRun) {
   EXPECT_EQ(slurp(dir / "a" / "series.csv"), slurp(dir / "b" / "series.csv"));
 }
 
+// soft.threads changes no bit (contact_forces.h): one thread and two give the same series and
+// the same trajectory, frame for frame, through the collapse and three quakes.
+TEST_F(RunCommand, TwoThreadsGiveTheSeriesAndFramesOfOneThread) {
+  const fs::path one = dir / "one", two = dir / "two";
+  Ran a = rubble("run " + scene + " --quakes 3 --set soft.threads=1 --out " + one.string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  Ran b = rubble("run " + scene + " --quakes 3 --set soft.threads=2 --out " + two.string());
+  ASSERT_EQ(b.code, 0) << b.output;
+  const std::string series = slurp(one / "series.csv");
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 5);  // header + quakes 0..3
+  EXPECT_EQ(slurp(two / "series.csv"), series);
+  const std::string frames = slurp(one / "trajectory.bin");
+  EXPECT_GT(frames.size(), 1000u);
+  EXPECT_TRUE(slurp(two / "trajectory.bin") == frames) << "trajectories differ";
+  EXPECT_NE(slurp(two / "scene.toml").find("threads = 2"), std::string::npos);
+}
+
+// --threads N is --set soft.threads=N, and may change on --resume: still the same series.
+TEST_F(RunCommand, ThreadsOptionSetsTheSceneKeyAndMayChangeOnResume) {
+  const fs::path one = dir / "one", two = dir / "two";
+  ASSERT_EQ(rubble("run " + scene + " --quakes 4 --threads 1 --out " + one.string()).code, 0);
+  Ran r = rubble("run " + scene + " --quakes 2 --threads 2 --out " + two.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(slurp(two / "scene.toml").find("threads = 2"), std::string::npos);
+  r = rubble("run --resume --out " + two.string() + " --quakes 4 --threads 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(slurp(two / "series.csv"), slurp(one / "series.csv"));
+  r = rubble("run " + scene + " --threads two --out " + (dir / "x").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("not a whole number"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "x" / "series.csv"));
+}
+
 TEST_F(RunCommand, RefusesToOverwriteARun) {
   const std::string out = (dir / "run").string();
   ASSERT_EQ(rubble("run " + scene + " --quakes 1 --out " + out).code, 0);
