@@ -36,19 +36,29 @@ Result<std::unique_ptr<World>> World::create(const SceneDef& scene) {
 }
 
 Result<std::unique_ptr<World>> World::build(const SceneDef& scene, GrainModel model,
-                                            GrainState state) {
+                                            GrainState state, std::unique_ptr<Backend> backend) {
   if (model.size() != state.size() || model.size() == 0)
     return Error{"the world needs at least one grain and a state for every grain"};
-  auto backend = createBackend(scene);
-  if (!backend) return backend.error();
+  if (!backend) {
+    auto made = createBackend(scene);
+    if (!made) return made.error();
+    backend = std::move(made.value());
+  } else if (!findBackend(scene.backend)) {
+    return Error{"unknown backend '" + scene.backend + "': its time step is not known"};
+  }
   std::unique_ptr<World> w(
-      new World(scene, std::move(model), std::move(state), std::move(backend.value())));
+      new World(scene, std::move(model), std::move(state), std::move(backend)));
   return w;
 }
 
 Result<std::unique_ptr<World>> World::create(const SceneDef& scene, GrainModel model,
                                              GrainState state) {
-  auto w = build(scene, std::move(model), std::move(state));
+  return create(scene, std::move(model), std::move(state), nullptr);
+}
+
+Result<std::unique_ptr<World>> World::create(const SceneDef& scene, GrainModel model,
+                                             GrainState state, std::unique_ptr<Backend> backend) {
+  auto w = build(scene, std::move(model), std::move(state), std::move(backend));
   if (w) (*w)->stateChanged();
   return w;
 }
@@ -58,7 +68,7 @@ Result<std::unique_ptr<World>> World::fromState(const SceneDef& scene, GrainMode
   if (state.grains.size() != model.size())
     return Error{"the saved state holds " + std::to_string(state.grains.size()) +
                  " grains, the model " + std::to_string(model.size())};
-  auto w = build(scene, std::move(model), state.grains);
+  auto w = build(scene, std::move(model), state.grains, nullptr);
   if (!w) return w;
   if (Status s = (*w)->restore(state); !s) return s.error();
   return w;
@@ -184,6 +194,7 @@ StepOutcome World::step() {
   in.dt = dt_;
   in.fieldEnd = fieldSample(t + dt_);
   in.fieldMean = -schedule_.meanSign(t, t + dt_) * gain_;
+  in.drag = period_ == 0 ? scene_.init.collapseDamping : 0.0;
   backend_->step(in, model_, state_);  // (4)
   if (profiling_) ++profile_.steps;
   ++stepInPeriod_;  // (5)

@@ -45,6 +45,10 @@ class World {
   /// Uses the given grains instead of the ring placement (tests); computes their forces.
   static Result<std::unique_ptr<World>> create(const SceneDef& scene, GrainModel model,
                                                GrainState state);
+  /// The same with a backend that is not in the backend table (a benchmark's baseline); the
+  /// time step is the table's for scene.backend.
+  static Result<std::unique_ptr<World>> create(const SceneDef& scene, GrainModel model,
+                                               GrainState state, std::unique_ptr<Backend> backend);
   /// A world continuing from a saved state (checkpoints, the shell's `set`): restore() of a
   /// world built on `model`. Errors as restore().
   static Result<std::unique_ptr<World>> fromState(const SceneDef& scene, GrainModel model,
@@ -121,8 +125,9 @@ class World {
 
  private:
   World(const SceneDef& scene, GrainModel model, GrainState state, std::unique_ptr<Backend> b);
+  /// Without attach; backend == nullptr: the table's for scene.backend.
   static Result<std::unique_ptr<World>> build(const SceneDef& scene, GrainModel model,
-                                              GrainState state);
+                                              GrainState state, std::unique_ptr<Backend> backend);
   bool atRest() const;
   /// The field sample velocity Verlet uses at t: c averaged over [t - dt/2, t + dt/2], so the
   /// trapezoid rule integrates the quake's step function exactly.
