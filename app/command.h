@@ -46,6 +46,7 @@ Action defineMovie(CLI::App& app);
 Action defineExport(CLI::App& app);
 Action defineShell(CLI::App& app);
 Action defineCompare(CLI::App& app);
+Action defineView(CLI::App& app);
 Action defineExportLammps(CLI::App& app);
 Action defineImport(CLI::App& app);
 Action defineSweep(CLI::App& app);
