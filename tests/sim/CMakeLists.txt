@@ -24,6 +24,7 @@ rubble_test(sim_unit_tests
     backends/soft/contact_law_test.cpp
     backends/soft/contact_forces_test.cpp
     step_profile_test.cpp
+    worker_pool_test.cpp
   LIBS rubble_io rubble_scenes)
 
 # Physics against analytic values (paper model), and determinism/restart.
@@ -33,6 +34,7 @@ rubble_test(sim_physics_tests
     backends/soft/coulomb_test.cpp
     field_motion_test.cpp
     energy_conservation_test.cpp
+    analysis/energy_ledger_test.cpp
     determinism_test.cpp
     io/checkpoint_test.cpp
     world_state_test.cpp

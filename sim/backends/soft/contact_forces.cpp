@@ -4,111 +4,390 @@
 #include <cmath>
 
 namespace rubble::sim::soft {
+
+namespace {
+constexpr std::size_t kBlock = 128;  // engaged pairs per block: its arrays stay in L1 (~20 KB)
+}  // namespace
+
+/// One block of engaged pairs: the law's inputs gathered from the grain records, and its outputs.
+/// Flags are 64-bit so that every array has the lane width of a double.
+struct LawBlock {
+  // Inputs, per pair (i, j).
+  alignas(64) double dx[kBlock];         // x_j - x_i [m]
+  alignas(64) double dy[kBlock];         // y_j - y_i [m]
+  alignas(64) double rsum[kBlock];       // R_i + R_j [m]
+  alignas(64) double dvx[kBlock];        // vx_i - vx_j, half step [m/s]
+  alignas(64) double dvy[kBlock];        // vy_i - vy_j, half step [m/s]
+  alignas(64) double dvpx[kBlock];       // vpx_i - vpx_j, predicted [m/s]
+  alignas(64) double dvpy[kBlock];       // vpy_i - vpy_j, predicted [m/s]
+  alignas(64) double wr[kBlock];         // ω_i R_i + ω_j R_j [m/s]
+  alignas(64) double invRmax[kBlock];    // max(1/R_i, 1/R_j) [1/m]
+  alignas(64) double hist[kBlock];       // ξ at the last step [m]
+  alignas(64) std::int64_t old[kBlock];  // touched at the last step
+  alignas(64) std::uint32_t i[kBlock];   // the pair's grains, for adding the forces
+  alignas(64) std::uint32_t j[kBlock];
+  // Outputs.
+  alignas(64) double fx[kBlock];           // force on i [N] (j gets the opposite)
+  alignas(64) double fy[kBlock];           // force on i [N]
+  alignas(64) double ft[kBlock];           // tangential force F_t [N] (torques R F_t)
+  alignas(64) double xi[kBlock];           // new ξ [m]
+  alignas(64) double ratio[kBlock];        // δ / min(R_i, R_j)
+  alignas(64) std::int64_t now[kBlock];    // touches now
+  alignas(64) std::int64_t slide[kBlock];  // at the Coulomb limit
+};
+
+ContactScratch::ContactScratch() : block_(std::make_unique<LawBlock>()) {}
+ContactScratch::~ContactScratch() = default;
+ContactScratch::ContactScratch(ContactScratch&&) noexcept = default;
+
+std::size_t ContactScratch::memoryBytes() const {
+  return engaged_.capacity() * sizeof(std::uint32_t) + sizeof(LawBlock);
+}
+
+void ContactScratch::reserve(std::size_t pairs) {
+  if (engaged_.size() < pairs) engaged_.resize(pairs);
+}
+
 namespace {
 
-template <class Normal, bool kRotation, bool kSliding>
-void contactForces(const ContactParams& params, const PairArrays& pairs, const GrainArrays& g,
-                   double dt, ContactTotals& totals) {
-  const ContactParams p = params;
-  const std::size_t count = pairs.count;
-  const std::uint32_t* first = pairs.first;
-  const std::uint32_t* second = pairs.second;
-  double* hist = pairs.history;
-  std::uint8_t* touch = pairs.touching;
-  const double* x = g.x;
-  const double* y = g.y;
-  const double* vx = g.vx;
-  const double* vy = g.vy;
-  const double* w = g.omega;
-  const double* vpx = g.vpx;
-  const double* vpy = g.vpy;
-  const double* rad = g.radius;
-  const double* invR = g.invRadius;
-  double* fx = g.fx;
-  double* fy = g.fy;
-  double* tq = g.torque;
+// (1) The pairs among `slots` (list indices, or places in an incoming list: `pair` maps them to
+// list indices) that touch now or touched at the last step, compacted into `out` in order. A pair
+// that touched neither then nor now has ξ = 0 and no force: skipping it changes nothing. A NaN
+// distance counts as touching, as a plain loop would take it. No branch (about half the listed
+// pairs touch, in no pattern a branch predictor could learn) and restrict-qualified arrays, so
+// the loop is a few loads and compares per pair.
+[[gnu::always_inline]] inline std::size_t engagedPairs(
+    std::size_t begin, std::size_t end, const std::uint32_t* __restrict pair,
+    const std::uint32_t* __restrict first, const std::uint32_t* __restrict second,
+    const double* __restrict rsum, const std::uint8_t* __restrict touched,
+    const double* __restrict x, const double* __restrict y, std::uint32_t* __restrict out) {
+  std::size_t m = 0;
+  for (std::size_t s = begin; s < end; ++s) {
+    const std::uint32_t k = pair ? pair[s] : static_cast<std::uint32_t>(s);
+    const std::uint32_t i = first[k], j = second[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i], r = rsum[k];
+    out[m] = static_cast<std::uint32_t>(s);
+    m += (!(dx * dx + dy * dy >= r * r)) | touched[s];
+  }
+  return m;
+}
+
+// The law for one pair of the block, kFresh: a contact that began within this step (its onset
+// time and dashpot weight, contact_law.h). The plain loop's expressions, so the same bits.
+template <class Normal, bool kRotation, bool kFresh>
+[[gnu::always_inline]] inline void law(const ContactParams& p, LawBlock& b, std::size_t l,
+                                       double dt, double invDt) {
+  const double dx = b.dx[l], dy = b.dy[l], rsum = b.rsum[l];
+  const double d2 = dx * dx + dy * dy;
+  const double d = std::sqrt(d2);
+  const double inv = 1.0 / d;
+  const double nx = dx * inv, ny = dy * inv;
+  const double delta = rsum - d;
+  const double vn = b.dvpx[l] * nx + b.dvpy[l] * ny;
+  double slipTime = dt, dashWeight = 1.0;
+  if constexpr (kFresh) {
+    slipTime = onsetTime(delta, vn, dt);
+    dashWeight = slipTime * invDt + 0.5;
+  }
+  const double fn = Normal::force(p, delta, dashWeight * vn);
+  double vt = b.dvy[l] * nx - b.dvx[l] * ny;
+  if constexpr (kRotation) vt += b.wr[l];
+  const Tangential t = cundall(p, b.hist[l] + vt * slipTime, fn);
+  b.fx[l] = -fn * nx - t.force * ny;
+  b.fy[l] = -fn * ny + t.force * nx;
+  b.ft[l] = t.force;
+  b.xi[l] = t.xi;
+  b.slide[l] = t.sliding;
+  b.now[l] = !(d2 >= rsum * rsum);
+  b.ratio[l] = delta * b.invRmax[l];
+}
+
+// (2) and (3): gather the block's inputs, then the law over it. kIncoming: the block lists
+// incoming pairs by their place in part.incoming (state from the part's snapshot), else by
+// their place in the list.
+template <class Normal, bool kRotation, bool kIncoming>
+[[gnu::always_inline]] inline void gatherAndLaw(const ContactParams& params,
+                                                const PairArrays& pairs, const PairPart& part,
+                                                const GrainArrays& g, const std::uint32_t* slots,
+                                                std::size_t m, LawBlock& b, double dt) {
+  for (std::size_t l = 0; l < m; ++l) {
+    const std::uint32_t s = slots[l];
+    const std::uint32_t k = kIncoming ? part.incoming[s] : s;
+    const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+    b.i[l] = i;
+    b.j[l] = j;
+    b.dx[l] = g.x[j] - g.x[i];
+    b.dy[l] = g.y[j] - g.y[i];
+    b.rsum[l] = pairs.radiusSum[k];
+    b.dvx[l] = g.vx[i] - g.vx[j];
+    b.dvy[l] = g.vy[i] - g.vy[j];
+    b.dvpx[l] = g.vpx[i] - g.vpx[j];
+    b.dvpy[l] = g.vpy[i] - g.vpy[j];
+    if constexpr (kRotation) b.wr[l] = g.omegaR[i] + g.omegaR[j];
+    b.invRmax[l] = pairs.invRadiusMax[k];
+    b.hist[l] = kIncoming ? part.incomingHistory[s] : pairs.history[k];
+    b.old[l] = kIncoming ? part.incomingTouching[s] : pairs.touching[k];
+  }
+  const ContactParams p = params;  // a local copy: the block's stores cannot alias it
   const bool stepping = dt > 0.0;
   const double invDt = stepping ? 1.0 / dt : 0.0;
-  std::int64_t touching = 0, sliding = 0;
-  double maxRatio = totals.maxOverlapRatio;
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::uint32_t i = first[k], j = second[k];
-    const double dx = x[j] - x[i], dy = y[j] - y[i];
-    const double rsum = rad[i] + rad[j];
-    const double d2 = dx * dx + dy * dy;
-    if (d2 >= rsum * rsum) {
-      if constexpr (Normal::kAttractive) {
-        if (touch[k] && stepping) {  // just parted: the rest of the dashpot's pull
-          const double d = std::sqrt(d2), nx = dx / d, ny = dy / d;
-          const double vn = (vpx[i] - vpx[j]) * nx + (vpy[i] - vpy[j]) * ny;
-          const double after = onsetTime(d - rsum, -vn, dt);
-          const double fn = p.gamma * vn * (0.5 - after * invDt);
-          fx[i] -= fn * nx;
-          fy[i] -= fn * ny;
-          fx[j] += fn * nx;
-          fy[j] += fn * ny;
-        }
+  // Every pair as an established contact, without a branch (this loop vectorises)...
+  for (std::size_t l = 0; l < m; ++l) law<Normal, kRotation, false>(p, b, l, dt, invDt);
+  // ...then the few fresh ones again with their onset (at attach no contact is fresh). The empty
+  // asm keeps this loop scalar: vectorised, it would evaluate the onset for every pair.
+  if (stepping)
+    for (std::size_t l = 0; l < m; ++l)
+      if (b.old[l] == 0) {
+        asm volatile("");
+        law<Normal, kRotation, true>(p, b, l, dt, invDt);
       }
-      hist[k] = 0.0;  // contact over: the history dies with it
-      touch[k] = 0;
-      continue;
-    }
-    const double d = std::sqrt(d2);
-    const double inv = 1.0 / d;
-    const double nx = dx * inv, ny = dy * inv;
-    const double delta = rsum - d;
-    const double vn = (vpx[i] - vpx[j]) * nx + (vpy[i] - vpy[j]) * ny;
-    double slipTime = dt, dashWeight = 1.0;
-    if (!touch[k] && stepping) {  // fresh contact, began τ ago
-      slipTime = onsetTime(delta, vn, dt);
-      dashWeight = slipTime * invDt + 0.5;
-    }
-    touch[k] = 1;
-    const double fn = Normal::force(p, delta, dashWeight * vn);
-    double vt = (vy[i] - vy[j]) * nx - (vx[i] - vx[j]) * ny;
-    if constexpr (kRotation) vt += w[i] * rad[i] + w[j] * rad[j];
-    const Tangential t = cundall(p, hist[k] + vt * slipTime, fn);
-    hist[k] = t.xi;
-    const double fxk = -fn * nx - t.force * ny;
-    const double fyk = -fn * ny + t.force * nx;
-    fx[i] += fxk;
-    fy[i] += fyk;
-    fx[j] -= fxk;
-    fy[j] -= fyk;
-    if constexpr (kRotation) {
-      tq[i] += rad[i] * t.force;
-      tq[j] += rad[j] * t.force;
-    }
-    ++touching;
-    if constexpr (kSliding) sliding += t.sliding;
-    const double ratio = delta * std::max(invR[i], invR[j]);
-    if (ratio > maxRatio) {  // rarely taken: the running maximum only grows
-      maxRatio = ratio;
-      totals.worstI = i;
-      totals.worstJ = j;
+}
+
+template <class Normal, bool kRotation, bool kIncoming>
+void gatherAndLawSse2(const ContactParams& p, const PairArrays& pairs, const PairPart& part,
+                      const GrainArrays& g, const std::uint32_t* slots, std::size_t m, LawBlock& b,
+                      double dt) {
+  gatherAndLaw<Normal, kRotation, kIncoming>(p, pairs, part, g, slots, m, b, dt);
+}
+template <class Normal, bool kRotation, bool kIncoming>
+[[gnu::target("avx2")]] void gatherAndLawAvx2(const ContactParams& p, const PairArrays& pairs,
+                                              const PairPart& part, const GrainArrays& g,
+                                              const std::uint32_t* slots, std::size_t m,
+                                              LawBlock& b, double dt) {
+  gatherAndLaw<Normal, kRotation, kIncoming>(p, pairs, part, g, slots, m, b, dt);
+}
+template <class Normal, bool kRotation, bool kIncoming>
+[[gnu::target("avx512f")]] void gatherAndLawAvx512(const ContactParams& p, const PairArrays& pairs,
+                                                   const PairPart& part, const GrainArrays& g,
+                                                   const std::uint32_t* slots, std::size_t m,
+                                                   LawBlock& b, double dt) {
+  gatherAndLaw<Normal, kRotation, kIncoming>(p, pairs, part, g, slots, m, b, dt);
+}
+
+// The rest of the dashpot's pull of a pair that has just parted (attractive law): the force
+// fn n that grain i loses and grain j gains.
+struct Pull {
+  double x, y;
+};
+inline Pull partingPull(const ContactParams& p, const GrainArrays& g, std::uint32_t i,
+                        std::uint32_t j, double rsum, double dt, double invDt) {
+  const double dx = g.x[j] - g.x[i], dy = g.y[j] - g.y[i];
+  const double d = std::sqrt(dx * dx + dy * dy), nx = dx / d, ny = dy / d;
+  const double vn = (g.vpx[i] - g.vpx[j]) * nx + (g.vpy[i] - g.vpy[j]) * ny;
+  const double after = onsetTime(d - rsum, -vn, dt);
+  const double fn = p.gamma * vn * (0.5 - after * invDt);
+  return {fn * nx, fn * ny};
+}
+
+template <class Normal, bool kRotation, bool kSliding, Isa kIsa>
+class PartLoop {
+ public:
+  PartLoop(const ContactParams& p, const PairArrays& pairs, const PairPart& part,
+           const GrainArrays& g, double dt, ContactTotals& totals, ContactScratch& scratch)
+      : p_(p),
+        pairs_(pairs),
+        part_(part),
+        g_(g),
+        dt_(dt),
+        invDt_(dt > 0.0 ? 1.0 / dt : 0.0),
+        totals_(totals),
+        scratch_(scratch),
+        maxRatio_(totals.maxOverlapRatio) {}
+
+  void run() {
+    std::uint32_t* list = scratch_.engaged();
+    // Incoming pairs first: their second grains get these shares before any from own rows.
+    std::size_t m =
+        engagedPairs(0, part_.incomingCount, part_.incoming, pairs_.first, pairs_.second,
+                     pairs_.radiusSum, part_.incomingTouching, g_.x, g_.y, list);
+    blocks<true>(list, m);
+    m = engagedPairs(part_.pairBegin, part_.pairEnd, nullptr, pairs_.first, pairs_.second,
+                     pairs_.radiusSum, pairs_.touching, g_.x, g_.y, list);
+    blocks<false>(list, m);
+    flushRow();
+    totals_.contacts = touching_;
+    totals_.contactSteps = touching_;
+    totals_.sliding = sliding_;
+    totals_.slidingSteps = sliding_;
+    totals_.maxOverlapRatio = maxRatio_;
+  }
+
+ private:
+  template <bool kIncoming>
+  void blocks(const std::uint32_t* list, std::size_t engaged) {
+    LawBlock& b = scratch_.block();
+    for (std::size_t base = 0; base < engaged; base += kBlock) {
+      const std::size_t m = std::min(kBlock, engaged - base);
+      const std::uint32_t* slots = list + base;
+      if constexpr (kIsa == Isa::kAvx512)
+        gatherAndLawAvx512<Normal, kRotation, kIncoming>(p_, pairs_, part_, g_, slots, m, b, dt_);
+      else if constexpr (kIsa == Isa::kAvx2)
+        gatherAndLawAvx2<Normal, kRotation, kIncoming>(p_, pairs_, part_, g_, slots, m, b, dt_);
+      else
+        gatherAndLawSse2<Normal, kRotation, kIncoming>(p_, pairs_, part_, g_, slots, m, b, dt_);
+      if constexpr (kIncoming)
+        incomingBlock(b, m);
+      else
+        ownBlock(slots, b, m);
     }
   }
-  totals.contacts = touching;
-  totals.contactSteps += touching;
-  if constexpr (kSliding) {
-    totals.sliding = sliding;
-    totals.slidingSteps += sliding;
+
+  // (4) Incoming pairs: only their second grains (ours) get their forces; the pairs' state and
+  // statistics belong to the part that holds their first grains.
+  void incomingBlock(const LawBlock& b, std::size_t m) {
+    double* __restrict fx = g_.fx;
+    double* __restrict fy = g_.fy;
+    double* __restrict tq = g_.torque;
+    const double* __restrict rad = g_.radius;
+    for (std::size_t l = 0; l < m; ++l) {
+      const std::uint32_t i = b.i[l], j = b.j[l];
+      if (!b.now[l]) {
+        if constexpr (Normal::kAttractive) {
+          if (dt_ > 0.0) {
+            const Pull pull = partingPull(p_, g_, i, j, b.rsum[l], dt_, invDt_);
+            fx[j] += pull.x;
+            fy[j] += pull.y;
+          }
+        }
+        continue;
+      }
+      fx[j] -= b.fx[l];
+      fy[j] -= b.fy[l];
+      if constexpr (kRotation) tq[j] += rad[j] * b.ft[l];
+    }
   }
-  totals.maxOverlapRatio = maxRatio;
+
+  // (4) Pairs of our rows. Rows come in order of i, and within row i only its pairs touch grain
+  // i's sums: they are added in registers and stored when the row ends (the same additions, in
+  // the same order). The second grain gets its share in memory unless a later part holds it.
+  void ownBlock(const std::uint32_t* slots, const LawBlock& b, std::size_t m) {
+    double* __restrict fx = g_.fx;
+    double* __restrict fy = g_.fy;
+    double* __restrict tq = g_.torque;
+    const double* __restrict rad = g_.radius;
+    double* __restrict hist = pairs_.history;
+    std::uint8_t* __restrict touch = pairs_.touching;
+    const std::uint32_t grainEnd = part_.grainEnd;
+    std::uint32_t row = row_;
+    double rx = rowX_, ry = rowY_, rt = rowT_;
+    std::int64_t touching = 0, sliding = 0;
+    double maxRatio = maxRatio_;
+    for (std::size_t l = 0; l < m; ++l) {
+      const std::uint32_t k = slots[l], i = b.i[l], j = b.j[l];
+      if (i != row) {
+        if (row != kNoRow) {
+          fx[row] = rx;
+          fy[row] = ry;
+          tq[row] = rt;
+        }
+        row = i;
+        rx = fx[i];
+        ry = fy[i];
+        rt = tq[i];
+      }
+      const bool ours = j < grainEnd;
+      if (!b.now[l]) {  // touched at the last step, not now: the contact is over
+        if constexpr (Normal::kAttractive) {
+          if (dt_ > 0.0) {  // just parted: the rest of the dashpot's pull
+            const Pull pull = partingPull(p_, g_, i, j, b.rsum[l], dt_, invDt_);
+            rx -= pull.x;
+            ry -= pull.y;
+            if (ours) {
+              fx[j] += pull.x;
+              fy[j] += pull.y;
+            }
+          }
+        }
+        hist[k] = 0.0;  // the history dies with the contact
+        touch[k] = 0;
+        continue;
+      }
+      touch[k] = 1;
+      hist[k] = b.xi[l];
+      rx += b.fx[l];
+      ry += b.fy[l];
+      if (ours) {
+        fx[j] -= b.fx[l];
+        fy[j] -= b.fy[l];
+      }
+      if constexpr (kRotation) {
+        rt += rad[i] * b.ft[l];
+        if (ours) tq[j] += rad[j] * b.ft[l];
+      }
+      ++touching;
+      if constexpr (kSliding) sliding += b.slide[l];
+      if (b.ratio[l] > maxRatio) {  // rarely taken: the running maximum only grows
+        maxRatio = b.ratio[l];
+        totals_.worstI = i;
+        totals_.worstJ = j;
+      }
+    }
+    row_ = row;
+    rowX_ = rx;
+    rowY_ = ry;
+    rowT_ = rt;
+    touching_ += touching;
+    sliding_ += sliding;
+    maxRatio_ = maxRatio;
+  }
+
+  void flushRow() {
+    if (row_ == kNoRow) return;
+    g_.fx[row_] = rowX_;
+    g_.fy[row_] = rowY_;
+    g_.torque[row_] = rowT_;
+    row_ = kNoRow;
+  }
+
+  static constexpr std::uint32_t kNoRow = 0xffffffffu;
+  const ContactParams& p_;
+  const PairArrays& pairs_;
+  const PairPart& part_;
+  const GrainArrays& g_;
+  double dt_, invDt_;
+  ContactTotals& totals_;
+  ContactScratch& scratch_;
+  std::uint32_t row_ = kNoRow;  // the row whose sums are in rowX_, rowY_, rowT_
+  double rowX_ = 0.0, rowY_ = 0.0, rowT_ = 0.0;
+  std::int64_t touching_ = 0, sliding_ = 0;
+  double maxRatio_;
+};
+
+template <class Normal, bool kRotation, bool kSliding, Isa kIsa>
+void contactForces(const ContactParams& params, const PairArrays& pairs, const PairPart& part,
+                   const GrainArrays& grains, double dt, ContactTotals& totals,
+                   ContactScratch& scratch) {
+  PartLoop<Normal, kRotation, kSliding, kIsa>(params, pairs, part, grains, dt, totals, scratch)
+      .run();
+}
+
+template <class Normal, Isa kIsa>
+ContactKernel pick(bool rotation, bool sliding) {
+  if (rotation)
+    return sliding ? &contactForces<Normal, true, true, kIsa>
+                   : &contactForces<Normal, true, false, kIsa>;
+  return sliding ? &contactForces<Normal, false, true, kIsa>
+                 : &contactForces<Normal, false, false, kIsa>;
 }
 
 template <class Normal>
-ContactKernel pick(bool rotation, bool sliding) {
-  if (rotation)
-    return sliding ? &contactForces<Normal, true, true> : &contactForces<Normal, true, false>;
-  return sliding ? &contactForces<Normal, false, true> : &contactForces<Normal, false, false>;
+ContactKernel pick(bool rotation, bool sliding, Isa isa) {
+  switch (isa) {
+    case Isa::kAvx512:
+      return pick<Normal, Isa::kAvx512>(rotation, sliding);
+    case Isa::kAvx2:
+      return pick<Normal, Isa::kAvx2>(rotation, sliding);
+    case Isa::kSse2:
+      break;
+  }
+  return pick<Normal, Isa::kSse2>(rotation, sliding);
 }
 
 }  // namespace
 
-ContactKernel contactKernel(bool attractive, bool rotation, bool sliding) {
-  return attractive ? pick<Attractive>(rotation, sliding)
-                    : pick<NeverAttractive>(rotation, sliding);
+ContactKernel contactKernel(bool attractive, bool rotation, bool sliding, Isa isa) {
+  return attractive ? pick<Attractive>(rotation, sliding, isa)
+                    : pick<NeverAttractive>(rotation, sliding, isa);
 }
 
 }  // namespace rubble::sim::soft
