@@ -124,6 +124,12 @@ sim::Result<ComposedFrame> composeFrame(const std::vector<const PanelSource*>& s
     if (!values) return values.error();
     out.style.values = std::move(*values);
   }
+  if (query.chains)
+    for (std::size_t k = 0; k < shown.size(); ++k)
+      if (!shown[k].now.hasContacts)
+        out.note += sources[k]->label() +
+                    ": no force chains, this frame holds no contacts (record them with "
+                    "--frames-contacts)\n";
   for (ShownFrame& f : shown) out.frames.push_back(std::move(f.now));
   render::FigureStyle& style = out.style;
   auto values = std::move(style.values);

@@ -332,6 +332,12 @@ TEST_F(ViewServerTest, SideBySideRunsShareOneSliderLedByTheRunWithMoreFrames) {
   const std::string note = late->get_header_value("X-Rubble-Note");
   EXPECT_NE(note.find("short has no frame at t = "), std::string::npos) << note;
   EXPECT_EQ(note.find("000000"), std::string::npos) << note;
+  // Force chains asked of a run that recorded no contacts: the note says so, for that run only.
+  auto chains = c.Get("/api/frame?runs=0,1&lead=1&frame=10&w=200&h=100&chains=1" + t);
+  ASSERT_EQ(chains->status, 200);
+  const std::string chainNote = chains->get_header_value("X-Rubble-Note");
+  EXPECT_NE(chainNote.find("short: no force chains"), std::string::npos) << chainNote;
+  EXPECT_EQ(chainNote.find("run: no force chains"), std::string::npos) << chainNote;
   // The lead must be a run shown.
   EXPECT_EQ(c.Get("/api/frame?runs=0&lead=1" + t)->status, 400);
   EXPECT_EQ(c.Get("/api/frame?lead=2" + t)->status, 400);
