@@ -42,7 +42,8 @@ const char* kHelp =
     "  snap FILE [marks] [chains]\n"
     "                      picture of the pile now (orientation marks, force chains)\n"
     "  record start FILE.mp4 [FPS] | record stop\n"
-    "                      a movie frame at every period end (and after every step) meanwhile\n"
+    "                      a movie frame at every period end (and after every step) meanwhile;\n"
+    "                      without FPS, 10/s, slower for a short one (each frame seen)\n"
     "  checkpoint FILE     the state now as a checkpoint file\n"
     "  save DIR            a run directory (at a period end) for rubble run --resume --out DIR\n"
     "  view [PORT]         serve the world to a browser (rubble view's page), updated as it runs\n"
@@ -103,21 +104,26 @@ bool advance(ShellSession& s, Attached& a, const std::string& cmd, const std::st
 bool record(ShellSession& s, Attached& a, const std::string& arg) {
   std::istringstream in(arg);
   std::string verb, path;
-  int fps = 10;
+  int fps = 0;  // chosen at the end: a short recording holds its frames (startWorldMovie)
   in >> verb >> path;
   if (verb == "stop") {
     if (!a.movie) return error("record: not recording");
     const std::int64_t frames = a.movie->frames();
     const sim::Status st = a.movie->finish();
+    const int fps = a.movie->fps();
     a.movie.reset();
     if (!st) return error("record: " + st.error().message);
-    std::printf("wrote %s (%lld frames)\n", a.moviePath.c_str(), static_cast<long long>(frames));
+    std::printf("wrote %s (%lld frames at %d frames/s: %.1f s)\n", a.moviePath.c_str(),
+                static_cast<long long>(frames), fps, static_cast<double>(frames) / fps);
     return true;
   }
   if (verb != "start" || path.empty())
     return error("record start FILE.mp4 [FPS] | record stop, got '" + arg + "'");
-  if (!(in >> fps)) fps = 10;
-  if (fps < 1 || fps > 240) return error("record: FPS must be 1..240");
+  if (in >> fps) {
+    if (fps < 1 || fps > 240) return error("record: FPS must be 1..240");
+  } else {
+    fps = 0;
+  }
   if (a.movie) return error("record: already recording " + a.moviePath + " (record stop first)");
   if (!s.hasWorld()) return error("no world: load a scene first");
   auto movie = startWorldMovie(path, 1280, 720, fps);

@@ -12,6 +12,9 @@
 
 namespace rubble::app {
 
+/// The rate a long recording without an FPS of its own is written at.
+inline constexpr int kStreamFps = 10;
+
 class WorldMovie {
  public:
   virtual ~WorldMovie() = default;
@@ -21,9 +24,14 @@ class WorldMovie {
   virtual sim::Status finish() = 0;
   /// Frames so far.
   virtual std::int64_t frames() const = 0;
+  /// Frames per second of the file (known once finished, or once enough frames came).
+  virtual int fps() const = 0;
 };
 
-/// Opens FILE.mp4 for frames of `width` × `height` px at `fps`.
+/// Opens FILE.mp4 for frames of `width` × `height` px at `fps`; with `fps` 0 the rate is
+/// chosen as the batch movies choose it (render::heldFrameRate, at most kStreamFps): a short
+/// recording holds each frame long enough to be seen. Until kStreamFps × kMinMovieSeconds
+/// frames have come, they are kept as snapshots (a few kB per 1000 grains), not pictures.
 sim::Result<std::unique_ptr<WorldMovie>> startWorldMovie(const std::string& path, int width,
                                                          int height, int fps);
 

@@ -94,10 +94,16 @@ TEST_F(ShellCommand, SavesARunThatResumesAndAStateCheckpoint) {
 
 TEST_F(ShellCommand, SwitchesBackendAndRecordsAMovie) {
   const fs::path script = dir / "record.txt";
-  const std::string movie = (dir / "m.mp4").string();
+  const std::string movie = (dir / "m.mp4").string(), held = (dir / "held.mp4").string(),
+                    longer = (dir / "long.mp4").string();
   std::ofstream(script) << "load " << scene << "\nrun 1\n"
 #if RUBBLE_TEST_HAVE_RENDER
                         << "record start " << movie << " 5\nrun 2\nrecord stop\n"
+                        // No rate given: three frames held a second each (render::heldFrameRate).
+                        << "record start " << held << "\nrun 2\nrecord stop\n"
+                        << "record start " << held << " 0\n"
+                        // Long enough for 4 s at 10 frames/s: written on as it comes, at 10.
+                        << "record start " << longer << "\nrun 40\nrecord stop\n"
 #endif
 #if RUBBLE_TEST_HAVE_BOX2D
                         << "backend box2d\nrun 1\nstatus\n"
@@ -107,8 +113,18 @@ TEST_F(ShellCommand, SwitchesBackendAndRecordsAMovie) {
   EXPECT_EQ(r.code, 1) << r.output;  // the unknown backend and the second stop
   EXPECT_NE(r.output.find("not recording"), std::string::npos) << r.output;
 #if RUBBLE_TEST_HAVE_RENDER
-  EXPECT_NE(r.output.find("wrote " + movie + " (3 frames)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("wrote " + movie + " (3 frames at 5 frames/s: 0.6 s)"),
+            std::string::npos)
+      << r.output;
   EXPECT_GT(fs::file_size(movie), 1000u);
+  EXPECT_NE(r.output.find("wrote " + held + " (3 frames at 1 frames/s: 3.0 s)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_GT(fs::file_size(held), 1000u);
+  EXPECT_NE(r.output.find("wrote " + longer + " (41 frames at 10 frames/s: 4.1 s)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("record: FPS must be 1..240"), std::string::npos) << r.output;
 #endif
 #if RUBBLE_TEST_HAVE_BOX2D
   EXPECT_NE(r.output.find("(box2d)"), std::string::npos) << r.output;
