@@ -301,7 +301,7 @@ void SoftBackend::contacts(const GrainModel& model, const GrainState& s,
     const double fn = attractive_ ? Attractive::force(params_, delta, vn)
                                   : NeverAttractive::force(params_, delta, vn);
     const double ft = std::abs(params_.kt * hist[k]);
-    out.push_back({i, j, fn, ft, ft >= params_.mu * fn * (1.0 - 1e-12)});
+    out.push_back({i, j, fn, ft, ft >= params_.mu * std::max(fn, 0.0) * (1.0 - 1e-12)});
   }
 }
 
