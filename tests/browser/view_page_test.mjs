@@ -71,6 +71,21 @@ try {
   await ready(0);
   check((await page.textContent('#where')).startsWith('quake 0'), 'a reloaded page shows its frame');
 
+  // Play at 5 frames/s for 2 s: about ten frames on, never many more (the chosen speed bounds
+  // the rate however fast the frames come), at least one.
+  await page.selectOption('#speed', '5');
+  const played = await page.evaluate(async () => {
+    const f0 = state.frame, t0 = performance.now();
+    document.getElementById('play').click();
+    await new Promise((done) => setTimeout(done, 2000));
+    document.getElementById('play').click();
+    return {frames: state.frame - f0, ms: performance.now() - t0};
+  });
+  check(played.frames >= 1 && played.frames <= Math.floor(played.ms / 200) + 1,
+        `play at 5 frames/s went ${played.frames} frames on in ${played.ms.toFixed(0)} ms`);
+  await page.click('#first');
+  await ready(0);
+
   // The slider to its end: the last recorded frame.
   const count = await page.evaluate(() => Number(document.getElementById('slider').max) + 1);
   await page.locator('#slider').focus();

@@ -145,22 +145,25 @@ function play(on) {
   clearTimeout(playTimer);
   if (on) tick();
 }
+let lastAdvance = 0;
 function tick() {
   if (!state.playing) return;
   const interval = 1000 / Number($('speed').value);
-  if (!state.inFlight) {
+  const now = performance.now();
+  // On when the last frame is shown and the chosen interval has passed since the last step.
+  if (!state.inFlight && now - lastAdvance >= interval - 1) {
     if (state.frame >= frames().length - 1) {
       if (!state.info.growing) { play(false); return; }
     } else {
+      lastAdvance = now;
       goTo(state.frame + 1);
-      const now = performance.now();
       playStamps.push(now);
       playStamps = playStamps.filter((t) => now - t < 2000);
       if (playStamps.length > 2)
         $('status').textContent = `${(1000 * (playStamps.length - 1) / (now - playStamps[0])).toFixed(1)} frames/s`;
     }
   }
-  playTimer = setTimeout(tick, state.inFlight ? 5 : interval);
+  playTimer = setTimeout(tick, Math.max(2, Math.min(interval - (performance.now() - lastAdvance), 5)));
 }
 
 // The world point under a mouse event, with the panel it is in.
