@@ -71,6 +71,35 @@ try {
   await ready(0);
   check((await page.textContent('#where')).startsWith('quake 0'), 'a reloaded page shows its frame');
 
+  // Zoom with the wheel about the cursor, pan by dragging, reset with a double-click: the server
+  // renders the window the page asks for (its layout says which), and the world point under
+  // the cursor stays under it while zooming.
+  const layoutView = () => page.evaluate(() => Object.assign({}, state.layout.view));
+  const fitted = await layoutView();
+  const cx = stage.x + stage.width * 0.3, cy = stage.y + stage.height * 0.35;  // off the centre
+  const under = () => page.evaluate(([x, y]) => worldAt({clientX: x, clientY: y}), [cx, cy]);
+  const pointBefore = await under();
+  await page.mouse.move(cx, cy);
+  await page.mouse.wheel(0, -400);
+  await page.waitForFunction((hw) => state.layout.view.hw < hw * 0.8 &&
+                                     document.body.dataset.frameState === 'ready', fitted.hw, {timeout: 20000});
+  const zoomed = await layoutView(), pointAfter = await under();
+  check(zoomed.hw < fitted.hw * 0.8, `the wheel zoomed in (half-width ${fitted.hw.toFixed(2)} -> ${zoomed.hw.toFixed(2)} m)`);
+  check(Math.hypot(pointAfter.x - pointBefore.x, pointAfter.y - pointBefore.y) < 0.02 * fitted.hw,
+        'the point under the cursor stayed there');
+  await page.mouse.down();
+  await page.mouse.move(cx + 100, cy, {steps: 4});
+  await page.mouse.up();
+  await page.waitForFunction((x) => Math.abs(state.layout.view.cx - x) > 1e-3 &&
+                                    document.body.dataset.frameState === 'ready', zoomed.cx, {timeout: 20000});
+  const panned = await layoutView();
+  check(panned.cx < zoomed.cx && Math.abs(panned.cy - zoomed.cy) < 1e-3 && panned.hw === zoomed.hw,
+        `dragging right moved the window left (cx ${zoomed.cx.toFixed(2)} -> ${panned.cx.toFixed(2)} m)`);
+  await page.mouse.dblclick(cx, cy);
+  await page.waitForFunction((hw) => Math.abs(state.layout.view.hw - hw) < 1e-9 &&
+                                     document.body.dataset.frameState === 'ready', fitted.hw, {timeout: 20000});
+  check(Math.abs((await layoutView()).cx - fitted.cx) < 1e-9, 'a double-click reset the view');
+
   // Play at 5 frames/s for 2 s: about ten frames on, never many more (the chosen speed bounds
   // the rate however fast the frames come), at least one.
   await page.selectOption('#speed', '5');
