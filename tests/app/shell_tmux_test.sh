@@ -88,7 +88,26 @@ tm send-keys -t t 'status' Enter
 wait_for '^rubble> status$'
 [ "$(count 'SHELL-EXITED')" -eq 0 ] || fail "the shell exited"
 
+# view: the page's server on the shell's world; each period end the shell runs reaches it.
+tm send-keys -t t 'view 0' Enter
+wait_for 'rubble view: open http://'
+url=$(screen | grep -o 'http://127.0.0.1:[0-9]*/?token=[0-9a-f]*' | head -1)
+port=$(echo "$url" | sed -E 's|http://127.0.0.1:([0-9]+)/.*|\1|')
+token=${url#*token=}
+# frames: how many frames the server offers (GET /api/info over bash's /dev/tcp).
+frames() {
+  exec 3<> "/dev/tcp/127.0.0.1/$port"
+  printf 'GET /api/info?token=%s HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n' "$token" >&3
+  sed '1,/^\r$/d' <&3 | /usr/bin/python3 -c 'import json, sys; print(len(json.load(sys.stdin)["runs"][0]["frames"]))'
+  exec 3<&-
+}
+before=$(frames)
+[ "$before" -ge 1 ] || fail "the view offers no frame of the shell's world"
+tm send-keys -t t 'run 2' Enter
+for ((i = 0; i < 200 && $(frames) < before + 2; i++)); do sleep 0.1; done
+[ "$(frames)" -eq $((before + 2)) ] || fail "run 2 did not add two frames to the view ($before -> $(frames))"
+
 tm send-keys -t t 'quit' Enter
 wait_for 'SHELL-EXITED 0'
 grep -q '^hash$' "$work/history" || fail "the history file does not hold the session's lines"
-echo "shell tmux test: completion, history, Ctrl-C at the prompt and during run: ok"
+echo "shell tmux test: completion, history, Ctrl-C at the prompt and during run, view: ok"
