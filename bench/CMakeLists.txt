@@ -22,10 +22,13 @@ rubble_bench(bench_soft_step SOURCES bench_soft_step.cpp LIBS rubble_io rubble_s
 rubble_bench(step_instructions SOURCES step_instructions.cpp LIBS rubble_io rubble_scenes
   rubble_soft_baseline)
 rubble_bench(quake_energy SOURCES quake_energy.cpp LIBS rubble_io)
+rubble_bench(flywheel_study SOURCES flywheel_study.cpp LIBS rubble_io)
+rubble_bench(flywheel_plot SOURCES flywheel_plot.cpp LIBS rubble_plot)
 rubble_bench(speed_vs_error SOURCES speed_vs_error.cpp LIBS rubble_io rubble_scenes rubble_plot)
 find_package(Threads REQUIRED)
 target_link_libraries(speed_vs_error PRIVATE Threads::Threads)
 rubble_bench(export_lammps_data SOURCES export_lammps_data.cpp LIBS rubble_io)
 if(TARGET rubble_render)
   rubble_bench(bench_render SOURCES bench_render.cpp LIBS rubble_render)
+  rubble_bench(view_speed SOURCES view_speed.cpp LIBS rubble_view)
 endif()
