@@ -82,6 +82,14 @@ struct HealthDef {
                                ///< kinetic + contact energy between checks outside quakes
 };
 
+/// Departures from the model as the paper states it, for the search of issue 14 (docs/FLYWHEELS.md,
+/// "Departures"). Each is off by default; a scene that turns one on is no longer the paper's model.
+struct DepartureDef {
+  double spinDrag = 0.0;  ///< c [1/s]: a viscous drag -c J ω on every grain's spin, integrated
+                          ///< exactly after each step, ω ← ω e^{-c dt} (docs/FLYWHEELS.md eq. D1);
+                          ///< 0 = the paper's law. Soft backend only.
+};
+
 /// Everything a run needs. One scene file = one SceneDef.
 struct SceneDef {
   std::string name = "unnamed";  ///< label for pictures and summaries
@@ -97,6 +105,7 @@ struct SceneDef {
   Box2dDef box2d;
   RestDef rest;
   HealthDef health;
+  DepartureDef departure;
 
   /// Total grain count.
   int grainCount() const { return grains.nLarge + grains.nSmall; }

@@ -39,6 +39,9 @@ Result<std::unique_ptr<World>> World::build(const SceneDef& scene, GrainModel mo
                                             GrainState state) {
   if (model.size() != state.size() || model.size() == 0)
     return Error{"the world needs at least one grain and a state for every grain"};
+  if (scene.departure.spinDrag > 0.0 && scene.backend != "soft")
+    return Error{"departure.spin_drag is implemented for the soft backend only (backend '" +
+                 scene.backend + "' keeps its own spins)"};
   auto backend = createBackend(scene);
   if (!backend) return backend.error();
   std::unique_ptr<World> w(
@@ -185,6 +188,10 @@ StepOutcome World::step() {
   in.fieldEnd = fieldSample(t + dt_);
   in.fieldMean = -schedule_.meanSign(t, t + dt_) * gain_;
   backend_->step(in, model_, state_);  // (4)
+  if (scene_.departure.spinDrag > 0.0) {  // departure.spin_drag: ω ← ω e^{-c dt} (FLYWHEELS.md D1)
+    const double decay = std::exp(-scene_.departure.spinDrag * dt_);
+    for (double& w : state_.omega) w *= decay;
+  }
   if (profiling_) ++profile_.steps;
   ++stepInPeriod_;  // (5)
   ++stepsTaken_;

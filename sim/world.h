@@ -53,7 +53,8 @@ class World {
   /// Advances by one step. Phases: (1) at a period boundary, open the next period (reset the
   /// backend's counters, Backend::beginPeriod); (2) if rest detection is on and the pile is still,
   /// jump to the period end; (3) choose the field coefficient for the step from the quake schedule;
-  /// (4) one backend step; (5) advance the clock; (6) health checks. Never throws.
+  /// (4) one backend step (then, if the scene departs with departure.spin_drag, the spin drag);
+  /// (5) advance the clock; (6) health checks. Never throws.
   StepOutcome step();
 
   /// Current time t = period * T + stepInPeriod * dt [s].

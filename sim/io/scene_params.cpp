@@ -75,6 +75,10 @@ const Param kParams[] = {
     {"soft.track_sliding", ParamKind::Bool, 0, 1, "", "count sliding contact-steps for alpha_S",
      RUBBLE_REF(soft.trackSliding)},
 
+    {"departure.spin_drag", ParamKind::Double, 0, 1e6, "1/s",
+     "spin drag c, omega decays as e^(-c t); a departure from the paper (docs/FLYWHEELS.md)",
+     RUBBLE_REF(departure.spinDrag)},
+
     {"box2d.dt", ParamKind::Double, 1e-6, 0.1, "s", "Box2D time step; rigid contacts",
      RUBBLE_REF(box2d.dt)},
     {"box2d.velocity_iterations", ParamKind::Int, 1, 1000, "", "Box2D velocity iterations",

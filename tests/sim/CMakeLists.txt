@@ -34,6 +34,7 @@ rubble_test(sim_physics_tests
     field_motion_test.cpp
     energy_conservation_test.cpp
     analysis/energy_ledger_test.cpp
+    departures_test.cpp
     determinism_test.cpp
     io/checkpoint_test.cpp
     world_state_test.cpp
