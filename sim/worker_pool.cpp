@@ -1,0 +1,93 @@
+#include "sim/worker_pool.h"
+
+#include <algorithm>
+
+namespace rubble::sim {
+namespace {
+
+// Spins this many times (several microseconds) before a waiting thread gives up its core.
+constexpr int kSpins = 20000;
+
+inline void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+}  // namespace
+
+WorkerPool::WorkerPool(int threads) : threads_(std::max(1, threads)) {
+  workers_.reserve(threads_ - 1);
+  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this] { work(); });
+}
+
+WorkerPool::~WorkerPool() {
+  stop_.store(true, std::memory_order_relaxed);
+  generation_.fetch_add(1, std::memory_order_release);
+  generation_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+void WorkerPool::forEach(int parts, const std::function<void(int)>& job) {
+  if (threads_ == 1 || parts <= 1) {
+    for (int p = 0; p < parts; ++p) job(p);
+    return;
+  }
+  // Every part of the previous job is done (the wait below), so no thread touches these.
+  job_ = &job;
+  parts_ = parts;
+  done_.store(0, std::memory_order_relaxed);
+  const std::uint32_t generation = generation_.load(std::memory_order_relaxed) + 1;
+  claim_.store(static_cast<std::uint64_t>(generation) << 32, std::memory_order_release);
+  generation_.store(generation, std::memory_order_release);
+  generation_.notify_all();
+  claimParts(generation);
+  for (int spin = 0; done_.load(std::memory_order_acquire) < parts; ++spin) {
+    if (spin < kSpins)
+      pause();
+    else
+      std::this_thread::yield();
+  }
+}
+
+void WorkerPool::claimParts(std::uint32_t generation) {
+  std::uint64_t c = claim_.load(std::memory_order_acquire);
+  for (;;) {
+    // A worker late for an earlier job sees another generation and claims nothing.
+    if (static_cast<std::uint32_t>(c >> 32) != generation) return;
+    const int part = static_cast<int>(c & 0xffffffffu);
+    if (part >= parts_) return;
+    if (!claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel,
+                                      std::memory_order_acquire))
+      continue;
+    (*job_)(part);
+    done_.fetch_add(1, std::memory_order_release);
+    c = claim_.load(std::memory_order_acquire);
+  }
+}
+
+void WorkerPool::work() {
+  std::uint32_t seen = 0;
+  for (;;) {
+    std::uint32_t now = generation_.load(std::memory_order_acquire);
+    for (int spin = 0; now == seen && spin < kSpins; ++spin) {
+      pause();
+      now = generation_.load(std::memory_order_acquire);
+    }
+    if (now == seen) {
+      generation_.wait(seen, std::memory_order_acquire);
+      continue;
+    }
+    seen = now;
+    if (stop_.load(std::memory_order_relaxed)) return;
+    claimParts(now);
+  }
+}
+
+int resolveThreads(int threads, int useful) {
+  if (threads > 0) return threads;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(cores, useful));
+}
+
+}  // namespace rubble::sim

@@ -1,0 +1,50 @@
+#pragma once
+// A fixed set of threads for the solver's steps: a job is a number of parts, each run exactly once
+// by whichever thread claims it first, the calling thread included. Made for jobs of a few
+// microseconds (half a time step): workers spin briefly before they sleep, so a job starts in well
+// under a microsecond when the cores are free; and because parts are claimed, not assigned, a
+// worker that wakes late or is descheduled (a shared machine) holds up only a part it has already
+// claimed. Nothing here decides what is summed in which order: a job whose parts each write their
+// own data, combined afterwards in part order, gives the same bits on any number of threads.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <thread>
+#include <vector>
+
+namespace rubble::sim {
+
+class WorkerPool {
+ public:
+  /// threads >= 1: the calling thread plus threads - 1 workers.
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  /// Threads that run parts (typ. 1-2 on the project's machines).
+  int threads() const { return threads_; }
+  /// Runs job(part) once for every part in [0, parts), in any order and on any thread; returns
+  /// when all have returned (their writes are then visible to the caller).
+  void forEach(int parts, const std::function<void(int part)>& job);
+
+ private:
+  void work();
+  // Claims and runs parts of job `generation` until none is left.
+  void claimParts(std::uint32_t generation);
+
+  int threads_;
+  std::vector<std::thread> workers_;
+  const std::function<void(int)>* job_ = nullptr;
+  int parts_ = 0;
+  std::atomic<std::uint64_t> claim_{0};       // job generation << 32 | next part to claim
+  std::atomic<int> done_{0};                  // parts finished in the current job
+  std::atomic<std::uint32_t> generation_{0};  // bumped per job; idle workers sleep on it
+  std::atomic<bool> stop_{false};
+};
+
+/// Threads to use for `threads` (0 = automatic: this machine's cores, at most `useful`).
+int resolveThreads(int threads, int useful);
+
+}  // namespace rubble::sim
