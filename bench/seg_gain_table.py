@@ -48,4 +48,5 @@ if multi:
     print("|---|---|---|---|")
     for (key, last), v in multi.items():
         a, b = stats([x for x, _ in v]), stats([y for _, y in v])
-        print(f"| {key} (quake {last}) | {a[2]} | {a[0]:.3f} ± {a[1]:.3f} | {b[0]:.3f} ± {b[1]:.3f} |")
+        pm = lambda m, se: f"{m:.4f} ± {se:.4f}" if se < 0.001 else f"{m:.3f} ± {se:.3f}"
+        print(f"| {key} (quake {last}) | {a[2]} | {pm(a[0], a[1])} | {pm(b[0], b[1])} |")
