@@ -82,6 +82,10 @@ const Param kParams[] = {
      "threads a step runs on (0 = the machine's cores, fewer for small piles); same bits for any",
      RUBBLE_REF(soft.threads)},
 
+    {"departure.spin_drag", ParamKind::Double, 0, 1e6, "1/s",
+     "spin drag c, omega decays as e^(-c t); a departure from the paper (docs/FLYWHEELS.md)",
+     RUBBLE_REF(departure.spinDrag)},
+
     {"box2d.dt", ParamKind::Double, 1e-6, 0.1, "s", "Box2D time step; rigid contacts",
      RUBBLE_REF(box2d.dt)},
     {"box2d.velocity_iterations", ParamKind::Int, 1, 1000, "", "Box2D velocity iterations",
