@@ -26,4 +26,12 @@ int fail(const std::string& command, const std::string& message, int code) {
   return code;
 }
 
+int exitCodeOf(const sim::Error& error) {
+  return error.kind == sim::ErrorKind::Failure ? kExitFailure : kExitUsage;
+}
+
+int fail(const std::string& command, const sim::Error& error) {
+  return fail(command, error.message, exitCodeOf(error));
+}
+
 }  // namespace rubble::app

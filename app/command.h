@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/result.h"
+
 namespace rubble::app {
 
 /// Runs a parsed command; returns the exit code.
@@ -34,6 +36,11 @@ void setInvocation(int argc, char** argv);
 
 /// Prints "rubble COMMAND: MESSAGE" on stderr and returns `code`.
 int fail(const std::string& command, const std::string& message, int code);
+/// The exit code of a library error: kExitUsage for bad input, kExitFailure when the machine
+/// failed (a write, a full disk, a busy run directory).
+int exitCodeOf(const sim::Error& error);
+/// Prints the library error as fail() does and returns exitCodeOf(error).
+int fail(const std::string& command, const sim::Error& error);
 
 Action defineRun(CLI::App& app);
 Action defineCheck(CLI::App& app);

@@ -15,6 +15,7 @@
 #include "render/plot/compare_figures.h"
 #include "sim/backend.h"
 #include "sim/io/comparison.h"
+#include "sim/io/run_directory.h"
 
 namespace rubble::app {
 namespace {
@@ -72,7 +73,7 @@ int execute(const CompareArgs& a) {
   req.command = a.command;
   req.seeds = a.seeds;
   req.quakes = a.quakes;
-  req.outDir = a.out.empty() ? "runs/compare-" + scene->name : a.out;
+  req.outDir = a.out.empty() ? sim::defaultRunDir(scene->name, "compare-") : a.out;
   req.force = a.force;
   req.resume = a.resume;
 
@@ -82,7 +83,7 @@ int execute(const CompareArgs& a) {
   auto out = sim::runComparison(req, hooks, [](const std::string& line) {
     std::fprintf(stderr, "compare: %s\n", line.c_str());
   });
-  if (!out) return fail("compare", out.error().message, kExitUsage);
+  if (!out) return fail("compare", out.error());
   std::string title = "Ψ(n), " + scene->name + ":";
   for (std::size_t k = 0; k < req.backends.size(); ++k)
     title += (k ? " vs " : " ") + req.backends[k];

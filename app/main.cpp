@@ -1,7 +1,9 @@
 // rubble: simulate a 2D rubble-pile asteroid shaken by quakes, measure size segregation, render it.
 
 #include <cstdio>
+#include <exception>
 #include <map>
+#include <new>
 
 #include "app/command.h"
 
@@ -52,5 +54,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s (see %s --help)\n", where.c_str(), e.what(), where.c_str());
     return kExitUsage;
   }
-  return actions.at(app.get_subcommands().front())();
+  const CLI::App* command = app.get_subcommands().front();
+  // The last line of defence: every input a user controls is checked and answered with a
+  // message, but an exception that still escapes (a bug, or memory running out) must end as a
+  // message and exit 1, never as an abort with a core dump.
+  try {
+    return actions.at(command)();
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "rubble %s: out of memory (rubble check SCENE estimates what a run needs)\n",
+                 command->get_name().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rubble %s: internal error: %s (please report it with the command line)\n",
+                 command->get_name().c_str(), e.what());
+  }
+  return kExitFailure;
 }

@@ -50,8 +50,8 @@ CLI::Validator wholeIn(long long lo, long long hi) {
         errno = 0;
         const long long v = std::strtoll(text.c_str(), &end, 10);
         if (text.empty() || *end != '\0' || errno == ERANGE)
-          return "'" + text + "' is not a whole number in " + range;
-        if (v < lo || v > hi) return text + " is outside " + range;
+          return "'" + sim::abbreviate(text) + "' is not a whole number in " + range;
+        if (v < lo || v > hi) return sim::abbreviate(text) + " is outside " + range;
         return std::string();
       },
       "INT in " + range);
@@ -66,8 +66,8 @@ CLI::Validator numberIn(double lo, double hi) {
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
         if (text.empty() || *end != '\0' || !std::isfinite(v))
-          return "'" + text + "' is not a number in " + range;
-        if (v < lo || v > hi) return text + " is outside " + range;
+          return "'" + sim::abbreviate(text) + "' is not a number in " + range;
+        if (v < lo || v > hi) return sim::abbreviate(text) + " is outside " + range;
         return std::string();
       },
       "NUMBER in " + range);

@@ -21,7 +21,7 @@ struct PlotArgs {
 
 int execute(const PlotArgs& a) {
   auto runs = sim::loadRuns(a.runs);
-  if (!runs) return fail("plot", runs.error().message, kExitUsage);
+  if (!runs) return fail("plot", runs.error());
   const auto fig = render::plot::psiFigure(*runs, !a.noInset, a.width, a.height);
   if (sim::Status s = render::plot::savePlot(fig, a.out); !s)
     return fail("plot", s.error().message, kExitFailure);

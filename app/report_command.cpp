@@ -18,7 +18,7 @@ struct ReportArgs {
 
 int execute(const ReportArgs& a) {
   auto runs = sim::loadRuns(a.runs);
-  if (!runs) return fail("report", runs.error().message, kExitUsage);
+  if (!runs) return fail("report", runs.error());
   auto r = render::plot::writeReport(*runs, a.out);
   if (!r) return fail("report", r.error().message, kExitFailure);
   for (const std::string& s : r->skipped) std::printf("skipped %s\n", s.c_str());

@@ -7,6 +7,7 @@
 #include "app/command.h"
 #include "app/options.h"
 #include "app/progress.h"
+#include "sim/io/run_directory.h"
 #include "sim/io/run_loop.h"
 #include "sim/world.h"
 
@@ -67,7 +68,7 @@ int execute(const RunArgs& a) {
     if (!scene) return fail("run", scene.error().message, kExitUsage);
     req.scene = *scene;
     req.sceneSource = a.scene.path;
-    req.outDir = a.out.empty() ? "runs/" + scene->name : a.out;
+    req.outDir = a.out.empty() ? sim::defaultRunDir(scene->name) : a.out;
   }
   InterruptGuard interrupt;
   std::unique_ptr<Progress> bar;
@@ -85,7 +86,7 @@ int execute(const RunArgs& a) {
   };
   auto out = sim::executeRun(req, hooks);
   if (bar) bar->finish();
-  if (!out) return fail("run", out.error().message, kExitUsage);
+  if (!out) return fail("run", out.error());
   printSeries(out->series);
   std::printf("%s: %lld steps in %.2f s wall (%.2f us/step); files in %s\n",
               out->completed ? "completed" : (out->interrupted ? "interrupted" : "stopped"),

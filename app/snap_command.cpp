@@ -54,7 +54,7 @@ int execute(const SnapArgs& a) {
   auto renderer = render::Renderer::create(look->fonts);
   if (!renderer) return fail("snap", renderer.error().message, kExitFailure);
   if (sim::Status s = render::renderGrid(**renderer, *plan, *look); !s)
-    return fail("snap", s.error().message, kExitUsage);
+    return fail("snap", s.error());
   const render::Image& image = (*renderer)->image();
   if (sim::Status s = render::writePng(a.out, image, look->png); !s)
     return fail("snap", s.error().message, kExitFailure);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sim/io/atomic_file.h"
+#include "sim/io/path_status.h"
 
 namespace rubble::render {
 
@@ -67,7 +68,9 @@ std::vector<std::string> Colormap::available(const std::string& assetDir) {
 sim::Result<Colormap> Colormap::load(const std::string& nameOrPath, const std::string& assetDir) {
   const bool isPath = nameOrPath.find('/') != std::string::npos;
   const std::string path = isPath ? nameOrPath : assetDir + "/colormaps/" + nameOrPath + ".txt";
-  if (!std::filesystem::exists(path)) {
+  auto kind = sim::pathKind(path);
+  if (!kind) return sim::Error{"colormap '" + nameOrPath + "': " + kind.error().message};
+  if (*kind == sim::PathKind::Missing) {
     std::string known;
     for (const auto& n : available(assetDir)) known += (known.empty() ? "" : ", ") + n;
     return sim::Error{

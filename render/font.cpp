@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "sim/io/path_status.h"
+
 namespace rubble::render {
 namespace {
 
@@ -97,7 +99,9 @@ sim::Result<std::unique_ptr<FontLibrary>> FontLibrary::open(const std::string& r
   Faces& f = *lib->faces_;
   if (FT_Init_FreeType(&f.library) != 0) return sim::Error{"FreeType failed to initialise"};
   for (auto [path, face] : {std::pair{regularPath, &f.regular}, std::pair{boldPath, &f.bold}}) {
-    if (!std::filesystem::exists(path))
+    auto kind = sim::pathKind(path);
+    if (!kind) return sim::Error{"font: " + kind.error().message};
+    if (*kind == sim::PathKind::Missing)
       return sim::Error{"font '" + path +
                         "' not found (Debian: apt-get install "
                         "fonts-dejavu-core, see scripts/setup.sh; or pass --font)"};

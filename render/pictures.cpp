@@ -192,7 +192,7 @@ sim::Status writeMovie(const MoviePlan& plan, const MovieOutput& output,
   } else {
     std::error_code ec;
     std::filesystem::create_directories(output.framesDir, ec);
-    if (ec) return sim::Error{"cannot create '" + output.framesDir + "': " + ec.message()};
+    if (ec) return sim::ioError("cannot create '" + output.framesDir + "': " + ec.message());
   }
   std::vector<sim::PileModel> models;
   for (const auto& r : plan.runs) models.push_back(r.header().pile);

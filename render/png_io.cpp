@@ -87,7 +87,8 @@ sim::Result<std::string> encodePng(const Image& image, const PngOptions& options
 sim::Status writePng(const std::string& path, const Image& image, const PngOptions& options) {
   if (sim::Status s = checkReplaceable(path); !s) return s;
   auto bytes = encodePng(image, options);
-  if (!bytes) return sim::Error{"cannot write '" + path + "': " + bytes.error().message};
+  if (!bytes)
+    return sim::Error{"cannot write '" + path + "': " + bytes.error().message, bytes.error().kind};
   return sim::writeFileAtomic(path, *bytes);
 }
 

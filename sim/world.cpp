@@ -58,6 +58,25 @@ Result<std::unique_ptr<World>> World::fromState(const SceneDef& scene, GrainMode
   if (state.grains.size() != model.size())
     return Error{"the saved state holds " + std::to_string(state.grains.size()) +
                  " grains, the model " + std::to_string(model.size())};
+  // The model must be one the scene could have drawn (sim/placement.h): its populations and
+  // radius ranges. A saved state of 3 grains must not continue a 1000-grain scene.
+  std::size_t large = 0;
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const bool isLarge = model.large[i] != 0;
+    large += isLarge ? 1 : 0;
+    const double lo = isLarge ? scene.grains.largeMin : scene.grains.smallMin;
+    const double hi = isLarge ? scene.grains.largeMax : scene.grains.smallMax;
+    if (!(model.radius[i] >= lo && model.radius[i] <= hi))
+      return Error{"the saved grain " + std::to_string(i) + " has radius " +
+                   std::to_string(model.radius[i]) + ", outside its scene's range [" +
+                   std::to_string(lo) + ", " + std::to_string(hi) + "]"};
+  }
+  if (model.size() != static_cast<std::size_t>(scene.grainCount()) ||
+      large != static_cast<std::size_t>(scene.grains.nLarge))
+    return Error{"the saved state holds " + std::to_string(model.size()) + " grains (" +
+                 std::to_string(large) + " large), its scene " +
+                 std::to_string(scene.grainCount()) +
+                 " (grains.n_large = " + std::to_string(scene.grains.nLarge) + ")"};
   auto w = build(scene, std::move(model), state.grains);
   if (!w) return w;
   if (Status s = (*w)->restore(state); !s) return s.error();
@@ -80,6 +99,18 @@ Status World::restore(const WorldState& s) {
     if (v->size() != n)
       return Error{"the saved state has an array of " + std::to_string(v->size()) +
                    " grains where the world has " + std::to_string(n)};
+  // A saved state comes from a file: whatever its checksum says, it must be one a World can be
+  // in (every value finite; the counters' worst pair a pair of this world, since the health
+  // check indexes the grains with it).
+  for (const auto* v : {&g.x, &g.y, &g.vx, &g.vy, &g.angle, &g.omega, &g.fx, &g.fy, &g.torque})
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite((*v)[i]))
+        return Error{"the saved state of grain " + std::to_string(i) + " is not finite"};
+  const ContactTotals& t = s.counters;
+  if (t.worstI >= n || t.worstJ >= n || !(t.maxOverlapRatio >= 0.0) || t.contacts < 0 ||
+      t.sliding < 0 || t.contactSteps < 0 || t.slidingSteps < 0)
+    return Error{"the saved contact counters do not fit this world of " + std::to_string(n) +
+                 " grains"};
   const WorldClock& c = s.clock;
   if (c.period < 0 || c.stepInPeriod < 0 || c.stepInPeriod > stepsPerPeriod_ ||
       c.integratedInPeriod < 0 || c.integratedInPeriod > c.stepInPeriod || c.stepsTaken < 0)
@@ -229,9 +260,18 @@ bool World::checkHealth() {
     os << describeStep(*this) << ": grains " << i << " and " << j << " overlap by "
        << totals.maxOverlapRatio
        << " of the smaller radius (limit health.max_overlap = " << scene_.health.maxOverlap
-       << "), relative speed " << closing
-       << " m/s; likely cause: an impact too fast for k_n (the overlap of a collision at speed v"
-       << " is v sqrt(m_eff/k_n)), or dt past its limit (rubble check SCENE)";
+       << "), relative speed " << closing << " m/s; likely cause: ";
+    // A field radius far inside the pile's own makes the field (g/R_ast per metre from O)
+    // throw the grains together at speeds no k_n holds: name it before k_n and dt.
+    const double own = autoAsteroidRadius(model_, scene_.field.packingFraction);
+    if (scene_.field.rAst > 0.0 && rAst_ < 0.5 * own)
+      os << "field.r_ast = " << rAst_ << " m is far below the pile's own radius, " << own
+         << " m (sqrt(sum R_i^2 / field.packing_fraction)): the field F = m g r / R_ast throws "
+            "the grains together faster than k_n can stop them (leave field.r_ast = \"auto\" "
+            "or raise it)";
+    else
+      os << "an impact too fast for k_n (the overlap of a collision at speed v is "
+            "v sqrt(m_eff/k_n)), or dt past its limit (rubble check SCENE)";
     failure_ = os.str();
     return false;
   }

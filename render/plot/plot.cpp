@@ -295,10 +295,10 @@ sim::Status savePlot(const Figure& fig, const std::string& path) {
   for (const Panel& p : fig.panels) drawPanel(p);
   plend1();
   std::error_code ec;
-  if (!std::filesystem::exists(tmp) || std::filesystem::file_size(tmp, ec) == 0)
+  if (std::filesystem::file_size(tmp, ec) == 0 || ec)
     return sim::Error{"plot: PLplot wrote nothing to '" + tmp + "'"};
   std::filesystem::rename(tmp, path, ec);
-  if (ec) return sim::Error{"plot: cannot write '" + path + "': " + ec.message()};
+  if (ec) return sim::ioError("plot: cannot write '" + path + "': " + ec.message());
   return sim::okStatus();
 }
 

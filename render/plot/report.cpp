@@ -12,7 +12,7 @@ sim::Result<ReportOutcome> writeReport(const std::vector<sim::RunRecord>& runs,
                                        const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) return sim::Error{"cannot create '" + dir + "': " + ec.message()};
+  if (ec) return sim::ioError("cannot create '" + dir + "': " + ec.message());
   ReportOutcome out;
   for (const sim::RunRecord& r : runs) out.fitted += sim::shownFit(r.analysis).ok() ? 1 : 0;
   for (auto& [name, fig] : paperFigures(runs)) {

@@ -14,8 +14,10 @@ add_library(rubble_io STATIC
   frame_select.cpp
   json.cpp
   number_format.cpp
+  path_status.cpp
   report_files.cpp
   run_directory.cpp
+  run_lock.cpp
   run_loop.cpp
   scene_io.cpp
   scene_params.cpp

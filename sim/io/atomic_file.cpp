@@ -7,8 +7,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 namespace rubble::sim {
 
@@ -26,7 +24,7 @@ Result<AtomicFile> AtomicFile::open(const std::string& path) {
   f.path_ = path;
   f.tmp_ = temporaryPathFor(path);
   f.fd_.reset(::open(f.tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
-  if (!f.fd_.valid()) return Error{"cannot write '" + f.tmp_ + "': " + std::strerror(errno)};
+  if (!f.fd_.valid()) return ioError("cannot write '" + f.tmp_ + "': " + std::strerror(errno));
   return f;
 }
 
@@ -39,7 +37,7 @@ AtomicFile::~AtomicFile() {
 
 Status AtomicFile::write(std::string_view bytes) {
   if (!writeAll(fd_.get(), bytes.data(), bytes.size()))
-    return Error{"cannot write '" + tmp_ + "': " + std::strerror(errno)};
+    return ioError("cannot write '" + tmp_ + "': " + std::strerror(errno));
   return okStatus();
 }
 
@@ -48,13 +46,13 @@ Status AtomicFile::commit() {
     const std::string why = std::strerror(errno);
     fd_.release();
     ::unlink(tmp_.c_str());
-    return Error{"cannot flush '" + tmp_ + "': " + why};
+    return ioError("cannot flush '" + tmp_ + "': " + why);
   }
   fd_.release();
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     ::unlink(tmp_.c_str());
-    return Error{"cannot replace '" + path_ + "': " + why};
+    return ioError("cannot replace '" + path_ + "': " + why);
   }
   return okStatus();
 }
@@ -66,12 +64,34 @@ Status writeFileAtomic(const std::string& path, std::string_view bytes) {
   return file->commit();
 }
 
-Result<std::string> readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{"cannot read '" + path + "': " + std::strerror(errno)};
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+Result<std::string> readFile(const std::string& path, std::size_t maxBytes) {
+  UniqueFd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  if (!fd.valid()) return Error{"cannot read '" + path + "': " + std::strerror(errno)};
+  // A directory opens for reading on Linux and then reads as nothing: say what it is instead.
+  struct stat st;
+  if (::fstat(fd.get(), &st) != 0)
+    return Error{"cannot read '" + path + "': " + std::strerror(errno)};
+  if (S_ISDIR(st.st_mode))
+    return Error{"cannot read '" + path + "': it is a directory, not a file"};
+  std::string out;
+  auto tooLong = [&] {
+    return Error{"cannot read '" + path + "': it is longer than " + std::to_string(maxBytes) +
+                 " bytes, far more than a file of this kind holds"};
+  };
+  if (S_ISREG(st.st_mode)) {
+    if (static_cast<std::uint64_t>(st.st_size) > maxBytes) return tooLong();
+    out.reserve(static_cast<std::size_t>(st.st_size));
+  }
+  char buf[65536];
+  while (true) {
+    const ssize_t got = ::read(fd.get(), buf, sizeof buf);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) return Error{"cannot read '" + path + "': " + std::strerror(errno)};
+    if (got == 0) break;
+    if (out.size() + static_cast<std::size_t>(got) > maxBytes) return tooLong();
+    out.append(buf, static_cast<std::size_t>(got));
+  }
+  return out;
 }
 
 }  // namespace rubble::sim

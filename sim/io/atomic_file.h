@@ -3,6 +3,7 @@
 // the process), flush it to disk, then rename it over the target. A killed run leaves either the
 // old file or the new one, never a torn one; two processes never share a temporary.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -36,8 +37,8 @@ class AtomicFile {
 
 /// Replaces `path` with `bytes` atomically.
 Status writeFileAtomic(const std::string& path, std::string_view bytes);
-/// Reads a whole file.
-Result<std::string> readFile(const std::string& path);
+/// Reads a whole file of at most `maxBytes`; a directory, or a longer file, is an error.
+Result<std::string> readFile(const std::string& path, std::size_t maxBytes = SIZE_MAX);
 /// A temporary name beside `path`, unique to this process: "<path>.tmp.<pid>".
 std::string temporaryPathFor(const std::string& path);
 

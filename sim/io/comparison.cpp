@@ -1,10 +1,10 @@
 #include "sim/io/comparison.h"
 
 #include <cstdio>
-#include <filesystem>
 
 #include "sim/io/atomic_file.h"
 #include "sim/io/compare_files.h"
+#include "sim/io/path_status.h"
 #include "sim/io/run_directory.h"
 #include "sim/placement.h"
 #include "sim/state_hash.h"
@@ -24,9 +24,9 @@ std::string initialGrainHash(const SceneDef& scene) {
 
 Result<ComparisonOutcome> runComparison(const ComparisonRequest& req, const RunHooks& hooks,
                                         const std::function<void(const std::string&)>& onRunStart) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!req.resume && !req.force && fs::exists(req.outDir + "/compare.json", ec))
+  auto previous = pathKind(req.outDir + "/compare.json");
+  if (!previous) return previous.error();
+  if (!req.resume && !req.force && *previous != PathKind::Missing)
     return Error{"'" + req.outDir +
                  "' already holds a comparison; use --resume to continue it, --force to replace "
                  "it, or another --out"};
@@ -49,8 +49,12 @@ Result<ComparisonOutcome> runComparison(const ComparisonRequest& req, const RunH
       run.sceneSource = req.sceneSource;
       run.outDir = req.outDir + "/runs/" + backend + "-seed" + std::to_string(seed);
       run.quakes = req.quakes;
-      run.force = req.force;
-      run.resume = req.resume && fs::exists(RunFiles(run.outDir).checkpoint(), ec);
+      auto checkpoint = pathKind(RunFiles(run.outDir).checkpoint());
+      if (!checkpoint) return checkpoint.error();
+      // A run interrupted before its first period end has no checkpoint: it starts again.
+      run.resume = req.resume && *checkpoint != PathKind::Missing;
+      run.sceneMustMatch = true;  // --set on a resumed comparison must not be recorded unrun
+      run.force = req.force || (req.resume && !run.resume);
       if (onRunStart)
         onRunStart("run " + std::to_string(out.runs.size() + 1) + "/" + std::to_string(total) +
                    ": " + backend + ", seed " + std::to_string(seed) + " -> " + run.outDir);

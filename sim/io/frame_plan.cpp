@@ -32,7 +32,7 @@ Result<FramePlan> FramePlan::parse(const std::string& text) {
       char* end = nullptr;
       plan.everySeconds = std::strtod(value.c_str(), &end);
       if (value.empty() || *end != '\0' || !(plan.everySeconds >= 0.0))
-        return Error{"frame plan '" + text + "': bad every=" + value};
+        return Error{"frame plan '" + abbreviate(text) + "': bad every=" + abbreviate(value)};
     } else if (key == "quakes") {
       if (!value.empty()) {
         auto list = parseQuakeList(value, "frame plan quakes");
@@ -42,7 +42,8 @@ Result<FramePlan> FramePlan::parse(const std::string& text) {
     } else if (key == "contacts" && (value == "0" || value == "1")) {
       plan.contacts = value == "1";
     } else {
-      return Error{"frame plan '" + text + "': unknown item '" + word + "'"};
+      return Error{"frame plan '" + abbreviate(text) + "': unknown item '" + abbreviate(word) +
+                   "'"};
     }
   }
   return plan;
@@ -52,7 +53,7 @@ Result<std::vector<std::int64_t>> parseQuakeList(const std::string& text,
                                                  const std::string& option) {
   std::vector<std::int64_t> quakes;
   auto bad = [&](const std::string& why) {
-    return Error{option + " " + text + ": " + why + " (expected e.g. 10,11 or 20-25)"};
+    return Error{option + " " + abbreviate(text) + ": " + why + " (expected e.g. 10,11 or 20-25)"};
   };
   if (!text.empty() && text.back() == ',') return bad("empty item after the last comma");
   std::istringstream in(text);
@@ -63,15 +64,19 @@ Result<std::vector<std::int64_t>> parseQuakeList(const std::string& text,
     const long long first = std::strtoll(item.c_str(), &end, 10);
     if (item.empty() || end == item.c_str() || (dash == std::string::npos && *end != '\0') ||
         first < 0)
-      return bad("'" + item + "' is not a quake number >= 0");
+      return bad("'" + abbreviate(item) + "' is not a quake number >= 0");
     long long last = first;
     if (dash != std::string::npos) {
       const std::string tail = item.substr(dash + 1);
       last = std::strtoll(tail.c_str(), &end, 10);
       if (tail.empty() || *end != '\0' || last < first || end != tail.c_str() + tail.size())
-        return bad("'" + item + "' is not a range FIRST-LAST");
-      if (last - first > 1000000) return bad("range '" + item + "' is too long");
+        return bad("'" + abbreviate(item) + "' is not a range FIRST-LAST");
     }
+    // Slow-motion frames of a million quakes would fill any disk: a longer list is a mistake
+    // (and a trajectory header claiming one is damage).
+    constexpr long long kMaxQuakes = 1000000;
+    if (last - first >= kMaxQuakes - static_cast<long long>(quakes.size()))
+      return bad("more than " + std::to_string(kMaxQuakes) + " quakes");
     for (long long q = first; q <= last; ++q) quakes.push_back(q);
   }
   if (quakes.empty()) return bad("no quakes");
@@ -86,7 +91,7 @@ Result<double> parseSeconds(const std::string& text, const std::string& option) 
   char* end = nullptr;
   const double v = std::strtod(number.c_str(), &end);
   if (number.empty() || *end != '\0' || !(v > 0.0) || !std::isfinite(v))
-    return Error{option + " " + text + ": expected a positive duration such as 0.05s"};
+    return Error{option + " " + abbreviate(text) + ": expected a positive duration such as 0.05s"};
   return v;
 }
 

@@ -30,16 +30,21 @@ class FrameRecorder {
   Status sync();
   /// One line for the run log describing what is recorded.
   const std::string& note() const { return note_; }
+  /// After a resume: which period-end frames the file lacks for good, "" when none.
+  const std::string& warning() const { return warning_; }
   /// The plan in force (the stored one after a resume).
   const FramePlan& plan() const { return plan_; }
 
  private:
   bool slowMotion(std::int64_t quake) const;
+  Status restoreCheckpointFrame(const World& world);
   FramePlan plan_;
   std::string path_;
   std::optional<TrajectoryWriter> writer_;
   std::int64_t stride_ = 0;  // steps between slow-motion frames; 0 = none
   std::string note_;
+  std::string warning_;
+  bool restored_ = false;  // resume wrote the checkpoint's frame again
 };
 
 }  // namespace rubble::sim

@@ -4,15 +4,46 @@
 #include <set>
 
 #include "sim/io/atomic_file.h"
+#include "sim/io/path_status.h"
 #include "sim/io/scene_io.h"
 #include "sim/io/series_csv.h"
 
 namespace rubble::sim {
 
+std::string defaultRunDir(const std::string& sceneName, const std::string& prefix) {
+  constexpr std::size_t kMaxName = 80;
+  std::string safe;
+  for (char c : sceneName) {
+    if (safe.size() == kMaxName) break;
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '.' || c == '_' || c == '-';
+    safe += keep ? c : '_';
+  }
+  if (!safe.empty() && safe[0] == '.') safe[0] = '_';  // no ".", "..", or hidden directory
+  if (safe.empty()) safe = "unnamed";
+  return "runs/" + prefix + safe;
+}
+
+Result<std::vector<std::string>> presentRunFiles(const RunFiles& files) {
+  std::vector<std::string> present;
+  for (const std::string& path : files.all()) {
+    auto kind = pathKind(path, false);  // files are renamed over: a symlink would be replaced
+    if (!kind) return kind.error();
+    if (*kind == PathKind::Missing) continue;
+    if (*kind != PathKind::File)
+      return Error{"'" + path + "' is " +
+                   (*kind == PathKind::Link ? "a symbolic link" : "not a regular file") +
+                   "; a run writes only regular files there"};
+    present.push_back(path);
+  }
+  return present;
+}
+
 Result<RunRecord> loadRun(const std::string& dir) {
   RunFiles files(dir);
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) return Error{"'" + dir + "' is not a run directory"};
+  auto kind = pathKind(dir);
+  if (!kind) return kind.error();
+  if (*kind != PathKind::Directory) return Error{"'" + dir + "' is not a run directory"};
   auto scene = loadScene(files.scene());
   if (!scene) return scene.error();
   auto text = readFile(files.series());
@@ -44,17 +75,21 @@ Result<std::vector<RunRecord>> loadRuns(const std::vector<std::string>& dirs) {
 }
 
 Result<TrajectoryReader> openTrajectory(const std::string& run) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const bool isDir = fs::is_directory(run, ec);
+  auto runKind = pathKind(run);
+  if (!runKind) return runKind.error();
+  const bool isDir = *runKind == PathKind::Directory;
   const std::string path = isDir ? RunFiles(run).trajectory() : run;
-  if (!fs::exists(path, ec)) {
-    if (isDir && fs::exists(RunFiles(run).series(), ec))
+  auto kind = pathKind(path);
+  if (!kind) return kind.error();
+  if (*kind == PathKind::Missing) {
+    auto series = pathKind(RunFiles(run).series());
+    if (isDir && series && *series == PathKind::File)
       return Error{"run '" + run +
                    "' has no trajectory.bin: it was run with --no-frames or "
                    "by an older rubble; run it again (frames are recorded by default)"};
     return Error{"'" + run + "' is neither a run directory nor a trajectory file"};
   }
+  if (*kind != PathKind::File) return Error{"'" + path + "' is not a trajectory file"};
   auto reader = TrajectoryReader::open(path);
   if (!reader) return reader.error();
   if (reader->frames().empty())

@@ -21,12 +21,16 @@ namespace rubble::sim {
 class World;
 
 struct RunRequest {
-  SceneDef scene;                   ///< resolved scene (ignored on resume: the checkpoint's wins)
+  SceneDef scene;                   ///< resolved scene (on resume the checkpoint's wins; see
+                                    ///< sceneMustMatch)
   std::string sceneSource;          ///< where the scene came from, for the log
   std::string outDir;               ///< run directory
   std::int64_t quakes = 50;         ///< quakes to run (total, counting those already done)
   bool resume = false;              ///< continue from outDir/checkpoint.bin
   bool force = false;               ///< replace an existing run directory's files
+  bool sceneMustMatch = false;      ///< on resume, refuse when `scene` differs from the
+                                    ///< checkpoint's (compare --resume --set would otherwise
+                                    ///< record physics the runs do not have)
   double checkpointSeconds = 10.0;  ///< wall time between checkpoints
   FramePlan frames;                 ///< trajectory frames to record (ignored on resume: the
                                     ///< trajectory's stored plan wins)
@@ -39,14 +43,15 @@ struct RunHooks {
   std::function<void(const SeriesRow& row, const World& world)> onPeriodEnd;
   /// A warning worth showing (a time step close to its limit).
   std::function<void(const std::string& message)> onWarning;
-  /// Set (e.g. by a signal handler) to stop: the run checkpoints at the next period end and
-  /// returns with `interrupted`.
+  /// Set (e.g. by a signal handler) to stop. Polled before every step, so a run of any size
+  /// stops within one step: it keeps the checkpoint of its last period end (writing it if it
+  /// is not on disk yet), writes summary.json with status "interrupted" and returns.
   const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunOutcome {
   bool completed = false;         ///< reached the requested quakes
-  bool interrupted = false;       ///< stopped by RunHooks::stop after checkpointing
+  bool interrupted = false;       ///< stopped by RunHooks::stop (files consistent, resumable)
   std::string failure;            ///< health failure message, "" if none
   bool checkpointed = false;      ///< checkpoint.bin holds a period end of this run
   std::vector<SeriesRow> series;  ///< every row, those of earlier invocations included

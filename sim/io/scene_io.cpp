@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/io/atomic_file.h"
 #include "sim/io/scene_params.h"
 
 namespace rubble::sim {
@@ -23,11 +24,27 @@ std::string formatNumber(double v) {
   return s;
 }
 
+// A TOML basic string that reads back as `v`: quotes, backslashes and every control character
+// escaped (TOML forbids them raw; a name with a newline once made an unresumable checkpoint).
 std::string quoted(const std::string& v) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
   std::string out = "\"";
   for (char c : v) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      out += "\\u00";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }
@@ -43,10 +60,32 @@ std::string where(std::string_view source, const toml::node& node) {
   return os.str();
 }
 
+// The value as the message quotes it (abbreviated: a 100 kB value is not echoed whole).
 std::string valueText(const toml::node& node) {
   std::ostringstream os;
   node.visit([&](auto&& v) { os << v; });
-  return os.str();
+  return abbreviate(os.str());
+}
+
+// True when some key lives under `prefix` ("grains" for grains.n_large): a table of that name
+// is a section of the scene.
+bool isSection(const std::string& prefix) {
+  for (const Param& p : sceneParams())
+    if (std::string_view(p.key).starts_with(prefix + ".")) return true;
+  return false;
+}
+
+std::string sectionNames() {
+  std::string names;
+  for (const Param& p : sceneParams()) {
+    const std::string_view key = p.key;
+    const auto dot = key.find('.');
+    if (dot == std::string_view::npos) continue;
+    const std::string section(key.substr(0, dot));
+    if (names.find("[" + section + "]") == std::string::npos)
+      names += (names.empty() ? "[" : ", [") + section + "]";
+  }
+  return names;
 }
 
 // Assigns one TOML value to the parameter, checking type and range.
@@ -111,20 +150,26 @@ Status readTable(const toml::table& table, const std::string& prefix, SceneDef& 
   for (auto&& [k, node] : table) {
     const std::string key =
         prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const Param* p = findParam(key.c_str());
+    const std::string at = where(source, node);
     if (const toml::table* sub = node.as_table()) {
+      // A table is a section or nothing: [contact.mu] and dt = {} would otherwise be read as
+      // empty sections and leave the key at its default without a word.
+      if (p) return Error{at + ": " + key + " is a value (" + p->doc + "), not a table"};
+      if (!isSection(key))
+        return Error{at + ": unknown table [" + abbreviate(key) + "] (the tables are " +
+                     sectionNames() + ")"};
       Status s = readTable(*sub, key, scene, source);
       if (!s) return s;
       continue;
     }
-    const Param* p = findParam(key.c_str());
-    const std::string at = where(source, node);
     if (!p) {
       std::string known;
       for (const Param& q : sceneParams()) {
         const std::string qk = q.key;
         if (qk.rfind(prefix, 0) == 0) known += (known.empty() ? "" : ", ") + qk;
       }
-      return Error{at + ": unknown key '" + key + "'" +
+      return Error{at + ": unknown key '" + abbreviate(key) + "'" +
                    (known.empty() ? "" : " (keys here: " + known + ")")};
     }
     Status s = assign(*p, node, scene, at);
@@ -153,26 +198,32 @@ Result<SceneDef> parseScene(std::string_view text, std::string_view source) {
 }
 
 Result<SceneDef> loadScene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{"cannot read scene file '" + path + "': " + std::strerror(errno)};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScene(text.str(), path);
+  constexpr std::size_t kMaxSceneBytes = 1 << 20;  // a resolved scene is ~4 kB
+  auto text = readFile(path, kMaxSceneBytes);
+  if (!text) return Error{"scene file: " + text.error().message};
+  return parseScene(*text, path);
 }
 
 Status applyOverride(SceneDef& scene, std::string_view assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)
-    return Error{"--set '" + std::string(assignment) + "' must have the form section.key=value"};
+    return Error{"--set '" + abbreviate(assignment) + "' must have the form section.key=value"};
   const std::string key(assignment.substr(0, eq));
   const std::string value(assignment.substr(eq + 1));
   const Param* p = findParam(key.c_str());
-  if (!p) return Error{"--set: unknown key '" + key + "' (rubble keys lists them)"};
+  if (!p) return Error{"--set: unknown key '" + abbreviate(key) + "' (rubble keys lists them)"};
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
-    parsed = toml::table{{"v", value}};  // a bare word is a string: --set backend=box2d
+    // A bare word is a string (--set backend=box2d), if it is printable text: control bytes or
+    // broken UTF-8 would be written into scene.toml and the checkpoint, which could then never
+    // be read back.
+    for (char c : value)
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
+        return Error{"--set " + key + ": '" + abbreviate(value) +
+                     "' is not a TOML value (quote a string: --set " + key + "='\"text\"')"};
+    parsed = toml::table{{"v", value}};
   }
   SceneDef trial = scene;
   Status s = assign(*p, *parsed.get("v"), trial, "--set");
@@ -251,6 +302,27 @@ std::string formatScene(const SceneDef& scene) {
     os << "\n";
   }
   return os.str();
+}
+
+std::vector<SceneDifference> sceneDifferences(const SceneDef& a, const SceneDef& b) {
+  SceneDef ca = a, cb = b;  // Param::ref wants mutable scenes; nothing is written through them
+  std::vector<SceneDifference> out;
+  for (const Param& p : sceneParams()) {
+    std::string va = formatParamValue(p, ca), vb = formatParamValue(p, cb);
+    if (va != vb) out.push_back({p.key, std::move(va), std::move(vb)});
+  }
+  return out;
+}
+
+std::string describeDifferences(const std::vector<SceneDifference>& d, const std::string& a,
+                                const std::string& b) {
+  constexpr std::size_t kShown = 4;
+  std::string text;
+  for (std::size_t k = 0; k < d.size() && k < kShown; ++k)
+    text += (k ? "; " : "") + d[k].key + " = " + abbreviate(d[k].first) + " in " + a + ", " +
+            abbreviate(d[k].second) + " in " + b;
+  if (d.size() > kShown) text += "; and " + std::to_string(d.size() - kShown) + " more";
+  return text;
 }
 
 std::vector<std::string> sceneKeys() {

@@ -25,6 +25,17 @@ struct Param;
 /// One key's value as TOML text, as formatScene writes it ("auto" for an automatic R_ast).
 /// Param::ref needs a mutable scene; nothing is written through it.
 std::string formatParamValue(const Param& p, SceneDef& scene);
+/// One key whose value differs between two scenes, as scene files write the values.
+struct SceneDifference {
+  std::string key;     ///< "contact.mu"
+  std::string first;   ///< its value in the first scene, "0.8"
+  std::string second;  ///< in the second, "0.5"
+};
+/// The keys whose values differ, in file order; empty when the scenes describe the same run.
+std::vector<SceneDifference> sceneDifferences(const SceneDef& a, const SceneDef& b);
+/// "contact.mu = 0.8 in A, 0.5 in B; …": the first few differences in a sentence.
+std::string describeDifferences(const std::vector<SceneDifference>& d, const std::string& a,
+                                const std::string& b);
 /// Every key a scene file may hold, in file order ("section.key").
 std::vector<std::string> sceneKeys();
 /// The key table as markdown (key, default, unit, range, meaning): docs/SCENE.md.

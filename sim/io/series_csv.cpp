@@ -1,9 +1,15 @@
 #include "sim/io/series_csv.h"
 
 #include <charconv>
+#include <cmath>
 #include <sstream>
 
 namespace rubble::sim {
+namespace {
+
+constexpr double kMaxWhole = 9.0e15;  // below 2^53: every whole number up to it is exact
+
+}  // namespace
 
 Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source) {
   std::vector<SeriesRow> rows;
@@ -38,11 +44,22 @@ Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std
       double v = 0.0;
       const char* b = cells[c].data();
       auto res = std::from_chars(b, b + cells[c].size(), v);
+      const std::string at = source + ":" + std::to_string(lineNo) + ": column '" + order[c]->name;
       if (res.ec != std::errc() || res.ptr != b + cells[c].size())
-        return Error{source + ":" + std::to_string(lineNo) + ": column '" + order[c]->name +
-                     "' holds '" + cells[c] + "', not a number"};
+        return Error{at + "' holds '" + abbreviate(cells[c]) + "', not a number"};
+      // Integer columns go into int64 fields: a fraction, NaN or 1e300 there is damage, and
+      // converting it would be undefined behaviour.
+      if (order[c]->integer && !(std::abs(v) <= kMaxWhole && v == std::trunc(v)))
+        return Error{at + "' holds '" + abbreviate(cells[c]) + "', not a whole number"};
       order[c]->set(row, v);
     }
+    // A series has one row per quake, in order from quake 0: a duplicated, missing or
+    // reordered row is damage, not data.
+    const std::int64_t expected = static_cast<std::int64_t>(rows.size());
+    if (row.quake != expected)
+      return Error{source + ":" + std::to_string(lineNo) + ": quake " + std::to_string(row.quake) +
+                   " where quake " + std::to_string(expected) +
+                   " belongs (one row per quake, in order from 0)"};
     rows.push_back(row);
   }
   if (order.empty()) return Error{source + ": empty series"};

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <sstream>
 #include <utility>
 
 #include "sim/io/atomic_file.h"
@@ -87,6 +88,9 @@ Result<std::uint64_t> decodeHeader(int fd, const std::string& path, TrajectoryHe
   if (version != kTrajectoryVersion)
     return bad("has format version " + std::to_string(version) + ", this rubble reads " +
                std::to_string(kTrajectoryVersion));
+  // The length is the file's word: check it against the file before allocating for it.
+  if (sizeof head + std::uint64_t{bodyLen} + 8 > fileSizeOf(fd))
+    return bad("has a truncated header");
   std::string all(sizeof head + bodyLen + 8, '\0');
   if (!preadAll(fd, all.data(), all.size(), 0)) return bad("has a truncated header");
   std::uint64_t stored = 0;
@@ -104,6 +108,12 @@ Result<std::uint64_t> decodeHeader(int fd, const std::string& path, TrajectoryHe
   const char* radii = c.take(std::size_t{n} * 4);
   const char* large = c.take(n);
   if (!radii || !large) return bad("has a truncated header");
+  // What pictures divide by or index with must make sense, whatever the checksum says.
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (n == 0) return bad("holds no grains");
+  if (!positive(m.rAst) || !positive(m.quakePeriod) || !positive(h.dt) ||
+      !(std::isfinite(m.quakeDuration) && m.quakeDuration >= 0.0) || h.stepsPerPeriod < 1)
+    return bad("has a damaged header (R_ast, T, T_S, dt or steps per period out of range)");
   auto parsed = FramePlan::parse(plan);
   if (!parsed) return bad("has a bad recording plan: " + parsed.error().message);
   h.plan = *parsed;
@@ -111,6 +121,9 @@ Result<std::uint64_t> decodeHeader(int fd, const std::string& path, TrajectoryHe
   for (std::uint32_t i = 0; i < n; ++i) {
     float r;
     std::memcpy(&r, radii + 4 * i, 4);
+    if (!positive(r))
+      return bad("has a damaged header (grain " + std::to_string(i) + " has radius " +
+                 std::to_string(r) + ")");
     m.radius[i] = r;
   }
   m.large.assign(large, large + n);
@@ -126,6 +139,13 @@ void scanFrames(int fd, std::uint64_t offset, std::uint64_t fileSize, std::uint6
     const std::uint64_t recordBytes = head.length + kRecordFraming;
     if (head.tag != kFrameTag || recordBytes != trajectoryFrameBytes(n, head.contacts) ||
         offset + recordBytes > fileSize)
+      break;
+    // A record whose clock or grid is not finite came from no writer (append() refuses
+    // non-finite positions): treat it as the end of the readable frames.
+    if (!std::isfinite(head.time) || !std::isfinite(head.bigPsi) || !std::isfinite(head.x0) ||
+        !std::isfinite(head.y0) || !std::isfinite(head.scale) || head.scale < 0.0 ||
+        !std::isfinite(head.x0 + 65535.0 * head.scale) ||
+        !std::isfinite(head.y0 + 65535.0 * head.scale))
       break;
     FrameInfo f;
     f.quake = head.quake;
@@ -165,6 +185,36 @@ std::string frameName(const std::string& path, std::size_t index, const FrameInf
 
 }  // namespace
 
+std::string trajectoryMismatch(const TrajectoryHeader& file, const TrajectoryHeader& run) {
+  const PileModel &f = file.pile, &r = run.pile;
+  auto pair = [](const char* what, double a, double b, const char* unit) {
+    std::ostringstream os;
+    os << what << " " << a << unit << " in the file, " << b << unit << " in the run";
+    return os.str();
+  };
+  if (f.size() != r.size())
+    return pair("grain count", static_cast<double>(f.size()), static_cast<double>(r.size()), "");
+  if (f.backend != r.backend)
+    return "backend '" + f.backend + "' in the file, '" + r.backend + "' in the run";
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    // The file stores radii as float32 (encodeHeader): compare at that precision.
+    if (static_cast<float>(f.radius[i]) != static_cast<float>(r.radius[i]))
+      return pair(("grain " + std::to_string(i) + " has radius").c_str(), f.radius[i], r.radius[i],
+                  " m") +
+             " (another seed or scene)";
+    if (f.large[i] != r.large[i])
+      return "grain " + std::to_string(i) + " is in another population in the file";
+  }
+  if (f.rAst != r.rAst) return pair("R_ast", f.rAst, r.rAst, " m");
+  if (f.quakePeriod != r.quakePeriod)
+    return pair("quake period", f.quakePeriod, r.quakePeriod, " s");
+  if (f.quakeDuration != r.quakeDuration)
+    return pair("quake duration", f.quakeDuration, r.quakeDuration, " s");
+  if (file.dt != run.dt || file.stepsPerPeriod != run.stepsPerPeriod)
+    return pair("time step", file.dt, run.dt, " s");
+  return "";
+}
+
 std::uint64_t trajectoryFrameBytes(std::uint64_t n, std::uint64_t c) {
   return kRecordFraming + kFrameHead + 6 * n + 12 * c;
 }
@@ -194,7 +244,7 @@ Result<TrajectoryWriter> TrajectoryWriter::create(const std::string& path,
     return Error{"trajectory '" + path + "': the header needs radii and flags for every grain"};
   if (Status s = writeFileAtomic(path, encodeHeader(header)); !s) return s.error();
   UniqueFd fd(::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC));
-  if (!fd.valid()) return Error{sysError("append to", path)};
+  if (!fd.valid()) return ioError(sysError("append to", path));
   return TrajectoryWriter(path, std::move(fd), header, 0);
 }
 
@@ -210,13 +260,16 @@ Result<TrajectoryWriter> TrajectoryWriter::resume(const std::string& path, std::
     ++keep;
   for (std::size_t i = 0; i < keep; ++i)
     if (Status s = reader->verify(i); !s)
-      return Error{s.error().message + "; cannot resume its recording"};
+      return Error{s.error().message + "; cannot resume its recording", s.error().kind};
   const std::uint64_t end =
       keep == 0 ? reader->headerBytes() : frames[keep - 1].offset + frames[keep - 1].recordBytes;
   UniqueFd fd(::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC));
-  if (!fd.valid()) return Error{sysError("append to", path)};
-  if (::ftruncate(fd.get(), static_cast<off_t>(end)) != 0) return Error{sysError("truncate", path)};
-  return TrajectoryWriter(path, std::move(fd), reader->header(), static_cast<std::int64_t>(keep));
+  if (!fd.valid()) return ioError(sysError("append to", path));
+  if (::ftruncate(fd.get(), static_cast<off_t>(end)) != 0)
+    return ioError(sysError("truncate", path));
+  TrajectoryWriter writer(path, std::move(fd), reader->header(), static_cast<std::int64_t>(keep));
+  writer.kept_.assign(frames.begin(), frames.begin() + static_cast<std::ptrdiff_t>(keep));
+  return writer;
 }
 
 Status TrajectoryWriter::append(const Snapshot& s) {
@@ -274,13 +327,13 @@ Status TrajectoryWriter::append(const Snapshot& s) {
   }
   buffer_.putChecksum();
   if (!writeAll(fd_.get(), buffer_.bytes().data(), buffer_.size()))
-    return Error{sysError("append to", path_)};
+    return ioError(sysError("append to", path_));
   ++frames_;
   return okStatus();
 }
 
 Status TrajectoryWriter::sync() {
-  if (::fsync(fd_.get()) != 0) return Error{sysError("flush", path_)};
+  if (::fsync(fd_.get()) != 0) return ioError(sysError("flush", path_));
   return okStatus();
 }
 
@@ -342,11 +395,16 @@ Result<Snapshot> TrajectoryReader::read(std::size_t index) const {
   }
   s.hasContacts = f.hasContacts;
   s.contacts.resize(f.contacts);
-  for (auto& ct : s.contacts) {
+  for (std::size_t k = 0; k < s.contacts.size(); ++k) {
+    SnapshotContact& ct = s.contacts[k];
     float fn = 0;
-    c.get(ct.i);
-    c.get(ct.j);
-    c.get(fn);
+    // scanFrames matched the record length to n grains and f.contacts contacts.
+    if (!c.get(ct.i) || !c.get(ct.j) || !c.get(fn))
+      return Error{frameName(path_, index, f) + " is truncated"};
+    if (ct.i >= n || ct.j >= n || !std::isfinite(fn))
+      return Error{frameName(path_, index, f) + " is damaged (contact " + std::to_string(k) +
+                   " names grains " + std::to_string(ct.i) + " and " + std::to_string(ct.j) +
+                   " of " + std::to_string(n) + ")"};
     ct.fn = fn;
   }
   return s;

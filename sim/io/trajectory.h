@@ -56,6 +56,10 @@ struct FrameInfo {
   double extent() const;
 };
 
+/// "" when `file` (a trajectory's header) belongs to the run `run` describes; otherwise what
+/// differs, e.g. "grain 0 has radius 0.53 m in the file, 0.61 m in the run" (another seed).
+std::string trajectoryMismatch(const TrajectoryHeader& file, const TrajectoryHeader& run);
+
 /// Bytes one frame record takes for n grains and c contacts: 80 + 6 n + 12 c.
 std::uint64_t trajectoryFrameBytes(std::uint64_t n, std::uint64_t c);
 
@@ -77,6 +81,8 @@ class TrajectoryWriter {
   const TrajectoryHeader& header() const { return header_; }
   /// Frames in the file, those kept on resume included.
   std::int64_t frames() const { return frames_; }
+  /// The frames resume() kept, as listed from the file (empty after create()).
+  const std::vector<FrameInfo>& kept() const { return kept_; }
   /// Path written.
   const std::string& path() const { return path_; }
 
@@ -86,6 +92,7 @@ class TrajectoryWriter {
   UniqueFd fd_;
   TrajectoryHeader header_;
   std::int64_t frames_ = 0;
+  std::vector<FrameInfo> kept_;
   ByteWriter buffer_;  // one record, reused
 };
 

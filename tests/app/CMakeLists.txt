@@ -3,6 +3,8 @@ rubble_test(app_tests
   SOURCES
     export_command_test.cpp
     run_command_test.cpp
+    run_resume_test.cpp
+    run_safety_test.cpp
     shell_command_test.cpp
     plot_command_test.cpp
   LIBS rubble_app)

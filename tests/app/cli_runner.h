@@ -8,6 +8,7 @@
 #include <unistd.h>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,9 +24,16 @@ struct Ran {
   std::string output;  ///< stdout and stderr
 };
 
-/// Runs `build/rubble ARGS` through the shell (so ARGS may redirect stdin).
-inline Ran rubble(const std::string& args) {
-  const std::string cmd = std::string(RUBBLE_BINARY_DIR) + "/rubble " + args + " 2>&1";
+/// The binary under test: build/rubble, or $RUBBLE_UNDER_TEST (to show that a test fails on an
+/// older build: RUBBLE_UNDER_TEST=/path/to/old/rubble ctest -R ...).
+inline std::string rubbleBinary() {
+  const char* other = std::getenv("RUBBLE_UNDER_TEST");
+  return other && *other ? other : std::string(RUBBLE_BINARY_DIR) + "/rubble";
+}
+
+/// Runs a shell command line; its stdout and stderr together.
+inline Ran shell(const std::string& line) {
+  const std::string cmd = "{ " + line + "\n} 2>&1";
   Ran r{0, ""};
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
@@ -33,6 +41,23 @@ inline Ran rubble(const std::string& args) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+/// Runs `build/rubble ARGS` through the shell (so ARGS may redirect stdin).
+inline Ran rubble(const std::string& args) { return shell(rubbleBinary() + " " + args); }
+
+/// Runs it with `dir` as the working directory.
+inline Ran rubbleIn(const std::string& dir, const std::string& args) {
+  return shell("cd '" + dir + "' && " + rubbleBinary() + " " + args);
+}
+
+/// Runs it as an unprivileged user: as root (CI), dropped to nobody (uid 65534) by util-linux's
+/// setpriv; otherwise as the user running the tests, who is unprivileged already. Permission
+/// tests are meaningless as root, who reads every directory.
+inline Ran rubbleUnprivileged(const std::string& args) {
+  const std::string drop =
+      ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups -- " : "";
+  return shell(drop + rubbleBinary() + " " + args);
 }
 
 /// A whole file as a string ("" if missing).

@@ -93,4 +93,23 @@ TEST_F(CompareCommand, Box2dNotBuiltIsAClearError) {
 }
 #endif
 
+bool hasText(const Ran& r, const std::string& what) {
+  return r.output.find(what) != std::string::npos;
+}
+
+// compare --resume --set used to ignore the --set (the runs resume their own physics) and yet
+// record it in compare.md.
+TEST_F(CompareCommand, CompareResumeRefusesASetThatWouldChangeTheRuns) {
+  const std::string out = (dir / "cmp").string();
+  const std::string base = "compare " + scene + " --backends soft --seeds 1 --out " + out;
+  ASSERT_EQ(rubble(base + " --quakes 1").code, 0);
+  const std::string md = slurp(fs::path(out) / "compare.md");
+  Ran r = rubble(base + " --quakes 2 --resume --set contact.mu=0.5");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(hasText(r, "contact.mu = 0.8 in that run, 0.5 in this command")) << r.output;
+  EXPECT_EQ(slurp(fs::path(out) / "compare.md"), md);
+  r = rubble(base + " --quakes 2 --resume");  // the same physics, more quakes: fine
+  EXPECT_EQ(r.code, 0) << r.output;
+}
+
 }  // namespace

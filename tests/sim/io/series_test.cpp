@@ -36,7 +36,7 @@ TEST(Series, DisplacementsOfAKnownMove) {
 
 TEST(Series, CsvRoundTrip) {
   SeriesRow a;
-  a.quake = 7;
+  a.quake = 0;  // a series counts quakes from 0, one row each
   a.time = 100.0;
   a.psi = 1.0123456789012345;
   a.bigPsi = 0.3;
@@ -44,7 +44,7 @@ TEST(Series, CsvRoundTrip) {
   a.modes[3] = 0.25;
   a.lobes = 4;
   SeriesRow b = a;
-  b.quake = 8;
+  b.quake = 1;
   const std::string text = seriesHeader() + formatSeriesRow(a) + formatSeriesRow(b);
   auto rows = parseSeriesCsv(text, "s.csv");
   ASSERT_TRUE(rows) << rows.error().message;
@@ -52,7 +52,7 @@ TEST(Series, CsvRoundTrip) {
   EXPECT_EQ((*rows)[0].psi, a.psi);
   EXPECT_EQ((*rows)[0].contacts, 1234);
   EXPECT_EQ((*rows)[0].modes[3], 0.25);
-  EXPECT_EQ((*rows)[1].quake, 8);
+  EXPECT_EQ((*rows)[1].quake, 1);
   EXPECT_EQ((*rows)[1].lobes, 4);
 }
 
