@@ -36,3 +36,14 @@ add_subdirectory(app)
 if(TARGET rubble_render)
   add_subdirectory(render)
 endif()
+
+# A real one-node Slurm cluster on this machine (scripts/slurm/cluster.sh): needs root and Debian's
+# slurm-wlm and munge (scripts/setup.sh). The tests of this label start and stop their own daemons
+# and take the one lock, so two clusters never start at once.
+add_subdirectory(slurm)
+
+# Exports opened by the real readers (ASE, LAMMPS, ParaView; scripts/setup.sh installs them).
+add_subdirectory(exports)
+
+# `rubble sweep` with a local pool.
+add_subdirectory(sweep)
