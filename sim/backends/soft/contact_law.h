@@ -4,6 +4,7 @@
 // instance per scene from its table (normal law × rotation × sliding bookkeeping) at attach, so
 // no choice is branched on per contact.
 
+#include <algorithm>
 #include <cmath>
 
 namespace rubble::sim::soft {
@@ -57,11 +58,15 @@ struct Tangential {
 };
 
 /// Cundall spring with Coulomb cap (paper eq. 2 with min for max): trial F_t = -k_t ξ; if
-/// |k_t ξ| >= μ f_n the contact slides, |F_t| = μ f_n and ξ is shortened to match. ξ lies along
-/// the current tangent, so storing it as a scalar turns it with the contact normal.
+/// |k_t ξ| >= μ max(f_n, 0) the contact slides, |F_t| = μ max(f_n, 0) and ξ is shortened to
+/// match. ξ lies along the current tangent, so storing it as a scalar turns it with the contact
+/// normal. A pulling dashpot (f_n < 0, the attractive law) presses nothing together, so it holds
+/// no friction: the cap is 0, as in LAMMPS's granular pair styles. (A signed cap μ f_n < 0 once
+/// forced |F_t| = μ |f_n| onto contacts whose spring was smaller: a head-on impact spun both
+/// grains.) The default law never pulls, so max(f_n, 0) = f_n there and its results are unchanged.
 inline Tangential cundall(const ContactParams& p, double xi, double fn) {
   const double trial = -p.kt * xi;
-  const double limit = p.mu * fn;
+  const double limit = p.mu * std::max(fn, 0.0);
   if (std::abs(trial) >= limit) {
     const double f = std::copysign(limit, trial);
     return {f, -f / p.kt, true};

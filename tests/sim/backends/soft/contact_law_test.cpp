@@ -79,6 +79,17 @@ TEST(Cundall, NoNormalForceNoTangentialForce) {
   EXPECT_EQ(t.xi, 0.0);
 }
 
+TEST(Cundall, APullingDashpotHoldsNoFriction) {
+  // f_n = -4 N (the attractive law at the end of a contact): the cap is μ max(f_n, 0) = 0.
+  // A signed cap μ f_n = -2 N once gave |F_t| = 2 N even with no slip at all (ξ = 0).
+  for (double xi : {0.0, 0.001, -0.002}) {
+    const Tangential t = cundall(params(), xi, -4.0);
+    EXPECT_EQ(t.force, 0.0) << xi;
+    EXPECT_EQ(t.xi, 0.0) << xi;
+    EXPECT_TRUE(t.sliding) << xi;
+  }
+}
+
 TEST(Cundall, FrictionlessContactsNeverHoldAnyTangentialForce) {
   ContactParams p = params();
   p.mu = 0.0;

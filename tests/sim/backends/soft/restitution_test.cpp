@@ -60,6 +60,26 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_tuple(0.5, 0.5, true), std::make_tuple(0.5, 1.0, true),
                       std::make_tuple(1.2, 1.2, true)));
 
+// With the dashpot allowed to pull, f_n < 0 near the end of the contact. A head-on impact has
+// no tangential slip, so no tangential force and no spin: the Coulomb cap is μ max(f_n, 0) = 0
+// there. (A signed cap, μ f_n, forced |F_t| = μ |f_n| and spun both grains.)
+TEST(Restitution, AHeadOnImpactWithAPullingDashpotSpinsNothing) {
+  SceneDef scene;
+  scene.contact.attractiveDashpot = true;
+  auto w = testing::made(scenes::headOnPair(scene, {.ri = 0.5, .rj = 0.5}));
+  bool pulled = false;
+  for (int k = 0; k < 4000; ++k) {
+    ASSERT_NE(w->step(), StepOutcome::Failed) << w->failure();
+    const double delta = 1.0 - (w->state().x[1] - w->state().x[0]);
+    const double vn = w->state().vx[0] - w->state().vx[1];
+    pulled = pulled || (delta > 0 && 1e4 * delta + 30.0 * vn < 0);
+  }
+  EXPECT_TRUE(pulled) << "the contact must reach its pulling phase";
+  EXPECT_EQ(w->state().omega[0], 0.0);
+  EXPECT_EQ(w->state().omega[1], 0.0);
+  EXPECT_EQ(w->state().vy[0], 0.0);
+}
+
 TEST(Restitution, ConvergesAtSecondOrderInDt) {
   const double exact = linearContact(1e4, 30.0, effectiveMass(0.25, 0.25), false).restitution;
   const double e1 = std::abs(collide(0.5, 0.5, false, 5e-4).restitution - exact);
