@@ -36,13 +36,8 @@ bool fit(const ShellSession& s) {
   if (s.series().empty()) return error("no quakes recorded yet: run some");
   const sim::RunAnalysis a = sim::analyzeSeries(s.series());
   for (const sim::ExponentialFit* f : {&a.fit, &a.offsetFit}) {
-    std::printf("%s: %s", f->withOffset ? "free Psi0 " : "paper form", f->status.c_str());
-    if (f->ok())
-      std::printf(" Psi_inf = %.4f +- %.4f, tau = %.1f +- %.1f", f->psiInf, f->psiInfError, f->tau,
-                  f->tauError);
-    else
-      std::printf(" (%s)", f->reason.c_str());
-    std::printf("\n");
+    std::printf("%s: %s: %s\n", f->withOffset ? "free Psi0 " : "paper form", f->status.c_str(),
+                sim::describeFit(*f).c_str());
   }
   return true;
 }

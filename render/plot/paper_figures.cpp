@@ -63,13 +63,27 @@ std::size_t distinct(const std::vector<sim::RunRecord>& runs,
   return v.size();
 }
 
+// Runs whose series shows a rise without its end are drawn in τ panels at their lower bound
+// (open triangles, "τ ≳"), and nowhere at a τ or Ψ∞ the data do not support.
+template <class KeyFn, class XFn>
+void addTauLowerBounds(Panel& p, const std::vector<const sim::RunRecord*>& unresolved, KeyFn key,
+                       XFn x) {
+  auto low = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).tauLow; };
+  for (Series s : grouped(unresolved, "τ ≳ (not resolved), μ", key, x, low, Marker::Triangle)) {
+    s.line = false;
+    p.series.push_back(s);
+  }
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::RunRecord>& runs) {
-  std::vector<const sim::RunRecord*> fitted, all;
+  std::vector<const sim::RunRecord*> fitted, unresolved, all;
   for (const sim::RunRecord& r : runs) {
     all.push_back(&r);
-    if (sim::shownFit(r.analysis).ok()) fitted.push_back(&r);
+    const sim::ExponentialFit& f = sim::shownFit(r.analysis);
+    if (f.ok()) fitted.push_back(&r);
+    if (f.unresolved() && f.tauLow >= 1.0) unresolved.push_back(&r);
   }
   auto mu = [](const sim::RunRecord& r) { return r.scene.contact.mu; };
   auto ts = [](const sim::RunRecord& r) { return r.scene.quake.duration; };
@@ -94,6 +108,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     Panel b = panel("segregation time", "T#dS#u √g [m#u1/2#d]", "τ [quakes]");
     b.yLog = true;
     b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle);
+    addTauLowerBounds(b, unresolved, mu, strength);
     f.panels = {a, b};
     gridLayout(f, 2, 1);
     figures.emplace_back("fig4_strength.png", f);
@@ -153,6 +168,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
         fitted, "μ", mu, [&](const sim::RunRecord& r) { return 1.0 / m(r).dAll; }, tau,
         Marker::Circle);
     for (auto& s : p6.series) s.line = false;
+    addTauLowerBounds(p6, unresolved, mu, [&](const sim::RunRecord& r) { return 1.0 / m(r).dAll; });
     f6.panels = {p6};
     figures.emplace_back("fig6_tau_vs_inverse_mobility.png", f6);
     Figure f7;
@@ -174,6 +190,10 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     Panel b = panel("", "J*", "τ [quakes]");
     b.xLog = true;
     b.series = grouped(finite, "μ", mu, js, tau, Marker::Circle);
+    std::vector<const sim::RunRecord*> finiteUnresolved;
+    for (const sim::RunRecord* r : unresolved)
+      if (!std::isinf(js(*r))) finiteUnresolved.push_back(r);
+    addTauLowerBounds(b, finiteUnresolved, mu, js);
     for (const sim::RunRecord* r : frozen) {
       a.references.push_back({psiInf(*r), "J* = ∞ (rotation frozen), μ = " + fmt(mu(*r)), 6});
       b.references.push_back({tau(*r), "J* = ∞, μ = " + fmt(mu(*r)), 6});

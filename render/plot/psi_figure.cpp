@@ -7,16 +7,7 @@
 namespace rubble::render::plot {
 
 std::string fitLabel(const sim::RunRecord& r) {
-  const sim::ExponentialFit& f = sim::shownFit(r.analysis);
-  if (!f.ok()) return r.label + " (fit: " + f.status + ", " + f.reason + ")";
-  char buf[256];
-  if (f.withOffset)
-    std::snprintf(buf, sizeof buf, "%s: Ψ₀ = %.3f, Ψ∞ = %.3f ± %.3f, τ = %.0f ± %.0f",
-                  r.label.c_str(), f.psi0, f.psiInf, f.psiInfError, f.tau, f.tauError);
-  else
-    std::snprintf(buf, sizeof buf, "%s: Ψ∞ = %.3f ± %.3f, τ = %.0f ± %.0f", r.label.c_str(),
-                  f.psiInf, f.psiInfError, f.tau, f.tauError);
-  return buf;
+  return r.label + ": " + sim::describeFit(sim::shownFit(r.analysis));
 }
 
 Figure psiFigure(const std::vector<sim::RunRecord>& runs, bool inset, int width, int height) {
@@ -55,6 +46,7 @@ Figure psiFigure(const std::vector<sim::RunRecord>& runs, bool inset, int width,
       data.y.push_back(row.bigPsi);
     }
     main.series.push_back(data);
+    // The curve only where the series determines it: an unresolved rise has no Ψ∞ to draw to.
     const sim::ExponentialFit& f = sim::shownFit(r.analysis);
     if (f.ok()) {
       Series fit;

@@ -69,14 +69,22 @@ std::vector<MetricDef> metricDefs(std::int64_t quakes, const std::vector<std::in
                  return n ? s / n : kNaN;
                }});
   // The fit every output shows (shownFit): free Ψ0 wherever the collapsed pile is not at Ψ = 0.
-  d.push_back({"psi_inf", "Ψ∞ of the fit shown (free Ψ0 where Ψ0 ≠ 0; — when none holds)", "",
-               [](const CompareRun& r) {
+  d.push_back({"psi_inf",
+               "Ψ∞ of the fit shown (free Ψ0 where Ψ0 ≠ 0; — where the series does not determine "
+               "it)",
+               "", [](const CompareRun& r) {
                  const ExponentialFit& f = shownFit(r.analysis);
                  return f.ok() ? f.psiInf : kNaN;
                }});
-  d.push_back({"tau", "τ of that fit", "quakes", [](const CompareRun& r) {
+  d.push_back({"tau", "τ of that fit (— where not resolved)", "quakes", [](const CompareRun& r) {
                  const ExponentialFit& f = shownFit(r.analysis);
                  return f.ok() ? f.tau : kNaN;
+               }});
+  // A rise that the series shows without its end still bounds τ from below: τ ≳ this.
+  d.push_back({"tau_lower_bound", "τ at least (95 % profile likelihood; also where not resolved)",
+               "quakes", [](const CompareRun& r) {
+                 const ExponentialFit& f = shownFit(r.analysis);
+                 return f.ok() || f.unresolved() ? f.tauLow : kNaN;
                }});
   d.push_back(
       {"seconds_per_quake", "wall time per quake (one core shared)", "s", [](const CompareRun& r) {

@@ -53,7 +53,13 @@ RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows) {
 const ExponentialFit& shownFit(const RunAnalysis& a) {
   const ExponentialFit& paper = a.fit;
   const ExponentialFit& offset = a.offsetFit;
-  if (offset.ok() && (!paper.ok() || std::abs(offset.psi0) > 3.0 * offset.psi0Error)) return offset;
+  // The form is chosen first, by whether the data need a free Ψ0; its verdict (ok, or a rise
+  // not resolved) is then shown as it is. Choosing by which form happens to be "ok" would
+  // show the paper's form bent through 0 exactly where the offset form says the series has
+  // not seen its plateau.
+  auto rises = [](const ExponentialFit& f) { return f.ok() || f.unresolved(); };
+  if (rises(offset) && (!rises(paper) || std::abs(offset.psi0) > 3.0 * offset.psi0Error))
+    return offset;
   return paper;
 }
 

@@ -33,9 +33,10 @@ struct RunAnalysis {
 RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows);
 
 /// The fit a plot, summary, report or comparison shows (the one policy; docs/OBSERVABLES.md):
-/// the form with a free Ψ0 when it holds and Ψ0 differs from 0 by more than 3 standard errors
-/// (the collapsed pile is not at Ψ = 0: the paper's form would bend through 0 and misplace Ψ∞),
-/// or when the paper's form fails; else the paper's form. Check ok() before using its numbers.
+/// the form with a free Ψ0 when it finds a rise (ok or unresolved) and Ψ0 differs from 0 by
+/// more than 3 standard errors (the collapsed pile is not at Ψ = 0: the paper's form would bend
+/// through 0 and misplace Ψ∞), or when the paper's form finds none; else the paper's form.
+/// Check ok() before using its numbers; unresolved() has only tauLow (describeFit words both).
 const ExponentialFit& shownFit(const RunAnalysis& analysis);
 
 }  // namespace rubble::sim

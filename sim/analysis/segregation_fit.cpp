@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace rubble::sim {
 
@@ -22,6 +24,55 @@ void evaluate(const Eigen::VectorXd& n, const Eigen::VectorXd& y, const Eigen::V
     J(i, 1) = -(p[0] - p0) * n[i] / (p[1] * p[1]) * e;
     if (offset) J(i, 2) = e;
   }
+}
+
+// The residual sum of squares at a fixed τ, minimised over the rest: for fixed τ the model is
+// linear in Ψ∞ (and Ψ0), y = Ψ0 e + Ψ∞ (1 - e) with e = e^{-n/τ}, so its minimum is a linear
+// least-squares fit. τ = +inf is the limit τ → ∞, where (1 - e) → n/τ: a straight line (through
+// the origin in the paper's form); the scale of n/τ is absorbed by the free coefficient.
+double profileSsr(const Eigen::VectorXd& n, const Eigen::VectorXd& y, double tau, bool offset) {
+  const Eigen::Index m = n.size();
+  Eigen::MatrixXd a(m, offset ? 2 : 1);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double rise = std::isinf(tau) ? n[i] : 1.0 - std::exp(-n[i] / tau);
+    a(i, 0) = rise;
+    if (offset) a(i, 1) = 1.0 - (std::isinf(tau) ? 0.0 : rise);
+  }
+  const Eigen::VectorXd coef = a.colPivHouseholderQr().solve(y);
+  return (a * coef - y).squaredNorm();
+}
+
+// The 95 % profile-likelihood interval of τ: the τ whose profile SSR stays within
+// SSR_min e^{3.84/m} (a likelihood ratio of χ²₁ = 3.84 with σ² estimated from the data),
+// searched on a log grid from the best τ outwards and refined by bisection. An end that is not
+// reached within 10⁴ of the best τ (or, above, where the straight line of τ → ∞ is inside) is
+// open: 0 below, +inf above.
+void profileInterval(const Eigen::VectorXd& n, const Eigen::VectorXd& y, bool offset,
+                     ExponentialFit& fit, double ssrMin) {
+  const double limit = ssrMin * std::exp(3.84 / static_cast<double>(n.size())) + 1e-300;
+  auto inside = [&](double tau) { return profileSsr(n, y, tau, offset) <= limit; };
+  auto bound = [&](double direction) {
+    double in = fit.tau;
+    for (int k = 1; k <= 80; ++k) {
+      double out = fit.tau * std::pow(10.0, direction * k / 20.0);
+      if (!inside(out)) {
+        for (int b = 0; b < 40; ++b) {  // bisection in log τ
+          const double mid = std::sqrt(in * out);
+          if (inside(mid))
+            in = mid;
+          else
+            out = mid;
+        }
+        return in;
+      }
+      in = out;
+    }
+    return direction < 0 ? 0.0 : std::numeric_limits<double>::infinity();
+  };
+  fit.tauLow = bound(-1.0);
+  fit.tauHigh = inside(std::numeric_limits<double>::infinity())
+                    ? std::numeric_limits<double>::infinity()
+                    : bound(1.0);
 }
 
 }  // namespace
@@ -138,9 +189,45 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn,
     fit.status = "no-trend";
     fit.reason = "tau undetermined (standard error > 100 %)";
   } else {
-    fit.status = "ok";
+    // A rise is there; is its end? Only a series that has seen the plateau determines Ψ∞ (and
+    // with it τ): 3 τ is 95 % of the rise. Standard errors at the best fit do not say this,
+    // since they assume the model holds out to n → ∞.
+    fit.span = span;
+    profileInterval(n, y, withOffset, fit, ssr);
+    char why[160];
+    if (std::isinf(fit.tauHigh)) {
+      std::snprintf(why, sizeof why, "tau has no upper bound (95 %% profile likelihood)");
+    } else if (span < 3.0 * fit.tau) {
+      std::snprintf(why, sizeof why, "the series spans %.0f quakes, less than 3 tau = %.0f", span,
+                    3.0 * fit.tau);
+    } else if (fit.psiInf < fit.psi0 || fit.psiInf > 1.0) {
+      std::snprintf(why, sizeof why, "Psi_inf = %.3g lies outside [Psi_0, 1] = [%.3g, 1]",
+                    fit.psiInf, fit.psi0);
+    } else {
+      why[0] = '\0';
+    }
+    fit.status = why[0] ? "unresolved" : "ok";
+    fit.reason = why;
   }
+  fit.span = span;
   return fit;
+}
+
+std::string describeFit(const ExponentialFit& f) {
+  char buf[200];
+  if (f.ok() && f.withOffset)
+    std::snprintf(buf, sizeof buf, "Ψ₀ = %.3f, Ψ∞ = %.3f ± %.3f, τ = %.0f ± %.0f", f.psi0, f.psiInf,
+                  f.psiInfError, f.tau, f.tauError);
+  else if (f.ok())
+    std::snprintf(buf, sizeof buf, "Ψ∞ = %.3f ± %.3f, τ = %.0f ± %.0f", f.psiInf, f.psiInfError,
+                  f.tau, f.tauError);
+  else if (f.unresolved() && f.tauLow >= 1.0)
+    std::snprintf(buf, sizeof buf, "τ ≳ %.0f, Ψ∞ not determined", f.tauLow);
+  else if (f.unresolved())
+    return "τ and Ψ∞ not determined";
+  else
+    return "no fit (" + f.status + ": " + f.reason + ")";
+  return buf;
 }
 
 SlidingLineFit fitSlidingLine(const std::vector<double>& mu, const std::vector<double>& alpha) {

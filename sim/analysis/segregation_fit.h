@@ -8,12 +8,14 @@
 
 namespace rubble::sim {
 
-/// Result of the saturating-exponential fit. Only status == "ok" is a fit worth reporting.
+/// Result of the saturating-exponential fit. Only status == "ok" is a fit worth reporting;
+/// "unresolved" is a rise whose τ the series does not pin down: only tauLow is worth reporting.
 struct ExponentialFit {
   bool withOffset = false;                ///< fitted Ψ0 too (else Ψ0 = 0, the paper's form)
   double psi0 = 0.0;                      ///< Ψ0, the value at n = 0
   double psi0Error = 0.0;                 ///< its standard error
-  std::string status = "too-few-points";  ///< ok | no-trend | not-converged | too-few-points
+  std::string status = "too-few-points";  ///< ok | unresolved | no-trend | not-converged |
+                                          ///< too-few-points
   std::string reason;                     ///< why the status is not ok
   double psiInf = 0.0;                    ///< Ψ∞
   double tau = 0.0;                       ///< τ [quakes]
@@ -24,18 +26,31 @@ struct ExponentialFit {
   double rSquared = 0.0;                  ///< 1 - SSR / SST
   int points = 0;                         ///< data points used
   int iterations = 0;                     ///< LM iterations
+  double span = 0.0;                      ///< quakes the data span, n_max - n_min
+  double tauLow = 0.0;                    ///< 95 % profile-likelihood lower bound on τ [quakes]
+  double tauHigh = 0.0;                   ///< upper bound [quakes]; +inf when none
   bool ok() const { return status == "ok"; }
+  /// A rise whose τ the series does not resolve ("τ ≳ tauLow, Ψ∞ not determined").
+  bool unresolved() const { return status == "unresolved"; }
   /// Model value at n quakes.
   double at(double n) const;
 };
 
 /// Fits Ψ(n) = Ψ∞ (1 - e^{-n/τ}) (paper) or, withOffset, Ψ0 + (Ψ∞ - Ψ0)(1 - e^{-n/τ}) (for
 /// piles whose initial mixture is not exactly Ψ = 0) to (n, psi). Standard errors from
-/// s² (JᵀJ)⁻¹ with s² = SSR/(N - p). Reports "no-trend" when the data do not determine a rise:
+/// s² (JᵀJ)⁻¹ with s² = SSR/(N - p), and the 95 % profile-likelihood interval of τ
+/// (docs/OBSERVABLES.md). Reports "no-trend" when the data do not determine a rise:
 /// |Ψ∞ - Ψ0| < 2σ, τ shorter than one quake (a constant), τ longer than 10× the span (a straight
-/// line), or a relative error on τ above 100 %.
+/// line), or a relative error on τ above 100 %; "unresolved" when they show a rise but not its
+/// end: the series spans less than 3 τ (95 % of the rise), the τ interval has no upper end, or
+/// Ψ∞ lies outside [Ψ0, 1] (Ψ = 1 is full segregation, paper eq. 4).
 ExponentialFit fitSaturatingExponential(const std::vector<double>& n,
                                         const std::vector<double>& psi, bool withOffset = false);
+
+/// The fit as every output words it (plot legends, report, shell): "Ψ∞ = 0.62 ± 0.01,
+/// τ = 1350 ± 4" (with "Ψ₀ = …, " first for the offset form), "τ ≳ 12, Ψ∞ not determined"
+/// when unresolved, else "no fit (status: reason)".
+std::string describeFit(const ExponentialFit& fit);
 
 /// α_S(μ) = 1 - μ/μ0 through (μ_i, α_i): least squares in u = 1/μ0.
 struct SlidingLineFit {

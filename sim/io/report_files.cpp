@@ -28,15 +28,23 @@ std::string reportMarkdown(const std::vector<RunRecord>& runs,
           (std::isinf(js) ? std::string("∞") : fmt(js)) + " | " +
           std::to_string(r.series.back().quake) + " | " +
           (f.ok() ? (f.withOffset ? "ok (Ψ0 free)" : "ok") : f.status) + " | " +
-          (f.ok() ? fmt(f.psiInf) + " ± " + fmt(f.psiInfError, "%.2g") : "—") + " | " +
-          (f.ok() ? fmt(f.tau) + " ± " + fmt(f.tauError, "%.2g") : "—") + " | " + fmt(m.dAll) +
-          " | " + fmt(m.dSmall) + " | " + fmt(m.dLarge) + " | " + fmt(r.analysis.alphaS) + " | " +
-          std::to_string(r.analysis.finalLobes) + " |\n";
+          (f.ok()           ? fmt(f.psiInf) + " ± " + fmt(f.psiInfError, "%.2g")
+           : f.unresolved() ? "not determined"
+                            : "—") +
+          " | " +
+          (f.ok()           ? fmt(f.tau) + " ± " + fmt(f.tauError, "%.2g")
+           : f.unresolved() ? "≳ " + fmt(f.tauLow, "%.0f")
+                            : "—") +
+          " | " + fmt(m.dAll) + " | " + fmt(m.dSmall) + " | " + fmt(m.dLarge) + " | " +
+          fmt(r.analysis.alphaS) + " | " + std::to_string(r.analysis.finalLobes) + " |\n";
   }
   md +=
       "\nFits: the paper's Ψ∞ (1 − e^{−n/τ}); \"ok (Ψ0 free)\" where the form with a free "
-      "starting value is shown (sim/analysis/run_analysis.h, shownFit). Mobility d̄ over the first "
-      "τ quakes (all quakes if the run is shorter). Figures:";
+      "starting value is shown (sim/analysis/run_analysis.h, shownFit). \"unresolved\": the "
+      "series shows a rise but not its end (it spans less than 3 τ, or τ has no upper bound, "
+      "or Ψ∞ lies outside [Ψ0, 1]), so only a lower bound on τ (95 % profile likelihood) is "
+      "given and Ψ∞ is not determined (docs/OBSERVABLES.md). Mobility d̄ over the first τ quakes "
+      "(all quakes if the run is shorter). Figures:";
   for (const std::string& name : figures) md += " [" + name + "](" + name + ")";
   return md + "\n";
 }
@@ -56,12 +64,14 @@ std::string reportJson(const std::vector<RunRecord>& runs) {
               {"quakes", r.series.back().quake},
               {"fit_status", f.status},
               {"fit_with_offset", f.withOffset}};
+    j["fit_shown_as"] = describeFit(f);
     if (f.ok()) {
       j["psi_inf"] = f.psiInf;
       j["psi_inf_error"] = f.psiInfError;
       j["tau"] = f.tau;
       j["tau_error"] = f.tauError;
     }
+    if (f.ok() || f.unresolved()) j["tau_lower_bound"] = f.tauLow;
     j["d_all"] = m.dAll;
     j["d_small"] = m.dSmall;
     j["d_large"] = m.dLarge;

@@ -17,6 +17,12 @@ Json fitJson(const ExponentialFit& f) {
   j["status"] = f.status;
   if (!f.reason.empty()) j["reason"] = f.reason;
   j["points"] = f.points;
+  j["shown_as"] = describeFit(f);
+  if (f.ok() || f.unresolved()) {
+    // The 95 % profile-likelihood interval of τ; null for an open upper end.
+    j["tau_lower_bound"] = f.tauLow;
+    j["tau_upper_bound"] = finiteOrNull(f.tauHigh);
+  }
   if (f.ok()) {
     j["psi_inf"] = f.psiInf;
     j["psi_inf_error"] = f.psiInfError;

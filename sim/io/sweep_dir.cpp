@@ -109,11 +109,12 @@ Result<std::string> sweepResultsCsv(const SweepDir& sweep) {
     const RunAnalysis a = analyzeSeries(*rows);
     out += std::to_string(j.index) + "," + j.id + "," + j.backend + "," + std::to_string(j.seed);
     for (const auto& [k, v] : j.point) out += "," + v;
+    const ExponentialFit& fit = shownFit(a);  // the one fit policy (sim/analysis/run_analysis.h)
     out += "," + std::to_string(rows->back().quake) + "," + num(rows->back().bigPsi) + "," +
-           a.fit.status;
-    if (a.fit.ok())
-      out += "," + num(a.fit.psiInf) + "," + num(a.fit.psiInfError) + "," + num(a.fit.tau) + "," +
-             num(a.fit.tauError);
+           fit.status;
+    if (fit.ok())
+      out += "," + num(fit.psiInf) + "," + num(fit.psiInfError) + "," + num(fit.tau) + "," +
+             num(fit.tauError);
     else
       out += ",,,,";  // undetermined: no value rather than a number the data do not support
     out += "," + num(a.mobility.dSmall) + "," + num(a.mobility.dLarge) + "," + num(a.alphaS) + "\n";

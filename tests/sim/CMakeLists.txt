@@ -14,6 +14,7 @@ rubble_test(sim_unit_tests
     analysis/angular_modes_test.cpp
     analysis/segregation_fit_test.cpp
     analysis/compare_table_test.cpp
+    io/fit_outputs_test.cpp
     io/series_test.cpp
     snapshot_test.cpp
     io/trajectory_test.cpp

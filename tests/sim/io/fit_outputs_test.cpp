@@ -1,0 +1,92 @@
+// A fit the data cannot support is worded the same way by every output (docs/OBSERVABLES.md):
+// summary.json, report.md/report.json and compare's table say "τ ≳ L, Ψ∞ not determined" and
+// hold no Ψ∞ or τ. The series: the first 20 quakes of the reference scene (scripts/demo), which
+// used to be printed as "Ψ∞ = −0.033 ± 0.002, τ = 10 ± 2".
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "../test_worlds.h"
+#include "scenes/piles.h"
+#include "sim/analysis/compare_table.h"
+#include "sim/io/report_files.h"
+#include "sim/io/run_directory.h"
+#include "sim/io/summary.h"
+
+namespace rubble::sim {
+namespace {
+
+std::vector<SeriesRow> demoSeries() {
+  const double psi[] = {-0.06219, -0.05886, -0.05585, -0.05312, -0.04877, -0.04786, -0.04830,
+                        -0.04777, -0.04621, -0.04566, -0.04277, -0.04398, -0.04239, -0.04139,
+                        -0.04052, -0.03887, -0.04072, -0.03855, -0.03613, -0.03668, -0.03598};
+  std::vector<SeriesRow> rows;
+  for (std::size_t q = 0; q < std::size(psi); ++q) {
+    SeriesRow r;
+    r.quake = static_cast<std::int64_t>(q);
+    r.bigPsi = psi[q];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(FitOutputs, TheShownFitOfTheDemoIsTheUnresolvedOffsetForm) {
+  const RunAnalysis a = analyzeSeries(demoSeries());
+  const ExponentialFit& f = shownFit(a);
+  EXPECT_TRUE(f.withOffset);  // Ψ0 = −0.06 is far from 0
+  EXPECT_TRUE(f.unresolved()) << f.status << ": " << f.reason;
+  EXPECT_GE(f.tauLow, 1.0);
+  EXPECT_EQ(describeFit(f).rfind("τ ≳ ", 0), 0u) << describeFit(f);
+}
+
+TEST(FitOutputs, SummaryJsonSaysNotDetermined) {
+  auto world = testing::made(scenes::smallPile(20));
+  const Json j = summaryJson(*world, demoSeries(), RunTiming{}, "completed", "");
+  const Json& fit = j["analysis"]["psi_fit_offset"];
+  EXPECT_EQ(j["analysis"]["shown_fit"], "psi_fit_offset");
+  EXPECT_EQ(fit["status"], "unresolved");
+  EXPECT_EQ(fit["shown_as"].get<std::string>().rfind("τ ≳ ", 0), 0u) << fit.dump();
+  EXPECT_FALSE(fit.contains("psi_inf")) << fit.dump();
+  EXPECT_FALSE(fit.contains("tau")) << fit.dump();
+  EXPECT_TRUE(fit["tau_lower_bound"].is_number());
+}
+
+TEST(FitOutputs, TheReportSaysNotDetermined) {
+  RunRecord r;
+  r.dir = "runs/demo";
+  r.label = "demo";
+  r.series = demoSeries();
+  r.analysis = analyzeSeries(r.series);
+  const std::string md = reportMarkdown({r}, {});
+  EXPECT_NE(md.find("| unresolved | not determined | ≳ "), std::string::npos) << md;
+  const Json j = parseJson(reportJson({r}), "report.json").value();
+  EXPECT_EQ(j["runs"][0]["fit_status"], "unresolved");
+  EXPECT_FALSE(j["runs"][0].contains("psi_inf"));
+  EXPECT_TRUE(j["runs"][0]["tau_lower_bound"].is_number());
+}
+
+TEST(FitOutputs, TheComparisonHasNoPsiInfButALowerBound) {
+  CompareRun run;
+  run.backend = "soft";
+  run.series = demoSeries();
+  run.analysis = analyzeSeries(run.series);
+  const CompareTable t = buildCompareTable({run}, {"soft"}, {1}, 20, {0, 20});
+  bool sawPsiInf = false, sawBound = false;
+  for (const CompareMetric& m : t.metrics) {
+    if (m.key == "psi_inf" || m.key == "tau") {
+      sawPsiInf = true;
+      EXPECT_TRUE(std::isnan(m.perBackend[0].mean)) << m.key;
+    }
+    if (m.key == "tau_lower_bound") {
+      sawBound = true;
+      EXPECT_GE(m.perBackend[0].mean, 1.0);
+    }
+  }
+  EXPECT_TRUE(sawPsiInf);
+  EXPECT_TRUE(sawBound);
+}
+
+}  // namespace
+}  // namespace rubble::sim
