@@ -10,6 +10,7 @@
 #include "app/options.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/lammps_deck.h"
+#include "sim/io/path_status.h"
 #include "sim/io/scene_io.h"
 #include "sim/world.h"
 
@@ -36,7 +37,9 @@ int execute(const ExportLammpsArgs& a) {
   if (scene->rest.detect)
     std::printf("note: LAMMPS steps every period to its end (rest.detect has no LAMMPS form)\n");
   namespace fs = std::filesystem;
-  if (fs::exists(fs::path(a.out) / sim::kLammpsInput) && !a.force)
+  auto existing = sim::pathKind(a.out + "/" + sim::kLammpsInput);
+  if (!existing) return fail("export-lammps", existing.error());
+  if (*existing != sim::PathKind::Missing && !a.force)
     return fail("export-lammps", "'" + a.out + "' already holds a deck (--force replaces it)",
                 kExitUsage);
   auto world = sim::World::create(*scene);

@@ -11,6 +11,7 @@
 #include "app/options.h"
 #include "sim/io/atomic_file.h"
 #include "sim/io/lammps_deck.h"
+#include "sim/io/path_status.h"
 #include "sim/io/run_import.h"
 
 namespace rubble::app {
@@ -24,9 +25,13 @@ struct ImportArgs {
 
 int execute(const ImportArgs& a) {
   namespace fs = std::filesystem;
-  if (fs::exists(fs::path(a.out) / "series.csv") && !a.force)
+  auto existing = sim::pathKind(a.out + "/series.csv");
+  if (!existing) return fail("import", existing.error());
+  if (*existing != sim::PathKind::Missing && !a.force)
     return fail("import", "'" + a.out + "' already holds a run (--force replaces it)", kExitUsage);
-  const bool deck = fs::is_directory(a.source);
+  auto source = sim::pathKind(a.source);
+  if (!source) return fail("import", source.error());
+  const bool deck = *source == sim::PathKind::Directory;
   std::string frames = a.source, scenePath = a.scene;
   sim::ImportSource src;
   src.backend = a.label.empty() ? (deck ? "lammps" : "import") : a.label;
@@ -34,7 +39,9 @@ int execute(const ImportArgs& a) {
   if (deck) {
     frames = a.source + "/" + sim::kLammpsDump;
     if (scenePath.empty()) scenePath = a.source + "/scene.toml";
-    if (!fs::exists(frames))
+    auto dump = sim::pathKind(frames);
+    if (!dump) return fail("import", dump.error());
+    if (*dump == sim::PathKind::Missing)
       return fail("import",
                   "'" + a.source + "' has no " + sim::kLammpsDump +
                       " (has LAMMPS run the deck? cd there and run lmp -in " + sim::kLammpsInput +

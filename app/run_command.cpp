@@ -51,7 +51,8 @@ void printSeries(const std::vector<sim::SeriesRow>& rows) {
 int execute(const RunArgs& a) {
   sim::RunRequest req;
   req.resume = a.resume;
-  req.force = a.force;
+  req.force = a.force && !a.resume;
+  req.ignoreEstimate = a.force;
   req.quakes = a.quakes;
   req.checkpointSeconds = a.checkpointSeconds;
   req.frames = framePlan(a);
@@ -76,6 +77,10 @@ int execute(const RunArgs& a) {
   hooks.stop = &InterruptGuard::stop();
   hooks.onWarning = [](const std::string& m) {
     std::fprintf(stderr, "rubble run: warning: %s\n", m.c_str());
+  };
+  hooks.onEstimate = [](const sim::RunEstimate& e) {
+    std::printf("%s", e.text().c_str());
+    std::fflush(stdout);
   };
   hooks.onPeriodEnd = [&](const sim::SeriesRow& row, const sim::World& world) {
     if (!bar)
@@ -119,8 +124,9 @@ Action defineRun(CLI::App& app) {
   app.add_option("--out", a->out, "run directory (default runs/<scene name>)");
   auto* resume =
       app.add_flag("--resume", a->resume, "continue the run in --out from its checkpoint");
-  auto* force = app.add_flag("--force", a->force, "replace an existing run in --out");
-  force->excludes(resume);
+  app.add_flag("--force", a->force,
+               "replace an existing run in --out, and run even when the estimate (rubble check) "
+               "exceeds this machine's memory, disk or file-size limit");
   app.add_option("--checkpoint-seconds", a->checkpointSeconds,
                  "wall seconds between checkpoints (default 10)")
       ->check(numberIn(0.0, 1e6));

@@ -16,6 +16,7 @@
 #include "app/options.h"
 #include "app/progress.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/path_status.h"
 #include "sim/io/process_pool.h"
 #include "sim/io/run_loop.h"
 #include "sim/io/scene_io.h"
@@ -74,7 +75,12 @@ int runTask(std::size_t k, const std::string& dir) {
   req.sceneSource = dir + "/" + sim::kSweepSceneFile + " + job " + std::to_string(k);
   req.outDir = sweep->runDir(k);
   req.quakes = sweep->spec.quakes;
-  req.resume = fs::exists(req.outDir + "/checkpoint.bin");
+  auto checkpoint = sim::pathKind(req.outDir + "/checkpoint.bin");
+  if (!checkpoint) {
+    (void)sim::writeJobState(*sweep, k, {sim::JobStatus::Failed, checkpoint.error().message});
+    return fail(checkpoint.error().message, kExitUsage);
+  }
+  req.resume = *checkpoint != sim::PathKind::Missing;
   req.force = !req.resume;  // a directory without a checkpoint holds nothing worth keeping
   req.frames.enabled = sweep->spec.frames;
   std::printf("job %zu (%s): %s %s\n", k, job.id.c_str(), req.resume ? "resuming" : "starting",

@@ -23,6 +23,14 @@ std::string describeStep(const World& w) {
 
 }  // namespace
 
+std::int64_t stepsPerPeriodOf(const SceneDef& scene) {
+  const BackendInfo* backend = findBackend(scene.backend);
+  const double wanted = backend ? backend->timeStep(scene) : scene.dt;
+  // Whole steps per period so that every quake starts on a step boundary.
+  return std::max<std::int64_t>(
+      1, static_cast<std::int64_t>(std::ceil(scene.quake.period / wanted - 1e-9)));
+}
+
 double autoAsteroidRadius(const GrainModel& model, double packingFraction) {
   double area = 0.0;
   for (double r : model.radius) area += r * r;
@@ -149,9 +157,7 @@ World::World(const SceneDef& scene, GrainModel model, GrainState state, std::uni
     rAstRule_ = os.str();
   }
   gain_ = scene_.field.g / rAst_;
-  const double wanted = findBackend(scene_.backend)->timeStep(scene_);
-  // Whole steps per period so that every quake starts on a step boundary.
-  stepsPerPeriod_ = static_cast<std::int64_t>(std::ceil(scene_.quake.period / wanted - 1e-9));
+  stepsPerPeriod_ = stepsPerPeriodOf(scene_);
   dt_ = scene_.quake.period / static_cast<double>(stepsPerPeriod_);
 }
 

@@ -152,6 +152,10 @@ class World {
   StepProfile profile_;
 };
 
+/// Whole steps per period for a scene: ceil(T / dt) with its backend's dt (World::dt() is T over
+/// this, so every quake starts on a step boundary).
+std::int64_t stepsPerPeriodOf(const SceneDef& scene);
+
 /// R_ast by the auto rule: the radius of a disk whose area, at packing fraction φ, holds all
 /// the grains: π R_ast^2 φ = Σ π R_i^2  ⇒  R_ast = sqrt(Σ R_i^2 / φ).
 double autoAsteroidRadius(const GrainModel& model, double packingFraction);

@@ -20,6 +20,7 @@ add_library(rubble_io STATIC
   process_pool.cpp
   report_files.cpp
   run_directory.cpp
+  run_estimate.cpp
   run_import.cpp
   run_lock.cpp
   run_loop.cpp

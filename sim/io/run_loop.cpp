@@ -161,6 +161,17 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
   RunFiles files(req.outDir);
   RunOutcome out;
   auto stopAsked = [&] { return hooks.stop && hooks.stop->load(std::memory_order_relaxed); };
+  // What it will cost, before anything is made: a new run from its scene alone.
+  auto judge = [&](const SceneDef& scene, const FramePlan& plan, std::int64_t rowsDone) -> Status {
+    const RunEstimate estimate = estimateRun(scene, req.quakes, plan, rowsDone);
+    if (hooks.onEstimate) hooks.onEstimate(estimate);
+    const std::string why = whyItDoesNotFit(estimate, probeMachine(req.outDir));
+    if (!why.empty() && !req.ignoreEstimate) return Error{"refusing to run: " + why};
+    if (!why.empty() && hooks.onWarning) hooks.onWarning("--force: " + why);
+    return okStatus();
+  };
+  if (!req.resume)
+    if (Status s = judge(req.scene, req.frames, 0); !s) return s.error();
   // One writer per directory (sim/io/run_lock.h), held until this function returns.
   auto lock = openRunDirectory(req);
   if (!lock) return lock.error();
@@ -203,6 +214,9 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
   // Trajectory frames for pictures and movies: open, afterStep each step, sync before checkpoints.
   FrameRecorder recorder(req.frames, files.trajectory());
   if (Status s = recorder.open(*world, req.resume); !s) return s.error();
+  // A resume is judged with the recording plan its trajectory holds.
+  if (req.resume)
+    if (Status s = judge(world->scene(), recorder.plan(), out.resumedRows); !s) return s.error();
   log.line(recorder.note());
   if (!recorder.warning().empty()) {
     log.line("warning: " + recorder.warning());

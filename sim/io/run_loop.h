@@ -12,6 +12,7 @@
 
 #include "sim/analysis/series.h"
 #include "sim/io/frame_plan.h"
+#include "sim/io/run_estimate.h"
 #include "sim/result.h"
 #include "sim/scene.h"
 #include "sim/step_profile.h"
@@ -28,6 +29,8 @@ struct RunRequest {
   std::int64_t quakes = 50;         ///< quakes to run (total, counting those already done)
   bool resume = false;              ///< continue from outDir/checkpoint.bin
   bool force = false;               ///< replace an existing run directory's files
+  bool ignoreEstimate = false;      ///< run even when the estimate exceeds what the machine
+                                    ///< has (--force; sim/io/run_estimate.h)
   bool sceneMustMatch = false;      ///< on resume, refuse when `scene` differs from the
                                     ///< checkpoint's (compare --resume --set would otherwise
                                     ///< record physics the runs do not have)
@@ -43,6 +46,8 @@ struct RunHooks {
   std::function<void(const SeriesRow& row, const World& world)> onPeriodEnd;
   /// A warning worth showing (a time step close to its limit).
   std::function<void(const std::string& message)> onWarning;
+  /// What the run will cost, before it makes any grain (a resume: once the checkpoint is read).
+  std::function<void(const RunEstimate& estimate)> onEstimate;
   /// Set (e.g. by a signal handler) to stop. Polled before every step, so a run of any size
   /// stops within one step: it keeps the checkpoint of its last period end (writing it if it
   /// is not on disk yet), writes summary.json with status "interrupted" and returns.

@@ -5,6 +5,7 @@
 
 #include "sim/analysis/run_analysis.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/path_status.h"
 #include "sim/io/scene_io.h"
 #include "sim/io/series_csv.h"
 
@@ -37,7 +38,10 @@ const char* jobStatusName(JobStatus s) {
   return "?";
 }
 
-bool isSweepDir(const std::string& dir) { return fs::exists(fs::path(dir) / kSweepSpecFile); }
+bool isSweepDir(const std::string& dir) {
+  auto kind = pathKind(dir + "/" + kSweepSpecFile);  // never throws (sim/io/path_status.h)
+  return kind && *kind == PathKind::File;
+}
 
 Status createSweepDir(const std::string& dir, const std::string& specText,
                       const std::string& baseSceneText, const SweepSpec& spec,

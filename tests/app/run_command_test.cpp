@@ -119,8 +119,8 @@ TEST_F(RunCommand, AFailedRunKeepsTheSeriesAndTheLastPeriodEndCheckpoint) {
 
 namespace {
 
-// Ctrl-C (SIGINT) finishes the current period, checkpoints and exits 130; --resume then ends
-// with exactly the series of an uninterrupted run.
+// Ctrl-C (SIGINT) stops the run before its next step, keeping the last period end's checkpoint, and
+// exits 130; --resume then ends with exactly the series of an uninterrupted run.
 TEST_F(RunCommand, InterruptedRunResumesToTheSameSeries) {
   const std::string a = (dir / "straight").string(), b = (dir / "interrupted").string();
   ASSERT_EQ(rubble("run " + scene + " --quakes 300 --no-frames --out " + a).code, 0);

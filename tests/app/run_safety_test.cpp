@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <chrono>
@@ -169,14 +170,21 @@ TEST_F(RunSafety, ASecondWriterIsRefusedNamingTheFirst) {
 }
 
 // A write that fails (here: a file-size limit stands in for a full disk) exits 1, the code of
-// a failed work, and the checkpoint of the last good period end survives.
+// a failed work, and the checkpoint of the last good period end survives. Without --force the
+// estimate refuses the run before it writes anything (exit 2): its checkpoint would not fit.
 TEST_F(RunSafety, AFailedWriteExitsOneAndKeepsTheCheckpoint) {
   const fs::path out = dir / "run";
   ASSERT_EQ(rubble("run " + scene + " --quakes 2 --no-frames --out " + out.string()).code, 0);
   const std::string checkpoint = slurp(out / "checkpoint.bin");
   ASSERT_GT(checkpoint.size(), 9000u);
-  Ran r = shell("trap '' XFSZ; prlimit --fsize=9000 " + rubble::testing::rubbleBinary() +
-                " run --resume --quakes 4 --checkpoint-seconds 0 --out " + out.string());
+  const std::string limited = "trap '' XFSZ; prlimit --fsize=9000 " +
+                              rubble::testing::rubbleBinary() +
+                              " run --resume --quakes 4 --checkpoint-seconds 0 --out " + out.string();
+  Ran refused = shell(limited);
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_TRUE(has(refused, "past this process's file-size limit")) << refused.output;
+  EXPECT_EQ(slurp(out / "checkpoint.bin"), checkpoint);
+  Ran r = shell(limited + " --force");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_TRUE(has(r, "checkpoint.bin")) << r.output;
   EXPECT_TRUE(has(r, "File too large")) << r.output;
@@ -187,12 +195,14 @@ TEST_F(RunSafety, AFailedWriteExitsOneAndKeepsTheCheckpoint) {
 
 // SIGTERM in the middle of a long period (800 000 steps, several seconds) stops the run
 // within a second: there is no period end yet, so no checkpoint, and summary.json says so.
+// (The signal is sent once trajectory.bin exists: the run is stepping by then.)
 TEST_F(RunSafety, ASignalStopsALongPeriodWithinASecond) {
   const std::string out = (dir / "run").string();
   Ran r = shell(rubble::testing::rubbleBinary() + " run " + scene +
-                " --set quake.period=400 --quakes 1 --no-frames --out " + out +
-                " > /dev/null 2>&1 & pid=$!; sleep 1; kill -TERM $pid; t0=$(date +%s%N); "
-                "wait $pid; echo exit=$?; echo ms=$(( ($(date +%s%N) - t0) / 1000000 ))");
+                " --set quake.period=400 --quakes 1 --out " + out + " > /dev/null 2>&1 & pid=$!; " +
+                "while [ ! -s " + out + "/trajectory.bin ]; do sleep 0.05; done; sleep 0.5; " +
+                "kill -TERM $pid; t0=$(date +%s%N); wait $pid; echo exit=$?; " +
+                "echo ms=$(( ($(date +%s%N) - t0) / 1000000 ))");
   ASSERT_TRUE(has(r, "exit=130")) << r.output;
   const long ms = std::stol(r.output.substr(r.output.find("ms=") + 3));
   EXPECT_LT(ms, 1000) << "stopped " << ms << " ms after SIGTERM";
@@ -202,21 +212,28 @@ TEST_F(RunSafety, ASignalStopsALongPeriodWithinASecond) {
   EXPECT_NE(slurp(fs::path(out) / "log.txt").find("no checkpoint"), std::string::npos);
 }
 
-// SIGTERM in a later period keeps the checkpoint of the last period end; summary.json says
-// "interrupted", and --resume ends with the series of a run never stopped.
+// SIGTERM in a later period keeps the checkpoint of the last period end, written at the stop
+// (with --checkpoint-seconds 1e6 none was written before); summary.json says "interrupted",
+// and --resume ends with the series and frames of a run never stopped. The signal is sent once
+// trajectory.bin holds the frames of two period ends (680 bytes each for 100 grains).
 TEST_F(RunSafety, ASignalKeepsTheLastPeriodEndAndTheSummarySaysInterrupted) {
   const std::string a = (dir / "straight").string(), b = (dir / "stopped").string();
-  const std::string sets = " --set quake.period=40 --quakes 6 --no-frames --out ";
+  const std::string sets = " --set quake.period=40 --quakes 8 --checkpoint-seconds 1000000 --out ";
   ASSERT_EQ(rubble("run " + scene + sets + a).code, 0);
+  const std::string t = b + "/trajectory.bin";
   Ran r = shell(rubble::testing::rubbleBinary() + " run " + scene + sets + b +
-                " > /dev/null 2>&1 & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo exit=$?");
-  ASSERT_TRUE(has(r, "exit=130")) << r.output << "(the run must still be going after 1.5 s)";
+                " > /dev/null 2>&1 & pid=$!; while [ ! -s " + t + " ]; do sleep 0.02; done; " +
+                "h=$(stat -c %s " + t + "); while [ $(stat -c %s " + t +
+                ") -lt $((h + 1360)) ]; do sleep 0.02; done; kill -TERM $pid; wait $pid; "
+                "echo exit=$?");
+  ASSERT_TRUE(has(r, "exit=130")) << r.output << "(the run must still be going)";
   const std::string summary = slurp(fs::path(b) / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
   ASSERT_TRUE(fs::exists(fs::path(b) / "checkpoint.bin"));
-  Ran resumed = rubble("run --resume --quakes 6 --out " + b);
+  Ran resumed = rubble("run --resume --quakes 8 --out " + b);
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_EQ(slurp(fs::path(b) / "series.csv"), slurp(fs::path(a) / "series.csv"));
+  EXPECT_EQ(slurp(fs::path(b) / "trajectory.bin"), slurp(fs::path(a) / "trajectory.bin"));
 }
 
 TEST_F(RunSafety, AFailureInPeriodZeroSaysThereIsNoCheckpoint) {
@@ -236,6 +253,55 @@ TEST_F(RunSafety, ATooSmallRAstIsNamedAsTheCause) {
       rubble("run " + scene + " --set field.r_ast=0.01 --quakes 1 --out " + (dir / "run").string());
   ASSERT_EQ(r.code, 1) << r.output;
   EXPECT_TRUE(has(r, "likely cause: field.r_ast = 0.01")) << r.output;
+}
+
+// A scene of 10^7 grains: `check` says what it costs at once (nothing is made); `run` prints
+// the same before it starts and refuses it when it does not fit (here a 1 GB address-space
+// limit stands in for a small machine), unless --force, which then ends in a message and exit 1,
+// not an abort.
+TEST_F(RunSafety, TenMillionGrainsAreEstimatedAndRefusedWhereTheyDoNotFit) {
+  const std::string huge = (dir / "huge.toml").string();
+  std::ofstream(huge) << "name = \"huge\"\n[grains]\nn_large = 2000000\nn_small = 8000000\n";
+  const auto began = std::chrono::steady_clock::now();
+  Ran r = rubble("check " + huge);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(has(r, "memory  ~6.1 GB")) << r.output;
+  EXPECT_TRUE(has(r, "at 60 MB per frame")) << r.output;
+  EXPECT_TRUE(has(r, "days on one core")) << r.output;
+  EXPECT_LT(seconds, 30.0);
+  const std::string limited = "prlimit --as=1000000000 " + rubble::testing::rubbleBinary();
+  const std::string out = (dir / "run").string();
+  r = shell(limited + " check " + huge);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(has(r, "is available (ulimit -v)")) << r.output;
+  r = shell(limited + " run " + huge + " --out " + out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "memory  ~6.1 GB")) << r.output;  // printed before the refusal
+  EXPECT_TRUE(has(r, "refusing to run: this run does not fit this machine: it needs ~6.1 GB"))
+      << r.output;
+  EXPECT_FALSE(fs::exists(fs::path(out)));
+  r = shell(limited + " run " + huge + " --force --out " + out);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(has(r, "out of memory")) << r.output;
+}
+
+// The memory estimate against a measured run: the peak resident size of a 200 000-grain run
+// (the child's, from getrusage) within 30 % of estimateRun's.
+TEST_F(RunSafety, TheMemoryEstimateHoldsForAMeasuredRun) {
+  const std::string big = (dir / "big.toml").string();
+  std::ofstream(big) << "name = \"big\"\n[grains]\nn_large = 40000\nn_small = 160000\n"
+                        "[quake]\nperiod = 0.02\nduration = 0.002\n";
+  Ran r = rubble("run " + big + " --quakes 1 --no-frames --out " + (dir / "run").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  struct rusage children {};
+  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &children), 0);
+  const double measured = 1024.0 * static_cast<double>(children.ru_maxrss);
+  const std::string line = r.output.substr(r.output.find("memory  ~") + 9);
+  const double estimated = std::stod(line) * (line.find("GB") < line.find('\n') ? 1e9 : 1e6);
+  EXPECT_GT(estimated, 0.7 * measured) << estimated << " estimated, " << measured << " measured";
+  EXPECT_LT(estimated, 1.3 * measured) << estimated << " estimated, " << measured << " measured";
 }
 
 TEST_F(RunSafety, AHugeBadValueIsNotEchoedWhole) {

@@ -15,6 +15,7 @@ rubble_test(sim_unit_tests
     analysis/segregation_fit_test.cpp
     analysis/compare_table_test.cpp
     io/fit_outputs_test.cpp
+    io/run_estimate_test.cpp
     io/series_test.cpp
     snapshot_test.cpp
     io/trajectory_test.cpp
