@@ -17,6 +17,7 @@ add_library(rubble_io STATIC
   lammps_deck.cpp
   number_format.cpp
   path_status.cpp
+  point_table.cpp
   process_pool.cpp
   report_files.cpp
   run_directory.cpp
@@ -29,6 +30,7 @@ add_library(rubble_io STATIC
   series_csv.cpp
   summary.cpp
   sweep_dir.cpp
+  sweep_run.cpp
   sweep_slurm.cpp
   sweep_spec.cpp
   trajectory.cpp

@@ -7,6 +7,7 @@ rubble_test(sim_unit_tests
     io/export_formats_test.cpp
     io/vtk_export_test.cpp
     io/sweep_spec_test.cpp
+    io/point_table_test.cpp
     placement_test.cpp
     random_test.cpp
     observables_test.cpp
@@ -16,6 +17,7 @@ rubble_test(sim_unit_tests
     analysis/compare_table_test.cpp
     io/fit_outputs_test.cpp
     io/run_estimate_test.cpp
+    analysis/lack_of_fit_test.cpp
     io/series_test.cpp
     snapshot_test.cpp
     io/trajectory_test.cpp
