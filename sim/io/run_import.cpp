@@ -154,7 +154,7 @@ Status importRun(const SceneDef& scene, const ImportSource& src, const std::stri
 
   std::string series;
   if (!src.seriesCsv.empty()) {
-    auto rows = parseSeriesCsv(src.seriesCsv, "the series file");
+    auto rows = parseSeriesCsv(src.seriesCsv, "the series file", SeriesRows::AsWritten);
     if (!rows) return rows.error();
     std::vector<SeriesRow> kept;
     for (SeriesRow r : *rows)

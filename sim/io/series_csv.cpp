@@ -11,7 +11,8 @@ constexpr double kMaxWhole = 9.0e15;  // below 2^53: every whole number up to it
 
 }  // namespace
 
-Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source) {
+Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source,
+                                              SeriesRows expected) {
   std::vector<SeriesRow> rows;
   std::istringstream in(text);
   std::string line;
@@ -55,10 +56,10 @@ Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std
     }
     // A series has one row per quake, in order from quake 0: a duplicated, missing or
     // reordered row is damage, not data.
-    const std::int64_t expected = static_cast<std::int64_t>(rows.size());
-    if (row.quake != expected)
+    const auto next = static_cast<std::int64_t>(rows.size());
+    if (expected == SeriesRows::OnePerQuake && row.quake != next)
       return Error{source + ":" + std::to_string(lineNo) + ": quake " + std::to_string(row.quake) +
-                   " where quake " + std::to_string(expected) +
+                   " where quake " + std::to_string(next) +
                    " belongs (one row per quake, in order from 0)"};
     rows.push_back(row);
   }

@@ -14,9 +14,15 @@ namespace rubble::sim {
 std::string seriesHeader();
 /// One CSV line (with trailing newline); integers without a fraction, doubles round-trip exact.
 std::string formatSeriesRow(const SeriesRow& row);
+/// Which rows a series file may hold.
+enum class SeriesRows {
+  OnePerQuake,  ///< a run's series.csv: quakes 0, 1, 2, … in order (anything else is damage)
+  AsWritten,    ///< another program's table in the same columns (LAMMPS): any quakes
+};
 /// Parses a series.csv written by formatSeriesRow (columns matched by header name, so older
 /// files with fewer columns still read); errors name the file and line.
-Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source);
+Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source,
+                                              SeriesRows rows = SeriesRows::OnePerQuake);
 /// The columns as markdown (column, unit, meaning): docs/FORMATS.md.
 std::string seriesColumnsMarkdown();
 
