@@ -56,6 +56,28 @@ TEST(SceneIo, WrongTypeIsAnError) {
   EXPECT_NE(b.error().message.find("soft|box2d"), std::string::npos) << b.error().message;
 }
 
+// Tables and values in the wrong places were once read as nothing: an unknown empty table, a
+// key written as a table and an inline table for a number left the defaults in place silently.
+TEST(SceneIo, MisplacedTablesAreNamedWithTheirLine) {
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  for (const Case& c : {Case{"name = \"x\"\n[foo]\n", "scene.toml:2: unknown table [foo]"},
+                        Case{"[contact.mu]\n", "scene.toml:1: contact.mu is a value"},
+                        Case{"dt = {}\n", "scene.toml:1: dt is a value"},
+                        Case{"[contact]\nmu = {}\n", "scene.toml:2: contact.mu is a value"},
+                        Case{"[grains.n_large]\nx = 1\n", "grains.n_large is a value"},
+                        Case{"[contact]\n[contact.extra]\n", "contact.extra"},
+                        Case{"[grains]\nn_large = [1]\n", "must be an integer"},
+                        Case{"[[quake]]\nperiod = 1.0\n", "quake"}}) {
+    auto s = parseScene(c.text, "scene.toml");
+    ASSERT_FALSE(s) << c.text;
+    EXPECT_NE(s.error().message.find(c.message), std::string::npos)
+        << c.text << "\n" << s.error().message;
+  }
+}
+
 TEST(SceneIo, CrossFieldChecks) {
   EXPECT_FALSE(parseScene("[quake]\nduration = 13.0\n", "s"));
   EXPECT_FALSE(parseScene("[grains]\nlarge_min = 1.5\n", "s"));
