@@ -119,20 +119,24 @@ TEST_F(RunCommand, AFailedRunKeepsTheSeriesAndTheLastPeriodEndCheckpoint) {
 
 namespace {
 
-// Ctrl-C (SIGINT) stops the run before its next step, keeping the last period end's checkpoint, and
-// exits 130; --resume then ends with exactly the series of an uninterrupted run.
+// Ctrl-C (SIGINT) stops the run before its next step, keeping the last period end's checkpoint,
+// and exits 130; --resume then ends with exactly the series of an uninterrupted run. The signal
+// is sent once series.csv is first written (after 1 s of wall time): a SIGINT that comes before
+// the handler is installed is lost (sh starts background jobs with SIGINT ignored), and on a
+// loaded machine the start can take longer than any fixed wait.
 TEST_F(RunCommand, InterruptedRunResumesToTheSameSeries) {
   const std::string a = (dir / "straight").string(), b = (dir / "interrupted").string();
   ASSERT_EQ(rubble("run " + scene + " --quakes 300 --no-frames --out " + a).code, 0);
   const std::string cmd = "sh -c '" + std::string(RUBBLE_BINARY_DIR) + "/rubble run " + scene +
-                          " --quakes 300 --no-frames --out " + b +
-                          " > /dev/null 2>&1 & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; "
-                          "echo exit=$?'";
+                          " --quakes 300 --no-frames --checkpoint-seconds 1 --out " + b +
+                          " > /dev/null 2>&1 & pid=$!; while [ ! -s " + b +
+                          "/series.csv ]; do sleep 0.05; done; sleep 0.5; kill -INT $pid; "
+                          "wait $pid; echo exit=$?'";
   FILE* p = popen(cmd.c_str(), "r");
   char buf[64] = {};
   ASSERT_NE(std::fgets(buf, sizeof buf, p), nullptr);
   pclose(p);
-  ASSERT_EQ(std::string(buf), "exit=130\n") << "the run must still be going after 0.5 s";
+  ASSERT_EQ(std::string(buf), "exit=130\n") << "the run must still be going 0.5 s after quake 0";
   const std::string partial = slurp(fs::path(b) / "series.csv");
   const long rows = std::count(partial.begin(), partial.end(), '\n') - 1;
   EXPECT_GT(rows, 0);
