@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <unistd.h>
+
 #include "sim/io/frame_plan.h"
 #include "sim/io/scene_io.h"
 
@@ -16,7 +18,17 @@ namespace {
 std::atomic<bool> gStop{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
 
+std::atomic<bool> gImmediate{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "read in a signal handler");
+
 void onSignal(int) {
+  if (gImmediate.load()) {
+    // Still setting up (making or reading a pile of any size): nothing is worth keeping yet, and
+    // every file is written so that a kill at any moment leaves it whole (docs/FORMATS.md).
+    static const char msg[] = "\nrubble: interrupted before the first step; nothing to keep\n";
+    (void)!::write(2, msg, sizeof msg - 1);
+    std::_Exit(130);
+  }
   if (gStop.load()) std::_Exit(130);  // second signal: leave now (files stay as last written)
   gStop.store(true);
 }
@@ -97,7 +109,10 @@ InterruptGuard::InterruptGuard() {
   oldTerm_ = std::signal(SIGTERM, onSignal);
 }
 
+void InterruptGuard::exitAtOnce(bool yes) { gImmediate.store(yes); }
+
 InterruptGuard::~InterruptGuard() {
+  gImmediate.store(false);
   std::signal(SIGINT, oldInt_);
   std::signal(SIGTERM, oldTerm_);
 }

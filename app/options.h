@@ -45,6 +45,10 @@ class InterruptGuard {
   static const std::atomic<bool>& stop();
   /// Clears it (the shell returns to its prompt after Ctrl-C).
   static void clear();
+  /// While set, a signal exits at once (130) instead of setting `stop()`: for the setup of a
+  /// run (RunHooks::onStepping ends it), when a pile of 10^7 grains can take longer than a
+  /// second to make or read and there is nothing yet to keep.
+  static void exitAtOnce(bool yes);
 
  private:
   void (*oldInt_)(int) = nullptr;

@@ -72,9 +72,11 @@ int execute(const RunArgs& a) {
     req.outDir = a.out.empty() ? sim::defaultRunDir(scene->name) : a.out;
   }
   InterruptGuard interrupt;
+  InterruptGuard::exitAtOnce(true);  // until the first step: a signal within a second at any size
   std::unique_ptr<Progress> bar;
   sim::RunHooks hooks;
   hooks.stop = &InterruptGuard::stop();
+  hooks.onStepping = [] { InterruptGuard::exitAtOnce(false); };
   hooks.onWarning = [](const std::string& m) {
     std::fprintf(stderr, "rubble run: warning: %s\n", m.c_str());
   };

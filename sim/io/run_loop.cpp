@@ -255,6 +255,7 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
   Status ioError = okStatus();
   // Row 0 is the state after the collapse period; the loop ends with row `quakes`.
   bool done = !series.empty() && series.rows().back().quake >= req.quakes;
+  if (hooks.onStepping) hooks.onStepping();
   while (!done) {
     // One relaxed load per step: a signal stops a run of any size within one step.
     if (stopAsked()) {

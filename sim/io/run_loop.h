@@ -48,6 +48,9 @@ struct RunHooks {
   std::function<void(const std::string& message)> onWarning;
   /// What the run will cost, before it makes any grain (a resume: once the checkpoint is read).
   std::function<void(const RunEstimate& estimate)> onEstimate;
+  /// Right before the first step, when the setup (making or reading the pile, the checks, the
+  /// files) is done: from here on `stop` is polled.
+  std::function<void()> onStepping;
   /// Set (e.g. by a signal handler) to stop. Polled before every step, so a run of any size
   /// stops within one step: it keeps the checkpoint of its last period end (writing it if it
   /// is not on disk yet), writes summary.json with status "interrupted" and returns.

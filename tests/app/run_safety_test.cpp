@@ -212,6 +212,22 @@ TEST_F(RunSafety, ASignalStopsALongPeriodWithinASecond) {
   EXPECT_NE(slurp(fs::path(out) / "log.txt").find("no checkpoint"), std::string::npos);
 }
 
+// SIGTERM while a pile of 10^6 grains is still being made (a few seconds before its first step;
+// once it took as long to stop) ends the run within a second too: nothing is worth keeping yet.
+TEST_F(RunSafety, ASignalDuringTheSetupOfAHugePileStopsWithinASecond) {
+  const std::string huge = (dir / "huge.toml").string();
+  std::ofstream(huge) << "name = \"huge\"\n[grains]\nn_large = 200000\nn_small = 800000\n";
+  const std::string out = (dir / "run").string();
+  Ran r = shell(rubble::testing::rubbleBinary() + " run " + huge + " --quakes 1 --no-frames --out " +
+                out + " > " + (dir / "log").string() + " 2>&1 & pid=$!; sleep 0.3; " +
+                "kill -TERM $pid; t0=$(date +%s%N); wait $pid; echo exit=$?; " +
+                "echo ms=$(( ($(date +%s%N) - t0) / 1000000 ))");
+  ASSERT_TRUE(has(r, "exit=130")) << r.output << slurp(dir / "log");
+  const long ms = std::stol(r.output.substr(r.output.find("ms=") + 3));
+  EXPECT_LT(ms, 1000) << "stopped " << ms << " ms after SIGTERM\n" << slurp(dir / "log");
+  EXPECT_FALSE(fs::exists(fs::path(out) / "checkpoint.bin"));
+}
+
 // SIGTERM in a later period keeps the checkpoint of the last period end, written at the stop
 // (with --checkpoint-seconds 1e6 none was written before); summary.json says "interrupted",
 // and --resume ends with the series and frames of a run never stopped. The signal is sent once
