@@ -18,6 +18,7 @@ option(RUBBLE_WITH_BOX2D "Build the Box2D cross-check backend (needs libbox2d-de
 option(RUBBLE_WITH_RENDER "Build the OSMesa renderer and picture commands" ON)
 option(RUBBLE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RUBBLE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(RUBBLE_FUZZ "Build only the libFuzzer targets, sanitized (clang; scripts/fuzz.sh)" OFF)
 
 # Determinism (docs/ARCHITECTURE.md, "Rules"): no FMA contraction, no fast-math; same bits on every x86-64.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
@@ -56,6 +57,21 @@ function(rubble_expose_headers target dir)
 endfunction()
 
 enable_testing()
+
+if(RUBBLE_FUZZ)
+  # The fuzz build (docs/RELIABILITY.md): the libraries under the targets instrumented for
+  # libFuzzer's coverage and checked by ASan and UBSan, asserts on, nothing else built.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RUBBLE_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  set(RUBBLE_WITH_RENDER OFF)
+  add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined
+                      -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(sim)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(sim)
 add_subdirectory(render)

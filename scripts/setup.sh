@@ -15,6 +15,7 @@ packages=(
   slurm-wlm munge                              # tests -L slurm: a one-node cluster (scripts/slurm)
   python3-ase python3-paraview paraview xvfb   # exports read by ASE and ParaView (tests)
   lammps openmpi-bin                           # export-lammps decks run by LAMMPS (tests, bench)
+  clang libclang-rt-14-dev                     # tests -L fuzz: libFuzzer targets (scripts/fuzz.sh)
 )
 
 missing=()

@@ -47,3 +47,6 @@ add_subdirectory(exports)
 
 # `rubble sweep` with a local pool.
 add_subdirectory(sweep)
+
+# libFuzzer campaigns, a few seconds per target (label fuzz; the targets build in build/fuzz).
+add_subdirectory(fuzz)

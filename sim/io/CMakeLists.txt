@@ -37,6 +37,12 @@ add_library(rubble_io STATIC
   vtk_export.cpp
 )
 rubble_expose_headers(rubble_io sim/io)
-target_link_libraries(rubble_io PUBLIC rubble_analysis nlohmann_json::nlohmann_json
-                      PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(rubble_io PUBLIC rubble_analysis nlohmann_json::nlohmann_json)
+if(RUBBLE_FUZZ)
+  # toml++ compiled in (its header-only mode), so that the fuzzer's coverage and the sanitizers
+  # reach into the TOML parser too, not only into what rubble does with its results.
+  target_compile_definitions(rubble_io PRIVATE TOML_HEADER_ONLY=1 RUBBLE_FUZZ_TOML)
+else()
+  target_link_libraries(rubble_io PRIVATE tomlplusplus::tomlplusplus)
+endif()
 target_compile_definitions(rubble_io PRIVATE RUBBLE_VERSION="${PROJECT_VERSION}")

@@ -2,7 +2,16 @@
 
 #include <cstdio>
 
+#ifdef RUBBLE_FUZZ_TOML
+// The fuzz build compiles toml++ in (sim/io/CMakeLists.txt) the way Debian builds the library
+// rubble links: without its debug asserts, whose preconditions malformed input breaks before
+// toml++ reports it as a parse error anyway (e.g. "[[[[}": upstream marzer/tomlplusplus#301).
+// What is undefined behaviour there too (an "unreachable" reached) is still caught by UBSan.
+#define TOML_ASSERT(expr) static_cast<void>(0)
+#endif
 #include <toml++/toml.h>
+
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -178,9 +187,98 @@ Status readTable(const toml::table& table, const std::string& prefix, SceneDef& 
   return okStatus();
 }
 
+// Text that toml++ 3.3 (Debian 12's, which rubble links) reaches undefined behaviour on, found
+// by tests/fuzz/scene_fuzz.cpp and refused here first, with its line: a character outside ASCII
+// where only ASCII may stand (outside strings and comments: upstream marzer/tomlplusplus#295 and
+// #190, an "unreachable" in its whitespace lookup), and a table header that does not start with a
+// key ("[.a]", "[&", "[[[1]]]": #294, #301). Both are invalid TOML anyway.
+Status screenToml(std::string_view t, std::string_view source) {
+  enum class In { Text, Comment, Basic, Literal, MlBasic, MlLiteral } in = In::Text;
+  int line = 1;
+  bool lineStart = true;  // only blanks since the line began (outside strings)
+  auto bad = [&](const std::string& what) {
+    return Error{std::string(source) + ":" + std::to_string(line) + ": not valid TOML: " + what};
+  };
+  auto at = [&](std::size_t i) { return i < t.size() ? t[i] : '\0'; };
+  auto keyStart = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '"' ||
+           c == '\'';
+  };
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    if (c == '\n') {
+      ++line;
+      if (in == In::Text || in == In::Comment || in == In::Basic || in == In::Literal) {
+        in = In::Text;
+        lineStart = true;
+      }
+      continue;
+    }
+    switch (in) {
+      case In::Comment:
+        break;
+      case In::Text:
+        if (static_cast<unsigned char>(c) >= 0x80)
+          return bad("a character outside ASCII outside a string or comment");
+        if (c == '#') {
+          in = In::Comment;
+        } else if (c == '"' || c == '\'') {
+          const bool triple = at(i + 1) == c && at(i + 2) == c;
+          in = c == '"' ? (triple ? In::MlBasic : In::Basic) : (triple ? In::MlLiteral : In::Literal);
+          if (triple) i += 2;
+        } else if (c == '[' && lineStart) {
+          std::size_t j = i + 1;
+          if (at(j) == '[') ++j;
+          while (at(j) == ' ' || at(j) == '\t') ++j;
+          if (!keyStart(at(j))) return bad("a table header must start with a key");
+        }
+        if (c != ' ' && c != '\t' && c != '\r') lineStart = false;
+        break;
+      case In::Basic:
+      case In::MlBasic:
+        if (c == '\\') {
+          // A line-ending backslash trims the blanks and newlines after it; what follows them
+          // must not be outside ASCII (#190).
+          std::size_t j = i + 1;
+          bool ending = false;
+          while (at(j) == ' ' || at(j) == '\t' || at(j) == '\r' || at(j) == '\n') {
+            ending = ending || at(j) == '\n';
+            ++j;
+          }
+          if (in == In::MlBasic && ending && static_cast<unsigned char>(at(j)) >= 0x80)
+            return bad("a character outside ASCII right after a line-ending backslash");
+          if (at(i + 1) != '\n') ++i;  // the escaped character (a newline is counted above)
+        } else if (c == '"') {
+          if (in == In::Basic) {
+            in = In::Text;
+          } else if (at(i + 1) == '"' && at(i + 2) == '"') {
+            in = In::Text;
+            i += 2;
+          }
+        }
+        break;
+      case In::Literal:
+        if (c == '\'') in = In::Text;
+        break;
+      case In::MlLiteral:
+        if (c == '\'' && at(i + 1) == '\'' && at(i + 2) == '\'') {
+          in = In::Text;
+          i += 2;
+        }
+        break;
+    }
+  }
+  return okStatus();
+}
+
 }  // namespace
 
+Status screenTomlText(std::string_view text, std::string_view source) {
+  return screenToml(text, source);
+}
+
 Result<SceneDef> parseScene(std::string_view text, std::string_view source) {
+  if (Status s = screenToml(text, source); !s) return s.error();
   toml::table table;
   try {
     table = toml::parse(text, source);
@@ -213,9 +311,15 @@ Status applyOverride(SceneDef& scene, std::string_view assignment) {
   const Param* p = findParam(key.c_str());
   if (!p) return Error{"--set: unknown key '" + abbreviate(key) + "' (rubble keys lists them)"};
   toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
+  bool isToml = false;
+  if (const std::string line = "v = " + value; screenToml(line, "--set")) {
+    try {
+      parsed = toml::parse(line);
+      isToml = true;
+    } catch (const toml::parse_error&) {
+    }
+  }
+  if (!isToml) {
     // A bare word is a string (--set backend=box2d), if it is printable text: control bytes or
     // broken UTF-8 would be written into scene.toml and the checkpoint, which could then never
     // be read back.

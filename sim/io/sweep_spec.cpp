@@ -1,5 +1,12 @@
 #include "sim/io/sweep_spec.h"
 
+#ifdef RUBBLE_FUZZ_TOML
+// The fuzz build compiles toml++ in (sim/io/CMakeLists.txt) the way Debian builds the library
+// rubble links: without its debug asserts, whose preconditions malformed input breaks before
+// toml++ reports it as a parse error anyway (e.g. "[[[[}": upstream marzer/tomlplusplus#301).
+// What is undefined behaviour there too (an "unreachable" reached) is still caught by UBSan.
+#define TOML_ASSERT(expr) static_cast<void>(0)
+#endif
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -53,6 +60,7 @@ std::string safe(const std::string& s) {
 }  // namespace
 
 Result<SweepSpec> parseSweepSpec(std::string_view text, const std::string& source) {
+  if (Status s = screenTomlText(text, source); !s) return s.error();
   toml::table table;
   try {
     table = toml::parse(text, source);

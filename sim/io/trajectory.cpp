@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -132,6 +133,7 @@ Result<std::uint64_t> decodeHeader(int fd, const std::string& path, TrajectoryHe
 
 // Scans records from `offset`; lists complete ones, stops at the first torn or foreign one.
 void scanFrames(int fd, std::uint64_t offset, std::uint64_t fileSize, std::uint64_t n,
+                std::int64_t stepsPerPeriod,
                 std::vector<FrameInfo>& frames, std::uint64_t& validEnd) {
   validEnd = offset;
   FrameRecordHead head;
@@ -146,6 +148,11 @@ void scanFrames(int fd, std::uint64_t offset, std::uint64_t fileSize, std::uint6
         !std::isfinite(head.y0) || !std::isfinite(head.scale) || head.scale < 0.0 ||
         !std::isfinite(head.x0 + 65535.0 * head.scale) ||
         !std::isfinite(head.y0 + 65535.0 * head.scale))
+      break;
+    // Nor is a clock outside its period, or one whose absolute step, quake * steps per period
+    // + step (export_formats.h), is past int64 (a fuzzed quake of -3.5e18 overflowed it).
+    if (head.quake < 0 || head.stepInPeriod < 0 || head.stepInPeriod > stepsPerPeriod ||
+        head.quake > (std::numeric_limits<std::int64_t>::max() - stepsPerPeriod) / stepsPerPeriod)
       break;
     FrameInfo f;
     f.quake = head.quake;
@@ -348,7 +355,8 @@ Result<TrajectoryReader> TrajectoryReader::open(const std::string& path) {
   if (!first) return first.error();
   r.headerBytes_ = *first;
   const std::uint64_t size = fileSizeOf(r.fd_.get());
-  scanFrames(r.fd_.get(), r.headerBytes_, size, r.header_.size(), r.frames_, r.validBytes_);
+  scanFrames(r.fd_.get(), r.headerBytes_, size, r.header_.size(), r.header_.stepsPerPeriod,
+             r.frames_, r.validBytes_);
   // A kill leaves at worst one torn record; one whose bytes never reached the disk whole
   // fails its checksum and is dropped the same way.
   std::string bytes;

@@ -78,6 +78,39 @@ TEST(SceneIo, MisplacedTablesAreNamedWithTheirLine) {
   }
 }
 
+// Text on which the toml++ rubble links (3.3) reaches undefined behaviour (found by
+// tests/fuzz/scene_fuzz.cpp; upstream marzer/tomlplusplus#294, #295, #301): refused first, with
+// its line. Non-ASCII text inside strings and comments stays fine.
+TEST(SceneIo, TextTomlMishandlesIsRefusedWithItsLine) {
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  for (const Case& c :
+       {Case{"name = \"x\"\n[.0, 100.0]\n", "scene.toml:2: not valid TOML: a table header"},
+        Case{"[.a]\n", "scene.toml:1: not valid TOML: a table header"},
+        Case{"[&\n", "scene.toml:1: not valid TOML: a table header"},
+        Case{"[[[1]]]\n", "scene.toml:1: not valid TOML: a table header"},
+        Case{"[[=\n", "scene.toml:1: not valid TOML: a table header"},
+        Case{"\n\xcc\xaa\n", "scene.toml:2: not valid TOML: a character outside ASCII"},
+        Case{"name = \"x\" \xef\xb8\x80\n", "scene.toml:1: not valid TOML: a character outside"},
+        Case{"name = \"\"\"\\\n\xc2\xa7\"\"\"\n", "scene.toml:1: not valid TOML: a character outside"}}) {
+    auto s = parseScene(c.text, "scene.toml");
+    ASSERT_FALSE(s) << c.text;
+    EXPECT_NE(s.error().message.find(c.message), std::string::npos)
+        << c.text << "\n" << s.error().message;
+  }
+  auto fine = parseScene(
+      "# café\nname = \"naïve ☃\" # ünïcode\n[contact] # [.x]\nmu = 0.5\n"
+      "[grains]\nn_large = 20\n",
+      "scene.toml");
+  ASSERT_TRUE(fine) << fine.error().message;
+  EXPECT_EQ(fine->name, "naïve ☃");
+  auto multi = parseScene("name = \"\"\"a\n[.b\n\xc3\xa9\"\"\"\n[quake]\nperiod = 2.0\n", "s");
+  ASSERT_TRUE(multi) << multi.error().message;
+  EXPECT_EQ(multi->quake.period, 2.0);
+}
+
 TEST(SceneIo, CrossFieldChecks) {
   EXPECT_FALSE(parseScene("[quake]\nduration = 13.0\n", "s"));
   EXPECT_FALSE(parseScene("[grains]\nlarge_min = 1.5\n", "s"));

@@ -208,6 +208,30 @@ TEST_F(Trajectory, ADamagedLastFrameIsDroppedAndADamagedMiddleFrameIsAnError) {
   EXPECT_FALSE(TrajectoryWriter::resume(path, 4, 25000));  // cannot continue past damage
 }
 
+// Records whose checksums hold but whose clock no run writes (found by tests/fuzz: a quake of
+// -3.5e18 overflowed the absolute step, quake * steps per period + step) end the readable frames.
+TEST_F(Trajectory, AClockNoRunWritesEndsTheReadableFrames) {
+  const TrajectoryHeader h = header(10);
+  for (auto [quake, step] : {std::pair<std::int64_t, std::int64_t>{-3458764513820540927, 25000},
+                             {-1, 25000},
+                             {2, 25001},
+                             {std::int64_t{1} << 50, 25000}}) {
+    {
+      auto w = TrajectoryWriter::create(path, h);
+      ASSERT_TRUE(w);
+      ASSERT_TRUE(w->append(frame(h, 0, 25000)));
+      Snapshot bad = frame(h, 1, 25000);
+      bad.quake = quake;
+      bad.stepInPeriod = step;
+      ASSERT_TRUE(w->append(bad));
+      ASSERT_TRUE(w->append(frame(h, 2, 25000)));
+    }
+    auto r = TrajectoryReader::open(path);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_EQ(r->frames().size(), 1u) << quake << " " << step;
+  }
+}
+
 TEST_F(Trajectory, ADamagedHeaderOrAForeignFileIsAnError) {
   const TrajectoryHeader h = header(20);
   ASSERT_TRUE(TrajectoryWriter::create(path, h));
