@@ -214,12 +214,15 @@ TEST_F(RunSafety, ASignalStopsALongPeriodWithinASecond) {
 
 // SIGTERM while a pile of 10^6 grains is still being made (a few seconds before its first step;
 // once it took as long to stop) ends the run within a second too: nothing is worth keeping yet.
+// The signal is sent once the estimate is printed (the handler is in place by then).
 TEST_F(RunSafety, ASignalDuringTheSetupOfAHugePileStopsWithinASecond) {
   const std::string huge = (dir / "huge.toml").string();
   std::ofstream(huge) << "name = \"huge\"\n[grains]\nn_large = 200000\nn_small = 800000\n";
   const std::string out = (dir / "run").string();
   Ran r = shell(rubble::testing::rubbleBinary() + " run " + huge + " --quakes 1 --no-frames --out " +
-                out + " > " + (dir / "log").string() + " 2>&1 & pid=$!; sleep 0.3; " +
+                out + " > " + (dir / "log").string() + " 2>&1 & pid=$!; " +
+                "until grep -q 'estimate for' " + (dir / "log").string() +
+                "; do sleep 0.01; done; sleep 0.1; " +
                 "kill -TERM $pid; t0=$(date +%s%N); wait $pid; echo exit=$?; " +
                 "echo ms=$(( ($(date +%s%N) - t0) / 1000000 ))");
   ASSERT_TRUE(has(r, "exit=130")) << r.output << slurp(dir / "log");
