@@ -42,9 +42,9 @@ sim::Result<std::vector<std::string>> runDirs(const std::vector<std::string>& ar
 
 int execute(const ReportArgs& a) {
   auto dirs = runDirs(a.runs);
-  if (!dirs) return fail("report", dirs.error().message, kExitUsage);
+  if (!dirs) return fail("report", dirs.error());
   auto runs = sim::loadRuns(*dirs);
-  if (!runs) return fail("report", runs.error().message, kExitUsage);
+  if (!runs) return fail("report", runs.error());
   auto r = render::plot::writeReport(*runs, a.out);
   if (!r) return fail("report", r.error().message, kExitFailure);
   for (const std::string& s : r->skipped) std::printf("skipped %s\n", s.c_str());

@@ -7,6 +7,7 @@
 #include "app/command.h"
 #include "app/options.h"
 #include "app/progress.h"
+#include "sim/io/run_directory.h"
 #include "sim/io/run_loop.h"
 #include "sim/world.h"
 
@@ -51,7 +52,8 @@ void printSeries(const std::vector<sim::SeriesRow>& rows) {
 int execute(const RunArgs& a) {
   sim::RunRequest req;
   req.resume = a.resume;
-  req.force = a.force;
+  req.force = a.force && !a.resume;
+  req.ignoreEstimate = a.force;
   req.quakes = a.quakes;
   req.checkpointSeconds = a.checkpointSeconds;
   req.frames = framePlan(a);
@@ -71,14 +73,20 @@ int execute(const RunArgs& a) {
     if (!scene) return fail("run", scene.error().message, kExitUsage);
     req.scene = *scene;
     req.sceneSource = a.scene.path;
-    req.outDir = a.out.empty() ? "runs/" + scene->name : a.out;
+    req.outDir = a.out.empty() ? sim::defaultRunDir(scene->name) : a.out;
   }
   InterruptGuard interrupt;
+  InterruptGuard::exitAtOnce(true);  // until the first step: a signal within a second at any size
   std::unique_ptr<Progress> bar;
   sim::RunHooks hooks;
   hooks.stop = &InterruptGuard::stop();
+  hooks.onStepping = [] { InterruptGuard::exitAtOnce(false); };
   hooks.onWarning = [](const std::string& m) {
     std::fprintf(stderr, "rubble run: warning: %s\n", m.c_str());
+  };
+  hooks.onEstimate = [](const sim::RunEstimate& e) {
+    std::printf("%s", e.text().c_str());
+    std::fflush(stdout);
   };
   hooks.onPeriodEnd = [&](const sim::SeriesRow& row, const sim::World& world) {
     if (!bar)
@@ -89,7 +97,7 @@ int execute(const RunArgs& a) {
   };
   auto out = sim::executeRun(req, hooks);
   if (bar) bar->finish();
-  if (!out) return fail("run", out.error().message, kExitUsage);
+  if (!out) return fail("run", out.error());
   printSeries(out->series);
   std::printf("%s: %lld steps in %.2f s wall (%.2f us/step); files in %s\n",
               out->completed ? "completed" : (out->interrupted ? "interrupted" : "stopped"),
@@ -122,8 +130,9 @@ Action defineRun(CLI::App& app) {
   app.add_option("--out", a->out, "run directory (default runs/<scene name>)");
   auto* resume =
       app.add_flag("--resume", a->resume, "continue the run in --out from its checkpoint");
-  auto* force = app.add_flag("--force", a->force, "replace an existing run in --out");
-  force->excludes(resume);
+  app.add_flag("--force", a->force,
+               "replace an existing run in --out, and run even when the estimate (rubble check) "
+               "exceeds this machine's memory, disk or file-size limit");
   app.add_option("--checkpoint-seconds", a->checkpointSeconds,
                  "wall seconds between checkpoints (default 10)")
       ->check(numberIn(0.0, 1e6));

@@ -2,13 +2,23 @@
 
 #include <cstdio>
 
+#ifdef RUBBLE_FUZZ_TOML
+// The fuzz build compiles toml++ in (sim/io/CMakeLists.txt) the way Debian builds the library
+// rubble links: without its debug asserts, whose preconditions malformed input breaks before
+// toml++ reports it as a parse error anyway (e.g. "[[[[}": upstream marzer/tomlplusplus#301).
+// What is undefined behaviour there too (an "unreachable" reached) is still caught by UBSan.
+#define TOML_ASSERT(expr) static_cast<void>(0)
+#endif
 #include <toml++/toml.h>
+
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
+#include "sim/io/atomic_file.h"
 #include "sim/io/scene_params.h"
 
 namespace rubble::sim {
@@ -23,11 +33,27 @@ std::string formatNumber(double v) {
   return s;
 }
 
+// A TOML basic string that reads back as `v`: quotes, backslashes and every control character
+// escaped (TOML forbids them raw; a name with a newline once made an unresumable checkpoint).
 std::string quoted(const std::string& v) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
   std::string out = "\"";
   for (char c : v) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      out += "\\u00";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }
@@ -43,10 +69,32 @@ std::string where(std::string_view source, const toml::node& node) {
   return os.str();
 }
 
+// The value as the message quotes it (abbreviated: a 100 kB value is not echoed whole).
 std::string valueText(const toml::node& node) {
   std::ostringstream os;
   node.visit([&](auto&& v) { os << v; });
-  return os.str();
+  return abbreviate(os.str());
+}
+
+// True when some key lives under `prefix` ("grains" for grains.n_large): a table of that name
+// is a section of the scene.
+bool isSection(const std::string& prefix) {
+  for (const Param& p : sceneParams())
+    if (std::string_view(p.key).starts_with(prefix + ".")) return true;
+  return false;
+}
+
+std::string sectionNames() {
+  std::string names;
+  for (const Param& p : sceneParams()) {
+    const std::string_view key = p.key;
+    const auto dot = key.find('.');
+    if (dot == std::string_view::npos) continue;
+    const std::string section(key.substr(0, dot));
+    if (names.find("[" + section + "]") == std::string::npos)
+      names += (names.empty() ? "[" : ", [") + section + "]";
+  }
+  return names;
 }
 
 // Assigns one TOML value to the parameter, checking type and range.
@@ -111,20 +159,26 @@ Status readTable(const toml::table& table, const std::string& prefix, SceneDef& 
   for (auto&& [k, node] : table) {
     const std::string key =
         prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const Param* p = findParam(key.c_str());
+    const std::string at = where(source, node);
     if (const toml::table* sub = node.as_table()) {
+      // A table is a section or nothing: [contact.mu] and dt = {} would otherwise be read as
+      // empty sections and leave the key at its default without a word.
+      if (p) return Error{at + ": " + key + " is a value (" + p->doc + "), not a table"};
+      if (!isSection(key))
+        return Error{at + ": unknown table [" + abbreviate(key) + "] (the tables are " +
+                     sectionNames() + ")"};
       Status s = readTable(*sub, key, scene, source);
       if (!s) return s;
       continue;
     }
-    const Param* p = findParam(key.c_str());
-    const std::string at = where(source, node);
     if (!p) {
       std::string known;
       for (const Param& q : sceneParams()) {
         const std::string qk = q.key;
         if (qk.rfind(prefix, 0) == 0) known += (known.empty() ? "" : ", ") + qk;
       }
-      return Error{at + ": unknown key '" + key + "'" +
+      return Error{at + ": unknown key '" + abbreviate(key) + "'" +
                    (known.empty() ? "" : " (keys here: " + known + ")")};
     }
     Status s = assign(*p, node, scene, at);
@@ -133,9 +187,98 @@ Status readTable(const toml::table& table, const std::string& prefix, SceneDef& 
   return okStatus();
 }
 
+// Text that toml++ 3.3 (Debian 12's, which rubble links) reaches undefined behaviour on, found
+// by tests/fuzz/scene_fuzz.cpp and refused here first, with its line: a character outside ASCII
+// where only ASCII may stand (outside strings and comments: upstream marzer/tomlplusplus#295 and
+// #190, an "unreachable" in its whitespace lookup), and a table header that does not start with a
+// key ("[.a]", "[&", "[[[1]]]": #294, #301). Both are invalid TOML anyway.
+Status screenToml(std::string_view t, std::string_view source) {
+  enum class In { Text, Comment, Basic, Literal, MlBasic, MlLiteral } in = In::Text;
+  int line = 1;
+  bool lineStart = true;  // only blanks since the line began (outside strings)
+  auto bad = [&](const std::string& what) {
+    return Error{std::string(source) + ":" + std::to_string(line) + ": not valid TOML: " + what};
+  };
+  auto at = [&](std::size_t i) { return i < t.size() ? t[i] : '\0'; };
+  auto keyStart = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '"' ||
+           c == '\'';
+  };
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    if (c == '\n') {
+      ++line;
+      if (in == In::Text || in == In::Comment || in == In::Basic || in == In::Literal) {
+        in = In::Text;
+        lineStart = true;
+      }
+      continue;
+    }
+    switch (in) {
+      case In::Comment:
+        break;
+      case In::Text:
+        if (static_cast<unsigned char>(c) >= 0x80)
+          return bad("a character outside ASCII outside a string or comment");
+        if (c == '#') {
+          in = In::Comment;
+        } else if (c == '"' || c == '\'') {
+          const bool triple = at(i + 1) == c && at(i + 2) == c;
+          in = c == '"' ? (triple ? In::MlBasic : In::Basic) : (triple ? In::MlLiteral : In::Literal);
+          if (triple) i += 2;
+        } else if (c == '[' && lineStart) {
+          std::size_t j = i + 1;
+          if (at(j) == '[') ++j;
+          while (at(j) == ' ' || at(j) == '\t') ++j;
+          if (!keyStart(at(j))) return bad("a table header must start with a key");
+        }
+        if (c != ' ' && c != '\t' && c != '\r') lineStart = false;
+        break;
+      case In::Basic:
+      case In::MlBasic:
+        if (c == '\\') {
+          // A line-ending backslash trims the blanks and newlines after it; what follows them
+          // must not be outside ASCII (#190).
+          std::size_t j = i + 1;
+          bool ending = false;
+          while (at(j) == ' ' || at(j) == '\t' || at(j) == '\r' || at(j) == '\n') {
+            ending = ending || at(j) == '\n';
+            ++j;
+          }
+          if (in == In::MlBasic && ending && static_cast<unsigned char>(at(j)) >= 0x80)
+            return bad("a character outside ASCII right after a line-ending backslash");
+          if (at(i + 1) != '\n') ++i;  // the escaped character (a newline is counted above)
+        } else if (c == '"') {
+          if (in == In::Basic) {
+            in = In::Text;
+          } else if (at(i + 1) == '"' && at(i + 2) == '"') {
+            in = In::Text;
+            i += 2;
+          }
+        }
+        break;
+      case In::Literal:
+        if (c == '\'') in = In::Text;
+        break;
+      case In::MlLiteral:
+        if (c == '\'' && at(i + 1) == '\'' && at(i + 2) == '\'') {
+          in = In::Text;
+          i += 2;
+        }
+        break;
+    }
+  }
+  return okStatus();
+}
+
 }  // namespace
 
+Status screenTomlText(std::string_view text, std::string_view source) {
+  return screenToml(text, source);
+}
+
 Result<SceneDef> parseScene(std::string_view text, std::string_view source) {
+  if (Status s = screenToml(text, source); !s) return s.error();
   toml::table table;
   try {
     table = toml::parse(text, source);
@@ -153,26 +296,38 @@ Result<SceneDef> parseScene(std::string_view text, std::string_view source) {
 }
 
 Result<SceneDef> loadScene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{"cannot read scene file '" + path + "': " + std::strerror(errno)};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScene(text.str(), path);
+  constexpr std::size_t kMaxSceneBytes = 1 << 20;  // a resolved scene is ~4 kB
+  auto text = readFile(path, kMaxSceneBytes);
+  if (!text) return Error{"scene file: " + text.error().message};
+  return parseScene(*text, path);
 }
 
 Status applyOverride(SceneDef& scene, std::string_view assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)
-    return Error{"--set '" + std::string(assignment) + "' must have the form section.key=value"};
+    return Error{"--set '" + abbreviate(assignment) + "' must have the form section.key=value"};
   const std::string key(assignment.substr(0, eq));
   const std::string value(assignment.substr(eq + 1));
   const Param* p = findParam(key.c_str());
-  if (!p) return Error{"--set: unknown key '" + key + "' (rubble keys lists them)"};
+  if (!p) return Error{"--set: unknown key '" + abbreviate(key) + "' (rubble keys lists them)"};
   toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
-    parsed = toml::table{{"v", value}};  // a bare word is a string: --set backend=box2d
+  bool isToml = false;
+  if (const std::string line = "v = " + value; screenToml(line, "--set")) {
+    try {
+      parsed = toml::parse(line);
+      isToml = true;
+    } catch (const toml::parse_error&) {
+    }
+  }
+  if (!isToml) {
+    // A bare word is a string (--set backend=box2d), if it is printable text: control bytes or
+    // broken UTF-8 would be written into scene.toml and the checkpoint, which could then never
+    // be read back.
+    for (char c : value)
+      if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
+        return Error{"--set " + key + ": '" + abbreviate(value) +
+                     "' is not a TOML value (quote a string: --set " + key + "='\"text\"')"};
+    parsed = toml::table{{"v", value}};
   }
   SceneDef trial = scene;
   Status s = assign(*p, *parsed.get("v"), trial, "--set");
@@ -251,6 +406,27 @@ std::string formatScene(const SceneDef& scene) {
     os << "\n";
   }
   return os.str();
+}
+
+std::vector<SceneDifference> sceneDifferences(const SceneDef& a, const SceneDef& b) {
+  SceneDef ca = a, cb = b;  // Param::ref wants mutable scenes; nothing is written through them
+  std::vector<SceneDifference> out;
+  for (const Param& p : sceneParams()) {
+    std::string va = formatParamValue(p, ca), vb = formatParamValue(p, cb);
+    if (va != vb) out.push_back({p.key, std::move(va), std::move(vb)});
+  }
+  return out;
+}
+
+std::string describeDifferences(const std::vector<SceneDifference>& d, const std::string& a,
+                                const std::string& b) {
+  constexpr std::size_t kShown = 4;
+  std::string text;
+  for (std::size_t k = 0; k < d.size() && k < kShown; ++k)
+    text += (k ? "; " : "") + d[k].key + " = " + abbreviate(d[k].first) + " in " + a + ", " +
+            abbreviate(d[k].second) + " in " + b;
+  if (d.size() > kShown) text += "; and " + std::to_string(d.size() - kShown) + " more";
+  return text;
 }
 
 std::vector<std::string> sceneKeys() {

@@ -3,15 +3,14 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 
 #include "sim/io/atomic_file.h"
+#include "sim/io/path_status.h"
 #include "sim/io/scene_io.h"
 
 namespace rubble::sim {
 
-namespace fs = std::filesystem;
 
 Result<SweepDir> prepareSweep(const std::string& specPath, const std::string& dir, bool resume,
                               bool force, std::string& note) {
@@ -81,7 +80,9 @@ Result<TaskOutcome> runSweepTask(const SweepDir& sweep, std::size_t k, const Run
   req.sceneSource = sweep.dir + "/" + kSweepSceneFile + " + job " + std::to_string(k);
   req.outDir = sweep.runDir(k);
   req.quakes = sweep.spec.quakes;
-  req.resume = fs::exists(req.outDir + "/checkpoint.bin");
+  auto checkpoint = pathKind(req.outDir + "/checkpoint.bin");  // never throws
+  if (!checkpoint) return finish(JobStatus::Failed, checkpoint.error().message);
+  req.resume = *checkpoint != PathKind::Missing;
   req.force = !req.resume;  // a directory without a checkpoint holds nothing worth keeping
   req.frames.enabled = sweep.spec.frames;
   if (say)

@@ -15,6 +15,8 @@ rubble_test(sim_unit_tests
     analysis/angular_modes_test.cpp
     analysis/segregation_fit_test.cpp
     analysis/compare_table_test.cpp
+    io/fit_outputs_test.cpp
+    io/run_estimate_test.cpp
     analysis/lack_of_fit_test.cpp
     io/series_test.cpp
     snapshot_test.cpp
