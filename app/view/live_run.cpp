@@ -9,6 +9,7 @@
 #include "sim/io/checkpoint.h"
 #include "sim/io/json.h"
 #include "sim/io/run_directory.h"
+#include "sim/io/scene_io.h"
 
 namespace rubble::app::view {
 
@@ -64,6 +65,11 @@ sim::Status LiveRun::applyChange(const std::string& assignment) {
   if (!changed) return changed.error();
   if (sim::Status s = sim::writeFileAtomic(files.checkpoint(),
                                            sim::encodeCheckpoint(**changed, cp->seriesRows));
+      !s)
+    return s;
+  // scene.toml describes the physics the run continues with (a resume refuses a scene file that
+  // differs from its checkpoint's); log.txt keeps which quakes ran with the earlier value.
+  if (sim::Status s = sim::writeFileAtomic(files.scene(), sim::formatScene((*changed)->scene()));
       !s)
     return s;
   // The change goes into the run's log beside the run loop's own lines, so the directory says

@@ -110,6 +110,10 @@ TEST(LiveRun, StepsPausesChangesAKeyAndLeavesARunDirectory) {
   auto summary = sim::readJsonFile((dir / "summary.json").string());
   ASSERT_TRUE(summary);
   EXPECT_EQ((*summary)["status"], "completed");
+  // scene.toml holds the physics the run continued with, so the directory resumes.
+  auto scene = sim::loadScene((dir / "scene.toml").string());
+  ASSERT_TRUE(scene) << scene.error().message;
+  EXPECT_EQ(scene->contact.mu, 0.61);
   fs::remove_all(dir);
 }
 
