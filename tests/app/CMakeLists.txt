@@ -80,3 +80,9 @@ if(TARGET rubble_render)
             ${CMAKE_BINARY_DIR}/view_command)
   set_tests_properties(view.command PROPERTIES LABELS view TIMEOUT 120)
 endif()
+
+# ctest -L reliability: kill -9 at random moments, resume, compare byte for byte with a straight
+# run (scripts/kill_trials.sh; docs/RELIABILITY.md "Kill and resume").
+add_test(NAME reliability.kill_trials
+  COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble bash ${CMAKE_SOURCE_DIR}/scripts/kill_trials.sh 5 3)
+set_tests_properties(reliability.kill_trials PROPERTIES LABELS reliability TIMEOUT 300)
