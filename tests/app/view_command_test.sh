@@ -26,10 +26,13 @@ trap cleanup EXIT
 
 # start BIND: a server on a free port; waits for its URL.
 start() {
+  # The last server's out.txt must go first: the child truncates it only once it runs, and a
+  # grep before that would read the last server's URL.
+  rm -f out.txt
   "$rubble" view run --port 0 --bind "$1" --out saved > out.txt 2>&1 &
   pid=$!
   for ((i = 0; i < 200; i++)); do
-    grep -q 'open http://' out.txt && return 0
+    grep -q 'open http://' out.txt 2> /dev/null && return 0
     sleep 0.05
   done
   fail "no URL printed for --bind $1"
