@@ -3,7 +3,9 @@
 //      render, PNG encode, transfer), every request a frame not seen before (no cache);
 //   2. playback as the page does it: the next frame asked for once the last one arrived;
 //   3. a live run's simulation speed, stepped by sim::executeRun alone and by LiveRun with a
-//      page-like client fetching the newest frame without pause, alternating, same quakes.
+//      client beside it, alternating, same quakes. Two clients: the page's pace (app/view/page/
+//      viewer.js polls /api/info every 700 ms and fetches a frame when a new period end
+//      appears) and a worst case that fetches the newest frame and polls without pause.
 //
 //   build/bench/view_speed RUN_WITH_FRAMES SCENE [quakes per live run, default 6]
 // RUN_WITH_FRAMES: a run of the 1000-grain reference scene with >= 40 recorded frames, e.g.
@@ -97,8 +99,11 @@ int servedFrames(const std::string& run) {
   return 0;
 }
 
+enum class Client { None, PagePace, FlatOut };
+
 // µs per step of a live run of `quakes` quakes, with or without a viewer fetching frames.
-double liveRun(const sim::SceneDef& scene, long quakes, bool viewer, int round) {
+double liveRun(const sim::SceneDef& scene, long quakes, Client client_kind, int round) {
+  const bool viewer = client_kind != Client::None;
   const std::string dir =
       (std::filesystem::temp_directory_path() / ("rubble_view_bench_live_" + std::to_string(round)))
           .string();
@@ -127,16 +132,23 @@ double liveRun(const sim::SceneDef& scene, long quakes, bool viewer, int round) 
   std::thread page([&] {
     httplib::Client client("127.0.0.1", (*server)->port());
     const std::string token = (*server)->token();
+    std::size_t shown = 0;
     while (!done) {
       const std::size_t n = feed->frames().size();
       if (n == 0) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
         continue;
       }
-      auto r = client.Get("/api/frame?frame=" + std::to_string(n - 1) +
-                          "&w=1080&h=810&color=speed&token=" + token);
-      fetched += r && r->status == 200;
+      if (client_kind == Client::FlatOut || n != shown) {
+        auto r = client.Get("/api/frame?frame=" + std::to_string(n - 1) +
+                            "&w=1080&h=810&color=speed&token=" + token);
+        fetched += r && r->status == 200;
+        shown = n;
+      }
       client.Get("/api/info?token=" + token);  // the page's poll
+      if (client_kind == Client::PagePace)
+        for (int i = 0; i < 70 && !done; ++i)  // 700 ms, as viewer.js, but quick to end
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   });
   const auto t0 = Clock::now();
@@ -171,16 +183,20 @@ int main(int argc, char** argv) {
     return 2;
   }
   const long quakes = argc > 3 ? std::atol(argv[3]) : 6;
-  double plain = 0, viewed = 0;
+  double plain = 0, paced = 0, flat = 0;
   for (int round = 0; round < 2; ++round) {
-    const double a = liveRun(*scene, quakes, false, 2 * round);
-    const double b = liveRun(*scene, quakes, true, 2 * round + 1);
-    std::printf("| live run, round %d | without viewer %.1f us/step | with viewer %.1f us/step |\n",
-                round + 1, a, b);
+    const double a = liveRun(*scene, quakes, Client::None, 3 * round);
+    const double b = liveRun(*scene, quakes, Client::PagePace, 3 * round + 1);
+    const double c = liveRun(*scene, quakes, Client::FlatOut, 3 * round + 2);
+    std::printf("| live run, round %d | without viewer %.1f us/step | page-paced viewer %.1f "
+                "us/step | flat-out client %.1f us/step |\n",
+                round + 1, a, b, c);
     plain += a;
-    viewed += b;
+    paced += b;
+    flat += c;
   }
-  std::printf("| live run, both rounds | speed with a viewer = %.0f %% of without |\n",
-              100.0 * plain / viewed);
+  std::printf("| live run, both rounds | speed with a page-paced viewer = %.0f %% of without | "
+              "with a flat-out client = %.0f %% |\n",
+              100.0 * plain / paced, 100.0 * plain / flat);
   return 0;
 }
