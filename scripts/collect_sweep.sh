@@ -4,9 +4,14 @@
 # runs or after: series.csv and summary.json are written atomically with each checkpoint, so a
 # running job's copy is its last checkpoint's state. `rubble sweep status DEST` and
 # `rubble report DEST` work on the copy.
-# Usage: scripts/collect_sweep.sh SWEEP_DIR DEST
+# With --checkpoints, the checkpoint.bin of every job not yet completed is copied too (about
+# 110 kB for 1000 grains), so the copy itself can be resumed on another machine
+# (`rubble sweep --resume --out COPY`) instead of rerunning those jobs from quake 0.
+# Usage: scripts/collect_sweep.sh [--checkpoints] SWEEP_DIR DEST
 set -euo pipefail
-if [ $# -ne 2 ]; then echo "usage: $0 SWEEP_DIR DEST" >&2; exit 2; fi
+checkpoints=0
+if [ "${1:-}" = --checkpoints ]; then checkpoints=1; shift; fi
+if [ $# -ne 2 ]; then echo "usage: $0 [--checkpoints] SWEEP_DIR DEST" >&2; exit 2; fi
 src=$1 dest=$2
 if [ ! -f "$src/jobs.csv" ]; then echo "$0: $src is not a sweep directory (no jobs.csv)" >&2; exit 2; fi
 mkdir -p "$dest"
@@ -23,5 +28,9 @@ for run in "$src"/runs/*/; do
   for f in scene.toml series.csv summary.json log.txt; do
     [ -f "$run/$f" ] && cp "$run/$f" "$dest/runs/$id/$f"
   done
+  if [ "$checkpoints" = 1 ] && [ -f "$run/checkpoint.bin" ] &&
+     ! grep -q '"status": *"completed"' "$run/summary.json" 2> /dev/null; then
+    cp "$run/checkpoint.bin" "$dest/runs/$id/checkpoint.bin"
+  fi
 done
 echo "collected $(ls "$dest/runs" 2>/dev/null | wc -l) runs of $src into $dest"
