@@ -76,43 +76,46 @@ double residentBytes() {
   return resident * 4096.0;
 }
 
-// Steps 1000 .. 9000 of the initial collapse: grains falling inwards, contacts forming.
-void BM_SoftStepCollapse(benchmark::State& st) {
+// One case of the two below: the reference pile (baseline kernel or the solver on N threads)
+// brought to its moment by `warm`, then stepped; the profile only for the solver (the frozen
+// baseline has none).
+template <class Warm>
+void stepReferencePile(benchmark::State& st, Warm warm) {
   const bool baseline = st.range(0) != 0;
   auto world = unwrap(referencePile(baseline, static_cast<int>(st.range(1))), st);
   if (!world) return;
-  for (int i = 0; i < 1000; ++i) world->step();
+  warm(*world);
   for (auto _ : st) world->step();
   st.counters["contacts"] = static_cast<double>(world->backend().totals().contacts);
   if (!baseline) profileCounters(*world, 2000, st);
 }
-BENCHMARK(BM_SoftStepCollapse)
-    ->ArgNames({"baseline", "threads"})
-    ->Args({1, 1})
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime()
-    ->Iterations(8000);
+
+// baseline 1 thread, solver on 1 and on 2 threads, in one run.
+void baselineAndThreads(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"baseline", "threads"})
+      ->Args({1, 1})
+      ->Args({0, 1})
+      ->Args({0, 2})
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime()
+      ->Iterations(8000);
+}
+
+// Steps 1000 .. 9000 of the initial collapse: grains falling inwards, contacts forming.
+void BM_SoftStepCollapse(benchmark::State& st) {
+  stepReferencePile(st, [](World& w) {
+    for (int i = 0; i < 1000; ++i) w.step();
+  });
+}
+BENCHMARK(BM_SoftStepCollapse)->Apply(baselineAndThreads);
 
 // The pile settling after quake 1 (t = 20 s .. 24 s): a dense contact network, ~1300 contacts.
 void BM_SoftStepAtRest(benchmark::State& st) {
-  const bool baseline = st.range(0) != 0;
-  auto world = unwrap(referencePile(baseline, static_cast<int>(st.range(1))), st);
-  if (!world) return;
-  while (world->time() < 20.0) world->step();
-  for (auto _ : st) world->step();
-  st.counters["contacts"] = static_cast<double>(world->backend().totals().contacts);
-  if (!baseline) profileCounters(*world, 2000, st);
+  stepReferencePile(st, [](World& w) {
+    while (w.time() < 20.0) w.step();
+  });
 }
-BENCHMARK(BM_SoftStepAtRest)
-    ->ArgNames({"baseline", "threads"})
-    ->Args({1, 1})
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime()
-    ->Iterations(8000);
+BENCHMARK(BM_SoftStepAtRest)->Apply(baselineAndThreads);
 
 // Linear scaling of the neighbour search and the kernels: scenes::squeezedRings(n), the same
 // contact structure at every size, a static steady state (no implosion). Time per grain-step

@@ -14,8 +14,7 @@ trials=${1:-10}
 kills=${2:-3}
 work=$(mktemp -d /tmp/rubble-kill.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-printf 'name = "kill"\n[grains]\nn_large = 20\nn_small = 80\n[quake]\nperiod = 2.0\nduration = 0.2\n' \
-  > "$work/scene.toml"
+cp tests/scenes/small_pile.toml "$work/scene.toml"  # 100 grains, 2 s periods
 # A resume takes its recording plan from the checkpoint, so only the start names the frames.
 args=(--quakes 40 --checkpoint-seconds 0.2)
 frames=(--frames-quakes 3 --frames-every 0.1s)

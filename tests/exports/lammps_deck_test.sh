@@ -7,25 +7,10 @@
 # Run: tests/exports/lammps_deck_test.sh RUBBLE WORKDIR
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-rubble=${1:?usage: lammps_deck_test.sh RUBBLE WORKDIR}
-work=${2:?usage: lammps_deck_test.sh RUBBLE WORKDIR}
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
-for tool in lmp mpirun /usr/bin/python3; do
-  command -v "$tool" > /dev/null || { echo "FAIL: '$tool' missing: run scripts/setup.sh"; exit 1; }
-done
-fail() { echo "FAIL: $*"; exit 1; }
+. "$here/../lib/prelude.sh" lammps_deck_test.sh "$@"
+need lmp mpirun /usr/bin/python3
 
-cat > small.toml << 'TOML'
-name = "small"
-[grains]
-n_large = 20
-n_small = 80
-[quake]
-period = 2.0
-duration = 0.2
-TOML
+cp "$tests/scenes/small_pile.toml" small.toml
 
 for j in 1 inf; do
   "$rubble" export-lammps small.toml --set grains.inertia_scale=$j --quakes 3 --out deck_$j > /dev/null

@@ -7,25 +7,10 @@
 # Run: tests/exports/readers_test.sh RUBBLE WORKDIR
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-rubble=${1:?usage: readers_test.sh RUBBLE WORKDIR}
-work=${2:?usage: readers_test.sh RUBBLE WORKDIR}
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
-for tool in /usr/bin/python3 lmp pvpython Xvfb; do
-  command -v "$tool" > /dev/null || { echo "FAIL: '$tool' missing: run scripts/setup.sh"; exit 1; }
-done
+. "$here/../lib/prelude.sh" readers_test.sh "$@"
+need /usr/bin/python3 lmp pvpython Xvfb
 
-# 100 grains, T = 2 s at dt = 5e-4 s: 4000 steps per period.
-cat > small.toml << 'TOML'
-name = "small"
-[grains]
-n_large = 20
-n_small = 80
-[quake]
-period = 2.0
-duration = 0.2
-TOML
+cp "$tests/scenes/small_pile.toml" small.toml
 "$rubble" run small.toml --quakes 3 --out run > /dev/null
 "$rubble" export run --out run.xyz
 "$rubble" export run --from 1 --to 2 --out run.dump

@@ -7,12 +7,7 @@
 # Run: tests/slurm/sweep_slurm_test.sh RUBBLE WORKDIR
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-rubble=${1:?usage: sweep_slurm_test.sh RUBBLE WORKDIR}
-work=${2:?usage: sweep_slurm_test.sh RUBBLE WORKDIR}
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+. "$root/tests/lib/prelude.sh" sweep_slurm_test.sh "$@"
 cluster="$work/cluster"
 cleanup() { "$root/scripts/slurm/cluster.sh" stop "$cluster" > /dev/null 2>&1 || true; }
 trap cleanup EXIT

@@ -6,13 +6,8 @@
 # Run: tests/sweep/sweep_local_test.sh RUBBLE WORKDIR
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-rubble=${1:?usage: sweep_local_test.sh RUBBLE WORKDIR}
-work=${2:?usage: sweep_local_test.sh RUBBLE WORKDIR}
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
+. "$here/../lib/prelude.sh" sweep_local_test.sh "$@"
 cp "$here/tiny_scene.toml" tiny.toml
-fail() { echo "FAIL: $*"; exit 1; }
 
 cat > mu.toml << 'TOML'
 name = "mu"
