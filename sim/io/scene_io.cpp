@@ -206,6 +206,15 @@ Status screenToml(std::string_view t, std::string_view source) {
   };
   for (std::size_t i = 0; i < t.size(); ++i) {
     const char c = t[i];
+    // TOML 1.0 allows no control character but tab anywhere, not even in strings or comments;
+    // refusing them here also keeps toml++ 3.3 off its undefined paths (a NUL before a BOM in a
+    // literal string reached one: tests/fuzz/seeds/scene/regress-nul-bom).
+    if (const auto u = static_cast<unsigned char>(c);
+        (u < 0x20 && c != '\t' && c != '\n' && c != '\r') || u == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", u);
+      return bad(std::string("a control character (byte ") + hex + ")");
+    }
     if (c == '\n') {
       ++line;
       if (in == In::Text || in == In::Comment || in == In::Basic || in == In::Literal) {

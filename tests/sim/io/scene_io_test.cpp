@@ -185,5 +185,19 @@ TEST(SceneIo, MissingFileIsAnError) {
   EXPECT_NE(s.error().message.find("/nonexistent/scene.toml"), std::string::npos);
 }
 
+// Found by the scene fuzzer: a NUL before a BOM in a literal string took toml++ 3.3 to undefined
+// behaviour. TOML allows no control character but tab, so the screen refuses them with the line.
+TEST(SceneIo, ControlCharactersAreRefusedWithTheirLine) {
+  const char text[] = "name = \"x\"\nmu = 1\0 'z\xef\xbb\xbf'\n";
+  const std::string nul(text, sizeof text - 1);
+  auto s = parseScene(nul, "<test>");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("<test>:2: not valid TOML: a control character (byte 0x00)"),
+            std::string::npos)
+      << s.error().message;
+  EXPECT_TRUE(parseScene("name = \"x\"\t# a tab is allowed\r\n", "<test>"));
+}
+
 }  // namespace
 }  // namespace rubble::sim
+
