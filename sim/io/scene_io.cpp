@@ -70,9 +70,20 @@ std::string where(std::string_view source, const toml::node& node) {
 }
 
 // The value as the message quotes it (abbreviated: a 100 kB value is not echoed whole).
+// Arrays and tables are written element by element: toml++ 3.3's own printer of an array
+// reaches undefined behaviour for a double below 1 in it (log10 < 0 cast to size_t, found by the
+// scene fuzzer: seed regress-array-small-double).
 std::string valueText(const toml::node& node) {
   std::ostringstream os;
-  node.visit([&](auto&& v) { os << v; });
+  if (const toml::array* a = node.as_array()) {
+    os << "[";
+    for (std::size_t i = 0; i < a->size(); ++i) os << (i ? ", " : "") << valueText(*a->get(i));
+    os << "]";
+  } else if (node.is_table()) {
+    os << "{…}";
+  } else {
+    node.visit([&](auto&& v) { os << v; });
+  }
   return abbreviate(os.str());
 }
 
