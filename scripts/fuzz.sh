@@ -14,7 +14,8 @@
 # its checksum, which the checkpoint target appends) and trajectory.bin (after the trajectory
 # target's mode byte). The growing corpus stays in
 # FUZZ_DIR/corpus/TARGET between runs; a crash is kept in FUZZ_DIR/crashes/TARGET and fails the
-# script. Niced; each target runs alone on one core. One summary line per target:
+# script. FUZZ_SEED=N fixes libFuzzer's seed (ctest does; unset, each run draws one).
+# Niced; each target runs alone on one core. One summary line per target:
 #   fuzz scene: 123456 executions in 60 s, 0 crashes (corpus 812 inputs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -78,6 +79,7 @@ for t in "${targets[@]}"; do
   # -rss_limit_mb also caps a single allocation: a size trusted before it is checked shows up
   # as a crash ("malloc(...) exceeds limit"), not as a slow run.
   nice "$bin" "$corpus" "$src/tests/fuzz/seeds/$t" "$fuzz/seeds/$t" -max_total_time="$seconds" -timeout=10 \
+    ${FUZZ_SEED:+-seed="$FUZZ_SEED"} \
     -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/" > "$log" 2>&1 || code=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   found=$(find "$crashes" -type f | wc -l)

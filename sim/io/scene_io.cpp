@@ -243,8 +243,17 @@ Status screenToml(std::string_view t, std::string_view source) {
         if (c == '#') {
           in = In::Comment;
         } else if (c == '"' || c == '\'') {
+          // A string opens a key or a value: only at a line's start or after a blank, = [ , . {.
+          // toml++ 3.3 reads a quote glued to a value (`1"…"`) into its number scanner, which
+          // reaches undefined behaviour on the bytes outside ASCII inside (seed
+          // regress-glued-quote).
+          if (const char p = i == 0 ? '\n' : t[i - 1];
+              !lineStart && p != ' ' && p != '\t' &&
+              std::string_view("=[,.{").find(p) == std::string_view::npos)
+            return bad(std::string("a string right after '") + p + "'");
           const bool triple = at(i + 1) == c && at(i + 2) == c;
-          in = c == '"' ? (triple ? In::MlBasic : In::Basic) : (triple ? In::MlLiteral : In::Literal);
+          in = c == '"' ? (triple ? In::MlBasic : In::Basic)
+                        : (triple ? In::MlLiteral : In::Literal);
           if (triple) i += 2;
         } else if (c == '[' && lineStart) {
           std::size_t j = i + 1;
@@ -267,6 +276,11 @@ Status screenToml(std::string_view t, std::string_view source) {
           }
           if (in == In::MlBasic && ending && static_cast<unsigned char>(at(j)) >= 0x80)
             return bad("a character outside ASCII right after a line-ending backslash");
+          // TOML 1.0's escapes; toml++ 3.3 reaches undefined behaviour describing an unknown one
+          // that is outside ASCII (seed regress-escape-non-ascii).
+          if (const char e = at(i + 1);
+              !ending && std::string_view("btnfr\"\\uU").find(e) == std::string_view::npos)
+            return bad("an unknown escape in a string (TOML has \\b \\t \\n \\f \\r \\\" \\\\ \\u \\U)");
           if (at(i + 1) != '\n') ++i;  // the escaped character (a newline is counted above)
         } else if (c == '"') {
           if (in == In::Basic) {

@@ -31,9 +31,17 @@ add_test(NAME fuzz.build
           bash ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh --build-only)
 set_tests_properties(fuzz.build PROPERTIES LABELS fuzz FIXTURES_SETUP rubble_fuzz_build
                                            TIMEOUT 1200)
+# ctest fuzzes from a fixed libFuzzer seed, so that a test run explores the same inputs first on
+# every machine and a red CI names a commit, not a draw; scripts/fuzz.sh alone draws a new seed
+# each time (longer campaigns find what the fixed one does not).
+set(fuzz_seed $ENV{RUBBLE_FUZZ_SEED})
+if(NOT fuzz_seed)
+  set(fuzz_seed 1)
+endif()
 foreach(target ${rubble_fuzz_targets})
   add_test(NAME fuzz.${target}
     COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble FUZZ_DIR=${CMAKE_BINARY_DIR}/fuzz
+            FUZZ_SEED=${fuzz_seed}
             bash ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh --no-build ${seconds} ${target})
   set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz FIXTURES_REQUIRED rubble_fuzz_build
                                                  TIMEOUT 600)

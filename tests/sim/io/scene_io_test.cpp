@@ -198,6 +198,27 @@ TEST(SceneIo, ControlCharactersAreRefusedWithTheirLine) {
   EXPECT_TRUE(parseScene("name = \"x\"\t# a tab is allowed\r\n", "<test>"));
 }
 
+// Found by the scene fuzzer in CI: a string glued to a value (`+am"…"`, `1"…"`) sends toml++ 3.3's
+// number scanner over the bytes outside ASCII inside it, and an unknown escape outside ASCII its
+// error message, to undefined behaviour. TOML opens a string only where a key or value starts and
+// has eight escapes, so the screen refuses the others, naming the line.
+TEST(SceneIo, GluedStringsAndUnknownEscapesAreRefusedWithTheirLine) {
+  auto s = parseScene("name = \"x\"\nmu = 1\"\xef\xbb\xb7t\"\n", "<test>");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("<test>:2: not valid TOML: a string right after '1'"),
+            std::string::npos)
+      << s.error().message;
+  auto e = parseScene("name = \"\"\"a\\\xef\xbb\xb7\"\"\"\n", "<test>");  // fuzzer, CI
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find("<test>:1: not valid TOML: an unknown escape"),
+            std::string::npos)
+      << e.error().message;
+  EXPECT_TRUE(screenTomlText(  // every TOML escape, and a line-ending backslash
+      "a = \"\\b\\t\\n\\f\\r\\\"\\\\\\u00e9\\U0001F600\"\nb = \"\"\"x\\  \n  y\"\"\"\n", "<t>"));
+  // Strings where TOML allows them: after a line start, blank, '=', '[', ',', '.' and '{'.
+  EXPECT_TRUE(screenTomlText("\"a\" = 1\nb.\"c\" = [\"d\",'e']\nf = {\"g\"=\"h\"}\n", "<test>"));
+}
+
 }  // namespace
 }  // namespace rubble::sim
 
