@@ -28,8 +28,9 @@ for run in "$src"/runs/*/; do
   for f in scene.toml series.csv summary.json log.txt; do
     [ -f "$run/$f" ] && cp "$run/$f" "$dest/runs/$id/$f"
   done
-  if [ "$checkpoints" = 1 ] && [ -f "$run/checkpoint.bin" ] &&
-     ! grep -q '"status": *"completed"' "$run/summary.json" 2> /dev/null; then
+  if grep -q '"status": *"completed"' "$run/summary.json" 2> /dev/null; then
+    rm -f "$dest/runs/$id/checkpoint.bin"  # an earlier collect's, of the unfinished job: stale
+  elif [ "$checkpoints" = 1 ] && [ -f "$run/checkpoint.bin" ]; then
     cp "$run/checkpoint.bin" "$dest/runs/$id/checkpoint.bin"
   fi
 done

@@ -94,6 +94,10 @@ struct DepartureDef {
   double spinDrag = 0.0;  ///< c [1/s]: a viscous drag -c J ω on every grain's spin, integrated
                           ///< exactly after each step, ω ← ω e^{-c dt} (docs/FLYWHEELS.md eq. D1);
                           ///< 0 = the paper's law. Soft backend only.
+  double torqueDamping = 0.0;  ///< α in [0, 1): local damping of the torques (Cundall's
+                               ///< non-viscous damping on rotation only), each half kick of
+                               ///< velocity Verlet uses τ_i − α |τ_i| sign ω_i instead of τ_i
+                               ///< (docs/FLYWHEELS.md eq. D2); 0 = the paper's law. Soft only.
 };
 
 /// Everything a run needs. One scene file = one SceneDef.

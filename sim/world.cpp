@@ -50,6 +50,9 @@ Result<std::unique_ptr<World>> World::build(const SceneDef& scene, GrainModel mo
   if (scene.departure.spinDrag > 0.0 && scene.backend != "soft")
     return Error{"departure.spin_drag is implemented for the soft backend only (backend '" +
                  scene.backend + "' keeps its own spins)"};
+  if (scene.departure.torqueDamping > 0.0 && scene.backend != "soft")
+    return Error{"departure.torque_damping is implemented for the soft backend only (backend '" +
+                 scene.backend + "' integrates its own spins)"};
   if (!backend) {
     auto made = createBackend(scene);
     if (!made) return made.error();

@@ -94,6 +94,40 @@ void addTauLowerBounds(Panel& p, const std::vector<const sim::RunRecord*>& unres
   }
 }
 
+// The early rise Ψ(L) − Ψ(0) (rows of quake 0 and L), NaN when the run has no row L: what a run
+// too short for the fit does measure. L is the last quake every run of the figure reached.
+double riseAt(const sim::RunRecord& r, std::int64_t last) {
+  double at0 = NAN, atL = NAN;
+  for (const sim::SeriesRow& row : r.series) {
+    if (row.quake == 0) at0 = row.bigPsi;
+    if (row.quake == last) atL = row.bigPsi;
+  }
+  return atL - at0;
+}
+
+std::int64_t commonLastQuake(const std::vector<const sim::RunRecord*>& runs) {
+  std::int64_t last = -1;
+  for (const sim::RunRecord* r : runs) {
+    if (r->series.empty()) continue;
+    const std::int64_t q = r->series.back().quake;
+    last = last < 0 ? q : std::min(last, q);
+  }
+  return last;
+}
+
+// Panel "Ψ(L) − Ψ(0)" against x, by key, for runs too short for the fit as well as long ones
+// (L = `last`, the figure's commonLastQuake).
+template <class KeyFn, class XFn>
+Panel risePanel(const std::vector<const sim::RunRecord*>& runs, std::int64_t last,
+                const std::string& keyName, KeyFn key, XFn x, const std::string& xLabel) {
+  Panel p = panel("early rise over the first " + std::to_string(last) + " quakes (measured)",
+                  xLabel, "Ψ(" + std::to_string(last) + ") − Ψ(0)");
+  p.series = grouped(
+      runs, keyName, key, x, [&](const sim::RunRecord& r) { return riseAt(r, last); },
+      Marker::Square);
+  return p;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::RunRecord>& runs) {
@@ -128,8 +162,10 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     b.yLog = true;
     b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle);
     addTauLowerBounds(b, unresolved, mu, strength);
-    f.panels = {a, b};
-    gridLayout(f, 2, 1);
+    Panel c = risePanel(all, commonLastQuake(all), "μ", mu, strength, "T#dS#u √g [m#u1/2#d]");
+    f.height = 1100;
+    f.panels = {a, b, c};
+    gridLayout(f, 3, 1);
     figures.emplace_back("fig4_strength.png", f);
   }
   if (muVaries) {  // Figs. 5 and 8
@@ -224,8 +260,30 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
       a.references.push_back({psiInf(*r), "J* = ∞ (rotation frozen), μ = " + fmt(mu(*r)), 6});
       b.references.push_back({tau(*r), "J* = ∞, μ = " + fmt(mu(*r)), 6});
     }
-    f.panels = {a, b};
-    gridLayout(f, 2, 1);
+    // the early rise of every run, finite J* as points, J* = ∞ as a line at its mean over the
+    // seeds (one line per μ)
+    std::vector<const sim::RunRecord*> allFinite;
+    std::map<double, std::vector<double>> frozenRise;
+    const std::int64_t last = commonLastQuake(all);
+    for (const sim::RunRecord* r : all) {
+      if (!std::isinf(js(*r)))
+        allFinite.push_back(r);
+      else if (std::isfinite(riseAt(*r, last)))
+        frozenRise[mu(*r)].push_back(riseAt(*r, last));
+    }
+    Panel c = risePanel(allFinite, last, "μ", mu, js, "J*");
+    c.xLog = true;
+    for (const auto& [m0, rises] : frozenRise) {
+      const sim::SeedStats st = sim::seedStats(rises);
+      c.references.push_back({st.mean,
+                              "J* = ∞, μ = " + fmt(m0) + ": " + fmt(st.mean) +
+                                  (st.n > 1 ? " ± " + fmt(st.standardError(), "%.2g") : "") +
+                                  " (" + std::to_string(st.n) + ")",
+                              6});
+    }
+    f.height = 1100;
+    f.panels = {a, b, c};
+    gridLayout(f, 3, 1);
     figures.emplace_back("fig9_10_inertia.png", f);
   }
 

@@ -85,6 +85,10 @@ const Param kParams[] = {
     {"departure.spin_drag", ParamKind::Double, 0, 1e6, "1/s",
      "spin drag c, omega decays as e^(-c t); a departure from the paper (docs/FLYWHEELS.md)",
      RUBBLE_REF(departure.spinDrag)},
+    {"departure.torque_damping", ParamKind::Double, 0, 0.99, "",
+     "local torque damping alpha, J dw/dt = tau - alpha abs(tau) sign(w); a departure from the paper "
+     "(docs/FLYWHEELS.md)",
+     RUBBLE_REF(departure.torqueDamping)},
 
     {"box2d.dt", ParamKind::Double, 1e-6, 0.1, "s", "Box2D time step; rigid contacts",
      RUBBLE_REF(box2d.dt)},

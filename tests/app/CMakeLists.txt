@@ -54,6 +54,16 @@ foreach(example psi_fit friction_sweep inertia_sweep strength_sweep)
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(examples.${example} PROPERTIES LABELS examples)
 endforeach()
+# examples/paper_figure.sh: every committed figure sweep (examples/sweeps/NAME.toml), its whole
+# grid at 1 quake and 1 seed, through rubble sweep and rubble report (plot for fig3).
+foreach(figure fig3 fig4 fig5_8 fig9_10 jstar_scan)
+  add_test(NAME examples.paper_figure_${figure}
+    COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble QUAKES=1 SEEDS=1
+            RUN=${smoke}/paper_${figure} OUT=${smoke}/paper_${figure}.out
+            bash -c "rm -rf '${smoke}/paper_${figure}' && bash examples/paper_figure.sh ${figure}"
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(examples.paper_figure_${figure} PROPERTIES LABELS examples TIMEOUT 900)
+endforeach()
 if(TARGET rubble_render)
   get_property(have_box2d GLOBAL PROPERTY RUBBLE_HAVE_BOX2D)
   if(have_box2d)

@@ -11,6 +11,11 @@ rubble_test(render_unit_tests
     scene_builder_test.cpp
   LIBS rubble_render)
 
+# Figures 4-10 from synthetic runs (render/plot/paper_figures.cpp).
+rubble_test(plot_unit_tests
+  SOURCES paper_figures_test.cpp
+  LIBS rubble_plot)
+
 # The movie test decodes with the same ffmpeg libraries (imported GLOBAL by render/).
 rubble_test(render_gl_tests
   SOURCES

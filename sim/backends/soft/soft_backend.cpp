@@ -20,6 +20,7 @@ SoftBackend::SoftBackend(const SceneDef& scene) {
   trackSliding_ = scene.soft.trackSliding;
   skin_ = scene.soft.skin;
   threadsWanted_ = scene.soft.threads;
+  torqueDamping_ = scene.departure.torqueDamping;
 }
 
 SoftBackend::~SoftBackend() = default;
@@ -63,6 +64,7 @@ void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   vpy_ = uy_ = state.vy;
   uw_ = state.omega;
   uwr_.resize(n);
+  if (torqueDamping_ > 0.0) dtq_.resize(n);
   for (std::size_t i = 0; i < n; ++i) uwr_[i] = state.omega[i] * model.radius[i];
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
@@ -185,6 +187,9 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
   const double* xb = list_.xBuild() + begin;
   const double* yb = list_.yBuild() + begin;
   const double* rad = model.radius.data() + begin;
+  if (torqueDamping_ > 0.0)  // eq. D2 on τ(t) with ω(t), in place: the kick zeroes τ after use
+    dampTorques(end - begin, torqueDamping_, s.omega.data() + begin, s.torque.data() + begin,
+                s.torque.data() + begin);
   if (in.drag > 0.0)
     part.stale = kickDriftFieldDrag(
         end - begin, in.dt, in.fieldEnd, in.drag, list_.staleLimit2(), im, ij, mass,
@@ -212,9 +217,16 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
   kernel_(params_, pairs(), part.view, grains(model, s), in.dt, part.totals, part.scratch);
   const auto t1 = std::chrono::steady_clock::now();
   const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
+  // eq. D2 on τ(t + dt) with the half-step ω, into a copy: s.torque keeps the contacts' torque
+  // (the next opening kick damps it with ω(t + dt); the energy ledger and contacts() read it)
+  const double* torque = s.torque.data() + begin;
+  if (torqueDamping_ > 0.0) {
+    dampTorques(end - begin, torqueDamping_, uw_.data() + begin, torque, dtq_.data() + begin);
+    torque = dtq_.data() + begin;
+  }
   closingKick(end - begin, 0.5 * in.dt, model.invMass.data() + begin,
               model.invInertia.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
-              s.torque.data() + begin, ux_.data() + begin, uy_.data() + begin, uw_.data() + begin,
+              torque, ux_.data() + begin, uy_.data() + begin, uw_.data() + begin,
               s.vx.data() + begin, s.vy.data() + begin, s.omega.data() + begin);
   if (profile_) {
     part.contactSeconds = std::chrono::duration<double>(t1 - t0).count();

@@ -86,6 +86,7 @@ class SoftBackend final : public Backend {
   bool rotation_ = true;  // some grain has 1/J > 0
   Isa isa_ = bestIsa();
   int threadsWanted_ = 1;  // soft.threads (0 = automatic)
+  double torqueDamping_ = 0.0;  // departure.torque_damping α (0: the paper's law, never read)
   ContactKernel kernel_ = nullptr;
   NeighborList list_;
   ContactTotals totals_;
@@ -94,6 +95,7 @@ class SoftBackend final : public Backend {
   std::vector<double> vpx_, vpy_;     // predicted v(t+dt) for the dashpot [m/s]; length n
   std::vector<double> ux_, uy_, uw_;  // half-step velocities v(t+dt/2) [m/s], ω [rad/s]; n
   std::vector<double> uwr_;           // half-step ω R [m/s]; length n
+  std::vector<double> dtq_;           // damped torques of the closing kick (α > 0 only); n
   std::vector<double> radiusSum_, invRadiusMax_;  // pair constants; length: listed pairs
   std::vector<Part> parts_;                       // one per thread
   std::vector<std::uint32_t> bounds_;             // first grain of each part, then n

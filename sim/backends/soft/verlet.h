@@ -16,6 +16,7 @@
 // restrict reliably on parameters, not on locals); they are element-wise IEEE operations, so
 // vectorising does not change a bit.
 
+#include <cmath>
 #include <cstddef>
 
 #include "sim/central_field.h"
@@ -84,6 +85,18 @@ inline int kickDriftFieldDrag(
     if (ij[i] > 0.0) tq[i] -= drag * inertia[i] * uw[i];  // frozen grains (J = ∞) do not turn
   }
   return stale;
+}
+
+/// Local damping of the torques (departure.torque_damping, docs/FLYWHEELS.md eq. D2): writes
+/// τ_i − α |τ_i| sign ω_i to out (in place when out == tq), the torque a half kick uses instead
+/// of τ_i. It brakes a spin that a torque opposes harder (factor 1 + α) and one that it drives
+/// less (1 − α); a grain that does not turn (ω_i = 0) or feels no torque is left alone.
+inline void dampTorques(std::size_t n, double alpha, const double* __restrict w, const double* tq,
+                        double* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const int sign = (w[i] > 0.0) - (w[i] < 0.0);
+    out[i] = tq[i] - alpha * std::abs(tq[i]) * sign;
+  }
 }
 
 /// Closing kick by h = dt/2 with the forces and torques at t + dt: v(t + dt) from the half-step
