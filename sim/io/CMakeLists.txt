@@ -33,6 +33,7 @@ add_library(rubble_io STATIC
   sweep_run.cpp
   sweep_slurm.cpp
   sweep_spec.cpp
+  toml_text.cpp
   trajectory.cpp
   vtk_export.cpp
 )

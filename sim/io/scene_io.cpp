@@ -20,6 +20,7 @@
 
 #include "sim/io/atomic_file.h"
 #include "sim/io/scene_params.h"
+#include "sim/io/toml_text.h"
 
 namespace rubble::sim {
 namespace {
@@ -198,124 +199,14 @@ Status readTable(const toml::table& table, const std::string& prefix, SceneDef& 
   return okStatus();
 }
 
-// Text that toml++ 3.3 (Debian 12's, which rubble links) reaches undefined behaviour on, found
-// by tests/fuzz/scene_fuzz.cpp and refused here first, with its line: a character outside ASCII
-// where only ASCII may stand (outside strings and comments: upstream marzer/tomlplusplus#295 and
-// #190, an "unreachable" in its whitespace lookup), and a table header that does not start with a
-// key ("[.a]", "[&", "[[[1]]]": #294, #301). Both are invalid TOML anyway.
-Status screenToml(std::string_view t, std::string_view source) {
-  enum class In { Text, Comment, Basic, Literal, MlBasic, MlLiteral } in = In::Text;
-  int line = 1;
-  bool lineStart = true;  // only blanks since the line began (outside strings)
-  auto bad = [&](const std::string& what) {
-    return Error{std::string(source) + ":" + std::to_string(line) + ": not valid TOML: " + what};
-  };
-  auto at = [&](std::size_t i) { return i < t.size() ? t[i] : '\0'; };
-  auto keyStart = [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '"' ||
-           c == '\'';
-  };
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const char c = t[i];
-    // TOML 1.0 allows no control character but tab anywhere, not even in strings or comments;
-    // refusing them here also keeps toml++ 3.3 off its undefined paths (a NUL before a BOM in a
-    // literal string reached one: tests/fuzz/seeds/scene/regress-nul-bom).
-    if (const auto u = static_cast<unsigned char>(c);
-        (u < 0x20 && c != '\t' && c != '\n' && c != '\r') || u == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "0x%02x", u);
-      return bad(std::string("a control character (byte ") + hex + ")");
-    }
-    if (c == '\n') {
-      ++line;
-      if (in == In::Text || in == In::Comment || in == In::Basic || in == In::Literal) {
-        in = In::Text;
-        lineStart = true;
-      }
-      continue;
-    }
-    switch (in) {
-      case In::Comment:
-        break;
-      case In::Text:
-        if (static_cast<unsigned char>(c) >= 0x80)
-          return bad("a character outside ASCII outside a string or comment");
-        if (c == '#') {
-          in = In::Comment;
-        } else if (c == '"' || c == '\'') {
-          // A string opens a key or a value: only at a line's start or after a blank, = [ , . {.
-          // toml++ 3.3 reads a quote glued to a value (`1"…"`) into its number scanner, which
-          // reaches undefined behaviour on the bytes outside ASCII inside (seed
-          // regress-glued-quote).
-          if (const char p = i == 0 ? '\n' : t[i - 1];
-              !lineStart && p != ' ' && p != '\t' &&
-              std::string_view("=[,.{").find(p) == std::string_view::npos)
-            return bad(std::string("a string right after '") + p + "'");
-          const bool triple = at(i + 1) == c && at(i + 2) == c;
-          in = c == '"' ? (triple ? In::MlBasic : In::Basic)
-                        : (triple ? In::MlLiteral : In::Literal);
-          if (triple) i += 2;
-        } else if (c == '[' && lineStart) {
-          std::size_t j = i + 1;
-          if (at(j) == '[') ++j;
-          while (at(j) == ' ' || at(j) == '\t') ++j;
-          if (!keyStart(at(j))) return bad("a table header must start with a key");
-        }
-        if (c != ' ' && c != '\t' && c != '\r') lineStart = false;
-        break;
-      case In::Basic:
-      case In::MlBasic:
-        if (c == '\\') {
-          // A line-ending backslash trims the blanks and newlines after it; what follows them
-          // must not be outside ASCII (#190).
-          std::size_t j = i + 1;
-          bool ending = false;
-          while (at(j) == ' ' || at(j) == '\t' || at(j) == '\r' || at(j) == '\n') {
-            ending = ending || at(j) == '\n';
-            ++j;
-          }
-          if (in == In::MlBasic && ending && static_cast<unsigned char>(at(j)) >= 0x80)
-            return bad("a character outside ASCII right after a line-ending backslash");
-          // TOML 1.0's escapes; toml++ 3.3 reaches undefined behaviour describing an unknown one
-          // that is outside ASCII (seed regress-escape-non-ascii).
-          if (const char e = at(i + 1);
-              !ending && std::string_view("btnfr\"\\uU").find(e) == std::string_view::npos)
-            return bad("an unknown escape in a string (TOML has \\b \\t \\n \\f \\r \\\" \\\\ \\u \\U)");
-          if (at(i + 1) != '\n') ++i;  // the escaped character (a newline is counted above)
-        } else if (c == '"') {
-          if (in == In::Basic) {
-            in = In::Text;
-          } else if (at(i + 1) == '"' && at(i + 2) == '"') {
-            in = In::Text;
-            i += 2;
-          }
-        }
-        break;
-      case In::Literal:
-        if (c == '\'') in = In::Text;
-        break;
-      case In::MlLiteral:
-        if (c == '\'' && at(i + 1) == '\'' && at(i + 2) == '\'') {
-          in = In::Text;
-          i += 2;
-        }
-        break;
-    }
-  }
-  return okStatus();
-}
-
 }  // namespace
 
-Status screenTomlText(std::string_view text, std::string_view source) {
-  return screenToml(text, source);
-}
-
 Result<SceneDef> parseScene(std::string_view text, std::string_view source) {
-  if (Status s = screenToml(text, source); !s) return s.error();
+  auto ascii = asciiToml(text, source);
+  if (!ascii) return ascii.error();
   toml::table table;
   try {
-    table = toml::parse(text, source);
+    table = toml::parse(*ascii, source);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << source << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
@@ -346,9 +237,9 @@ Status applyOverride(SceneDef& scene, std::string_view assignment) {
   if (!p) return Error{"--set: unknown key '" + abbreviate(key) + "' (rubble keys lists them)"};
   toml::table parsed;
   bool isToml = false;
-  if (const std::string line = "v = " + value; screenToml(line, "--set")) {
+  if (auto line = asciiToml("v = " + value, "--set")) {
     try {
-      parsed = toml::parse(line);
+      parsed = toml::parse(*line);
       isToml = true;
     } catch (const toml::parse_error&) {
     }

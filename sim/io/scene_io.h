@@ -15,10 +15,6 @@ namespace rubble::sim {
 Result<SceneDef> loadScene(const std::string& path);
 /// Parses scene text; `source` names it in messages (a path or "<string>").
 Result<SceneDef> parseScene(std::string_view text, std::string_view source);
-/// Refuses, with source:line, TOML text that the toml++ rubble links mishandles (undefined
-/// behaviour found by fuzzing): a non-ASCII character outside strings and comments, a table
-/// header that does not start with a key. Both are invalid TOML. parseScene calls it first.
-Status screenTomlText(std::string_view text, std::string_view source);
 /// Applies one "section.key=value" override (the CLI's --set) and revalidates.
 Status applyOverride(SceneDef& scene, std::string_view assignment);
 /// Cross-field checks (ranges of single keys are checked when they are read).

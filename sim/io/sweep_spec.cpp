@@ -16,6 +16,7 @@
 #include <set>
 
 #include "sim/io/scene_io.h"
+#include "sim/io/toml_text.h"
 
 namespace rubble::sim {
 namespace {
@@ -60,10 +61,11 @@ std::string safe(const std::string& s) {
 }  // namespace
 
 Result<SweepSpec> parseSweepSpec(std::string_view text, const std::string& source) {
-  if (Status s = screenTomlText(text, source); !s) return s.error();
+  auto ascii = asciiToml(text, source);
+  if (!ascii) return ascii.error();
   toml::table table;
   try {
-    table = toml::parse(text, source);
+    table = toml::parse(*ascii, source);
   } catch (const toml::parse_error& e) {
     return Error{source + ":" + std::to_string(e.source().begin.line) + ": " +
                  std::string(e.description())};

@@ -2,6 +2,7 @@
 rubble_test(sim_unit_tests
   SOURCES
     io/scene_io_test.cpp
+    io/toml_text_test.cpp
     quake_schedule_test.cpp
     io/atomic_file_test.cpp
     io/export_formats_test.cpp

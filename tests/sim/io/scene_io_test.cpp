@@ -1,4 +1,5 @@
 #include "sim/io/scene_io.h"
+#include "sim/io/toml_text.h"
 
 #include <gtest/gtest.h>
 
@@ -93,8 +94,7 @@ TEST(SceneIo, TextTomlMishandlesIsRefusedWithItsLine) {
         Case{"[[[1]]]\n", "scene.toml:1: not valid TOML: a table header"},
         Case{"[[=\n", "scene.toml:1: not valid TOML: a table header"},
         Case{"\n\xcc\xaa\n", "scene.toml:2: not valid TOML: a character outside ASCII"},
-        Case{"name = \"x\" \xef\xb8\x80\n", "scene.toml:1: not valid TOML: a character outside"},
-        Case{"name = \"\"\"\\\n\xc2\xa7\"\"\"\n", "scene.toml:1: not valid TOML: a character outside"}}) {
+        Case{"name = \"x\" \xef\xb8\x80\n", "scene.toml:1: not valid TOML: a character outside"}}) {
     auto s = parseScene(c.text, "scene.toml");
     ASSERT_FALSE(s) << c.text;
     EXPECT_NE(s.error().message.find(c.message), std::string::npos)
@@ -109,6 +109,10 @@ TEST(SceneIo, TextTomlMishandlesIsRefusedWithItsLine) {
   auto multi = parseScene("name = \"\"\"a\n[.b\n\xc3\xa9\"\"\"\n[quake]\nperiod = 2.0\n", "s");
   ASSERT_TRUE(multi) << multi.error().message;
   EXPECT_EQ(multi->quake.period, 2.0);
+  // After a line-ending backslash (toml++ once mishandled a character outside ASCII there, #190).
+  auto trimmed = parseScene("name = \"\"\"\\\n\xc2\xa7\"\"\"\n", "s");
+  ASSERT_TRUE(trimmed) << trimmed.error().message;
+  EXPECT_EQ(trimmed->name, "\xc2\xa7");
 }
 
 TEST(SceneIo, CrossFieldChecks) {
@@ -213,10 +217,10 @@ TEST(SceneIo, GluedStringsAndUnknownEscapesAreRefusedWithTheirLine) {
   EXPECT_NE(e.error().message.find("<test>:1: not valid TOML: an unknown escape"),
             std::string::npos)
       << e.error().message;
-  EXPECT_TRUE(screenTomlText(  // every TOML escape, and a line-ending backslash
+  EXPECT_TRUE(asciiToml(  // every TOML escape, and a line-ending backslash
       "a = \"\\b\\t\\n\\f\\r\\\"\\\\\\u00e9\\U0001F600\"\nb = \"\"\"x\\  \n  y\"\"\"\n", "<t>"));
   // Strings where TOML allows them: after a line start, blank, '=', '[', ',', '.' and '{'.
-  EXPECT_TRUE(screenTomlText("\"a\" = 1\nb.\"c\" = [\"d\",'e']\nf = {\"g\"=\"h\"}\n", "<test>"));
+  EXPECT_TRUE(asciiToml("\"a\" = 1\nb.\"c\" = [\"d\",'e']\nf = {\"g\"=\"h\"}\n", "<test>"));
 }
 
 }  // namespace
