@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Map of the lobe search (paper Fig. 12, docs/REPRODUCTION.md): for every run directory given
+(or every run of a sweep directory), its parameters (μ, T_S, J*, g, grain counts, departures) from
+scene.toml and, from series.csv, the quakes run, the largest lobe significance A_max / noise over
+the rows (docs/OBSERVABLES.md: lobes are counted where it exceeds 3) with its quake and mode, and
+how many rows counted lobes. Markdown on stdout, one row per run, then the largest significance
+per parameter point (the seeds of one point together).
+Run: bench/lobe_map.py DIR [DIR ...]"""
+import csv
+import math
+import os
+import sys
+import tomllib
+
+
+def runs_of(path):
+    if os.path.isfile(os.path.join(path, "series.csv")):
+        return [path]
+    sub = os.path.join(path, "runs")
+    if os.path.isdir(sub):
+        return sorted(os.path.join(sub, d) for d in os.listdir(sub)
+                      if os.path.isfile(os.path.join(sub, d, "series.csv")))
+    return []
+
+
+def fmt(v):
+    return "∞" if math.isinf(v) else f"{v:g}"
+
+
+rows, points = [], {}
+for arg in sys.argv[1:]:
+    found = runs_of(arg)
+    if not found:
+        sys.exit(f"lobe_map.py: {arg} is neither a run nor a sweep directory (no series.csv)")
+    for run in found:
+        with open(os.path.join(run, "scene.toml"), "rb") as f:
+            scene = tomllib.load(f)
+        g, c, q = scene["grains"], scene["contact"], scene["quake"]
+        dep = scene.get("departure", {})
+        departures = ", ".join(f"{k} {v:g}" for k, v in dep.items() if v) or "–"
+        point = (c["mu"], q["duration"], float(g["inertia_scale"]), scene["field"]["g"],
+                 g["n_large"], g["n_small"], departures)
+        best, best_q, best_k, counted, last = 0.0, 0, 0, 0, 0
+        with open(os.path.join(run, "series.csv")) as f:
+            for r in csv.DictReader(f):
+                quake = int(float(r["quake"]))
+                if quake < 0:
+                    continue
+                last = quake
+                s = float(r["lobe_significance"])
+                lobes = int(float(r["lobes"]))
+                counted += lobes > 0
+                if s > best:
+                    best, best_q, best_k = s, quake, lobes
+        rows.append((run, point, last, best, best_q, best_k, counted))
+        p = points.setdefault(point, [0.0, 0, 0, 0])
+        p[0] = max(p[0], best)
+        p[1] += 1
+        p[2] += last
+        p[3] += counted
+
+print("| run | μ | T_S [s] | J* | g | large/small | departures | quakes | max significance (quake, lobes) | rows with lobes |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for run, (mu, ts, js, gv, nl, ns, dep), last, best, bq, bk, counted in rows:
+    print(f"| {os.path.basename(run)} | {fmt(mu)} | {fmt(ts)} | {fmt(js)} | {fmt(gv)} | {nl}/{ns} | {dep} "
+          f"| {last} | {best:.2f} ({bq}, {bk}) | {counted} |")
+print()
+print("| point: μ, T_S, J*, g, large/small, departures | runs | quakes in all | max significance | rows with lobes |")
+print("|---|---|---|---|---|")
+for (mu, ts, js, gv, nl, ns, dep), (best, n, quakes, counted) in sorted(points.items(), key=str):
+    print(f"| {fmt(mu)}, {fmt(ts)}, {fmt(js)}, {fmt(gv)}, {nl}/{ns}, {dep} | {n} | {quakes} | {best:.2f} | {counted} |")

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Collects the paper-figure campaign (the sweeps of examples/sweeps/ run under CAMPAIGN_ROOT/NAME)
+# into docs/results/NAME with the checkpoints of unfinished jobs (scripts/collect_sweep.sh), and
+# remakes each figure from the copy: `rubble report` for Figs. 4, 5-8, 9-10 and the J* scan,
+# `rubble plot` for Fig. 3 and its damped variant. A sweep not started yet is skipped. Reports use
+# done jobs only (a sweep directory stands for its done jobs); the plots list finished runs.
+# Usage: scripts/paper_reports.sh CAMPAIGN_ROOT     (e.g. /work/campaign-runs)
+set -euo pipefail
+root=${1:?usage: scripts/paper_reports.sh CAMPAIGN_ROOT}
+rubble=${RUBBLE:-build/rubble}
+cd "$(dirname "$0")/.."
+for name in fig3 fig4 fig5_8 fig9_10 jstar_scan fig3_torque_damping; do
+  [ -f "$root/$name/jobs.csv" ] && scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
+done
+finished() {  # run directories of DIR/runs whose summary says completed
+  local r
+  for r in "$1"/runs/*/; do
+    grep -q '"status": *"completed"' "$r/summary.json" 2> /dev/null && echo "${r%/}"
+  done
+}
+have() { [ -n "$(finished "docs/results/$1")" ]; }
+have fig4 && "$rubble" report docs/results/fig4 --out docs/results/fig4/report > /dev/null
+have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
+  --out docs/results/fig5_8/report > /dev/null
+have fig9_10 && "$rubble" report docs/results/fig9_10 --out docs/results/fig9_10/report > /dev/null
+# the J* scan beside Fig. 3's finished J* = 1e4 and inf runs (the rise panel at the scan's length)
+have jstar_scan && "$rubble" report docs/results/jstar_scan $(finished docs/results/fig3) \
+  --out docs/results/jstar_scan/report > /dev/null
+have fig3 && "$rubble" plot $(finished docs/results/fig3) --out docs/img/fig3_campaign.png > /dev/null
+have fig3_torque_damping && "$rubble" plot $(finished docs/results/fig3_torque_damping) \
+  $(finished docs/results/fig3) --out docs/img/fig3_torque_damping.png > /dev/null
+echo "paper_reports.sh: collected and reported $(ls -d docs/results/fig* docs/results/jstar_scan 2>/dev/null | wc -l) result folders"
