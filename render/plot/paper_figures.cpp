@@ -128,6 +128,50 @@ Panel risePanel(const std::vector<const sim::RunRecord*>& runs, std::int64_t las
   return p;
 }
 
+// A panel with nothing to draw (no run resolves its fit) says so in its title, over the x range
+// the figure's other panels show, rather than an empty frame with arbitrary axes.
+template <class XFn>
+void markUndetermined(Panel& p, const std::vector<const sim::RunRecord*>& runs, XFn x) {
+  bool any = false;
+  for (const Series& s : p.series) any = any || !s.x.empty();
+  if (any || !p.references.empty()) return;
+  p.title += (p.title.empty() ? "" : ": ") + std::string("undetermined (no run resolves its fit)");
+  double lo = INFINITY, hi = -INFINITY;
+  for (const sim::RunRecord* r : runs) {
+    const double v = x(*r);
+    if (!std::isfinite(v) || (p.xLog && v <= 0)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (lo < hi) {
+    p.xMin = lo;
+    p.xMax = hi;
+  }
+  p.yMin = 0.0;
+  p.yMax = 1.0;
+}
+
+// Room above the rise panel's points and lines for its legend: y from min(0, data) to 1.4 times
+// the largest value drawn.
+void roomForLegend(Panel& p) {
+  double lo = 0.0, hi = 0.0;
+  for (const Series& s : p.series)
+    for (std::size_t i = 0; i < s.y.size(); ++i) {
+      const double top = s.yHigh.empty() ? s.y[i] : s.yHigh[i];
+      const double bottom = s.yLow.empty() ? s.y[i] : s.yLow[i];
+      hi = std::max(hi, top);
+      lo = std::min(lo, bottom);
+    }
+  for (const ReferenceLine& r : p.references) {
+    hi = std::max(hi, r.y);
+    lo = std::min(lo, r.y);
+  }
+  if (hi > lo) {
+    p.yMin = lo;
+    p.yMax = lo + 1.4 * (hi - lo);
+  }
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::RunRecord>& runs) {
@@ -163,6 +207,9 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle);
     addTauLowerBounds(b, unresolved, mu, strength);
     Panel c = risePanel(all, commonLastQuake(all), "μ", mu, strength, "T#dS#u √g [m#u1/2#d]");
+    roomForLegend(c);
+    markUndetermined(a, all, strength);
+    markUndetermined(b, all, strength);
     f.height = 1100;
     f.panels = {a, b, c};
     gridLayout(f, 3, 1);
@@ -272,6 +319,8 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
         frozenRise[mu(*r)].push_back(riseAt(*r, last));
     }
     Panel c = risePanel(allFinite, last, "μ", mu, js, "J*");
+    markUndetermined(a, allFinite, js);
+    markUndetermined(b, allFinite, js);
     c.xLog = true;
     for (const auto& [m0, rises] : frozenRise) {
       const sim::SeedStats st = sim::seedStats(rises);
@@ -281,6 +330,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
                                   " (" + std::to_string(st.n) + ")",
                               6});
     }
+    roomForLegend(c);
     f.height = 1100;
     f.panels = {a, b, c};
     gridLayout(f, 3, 1);

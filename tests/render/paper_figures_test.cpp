@@ -59,6 +59,27 @@ TEST(PaperFigures, InertiaFigureShowsTheRiseAtTheCommonLastQuakeAndJStarInfinity
   EXPECT_NEAR(rise.references[0].y, 0.5 * (0.080 + 0.120), 1e-12);
 }
 
+// Runs of 30 quakes of a rise with τ = 1000 quakes: no fit resolves, so the Ψ∞ panel has no point
+// and says "undetermined" over the J* the runs have, instead of an empty frame.
+TEST(PaperFigures, AQualityPanelWithNoResolvedFitSaysUndetermined) {
+  auto slow = [](double inertiaScale) {
+    sim::RunRecord r = linearRun(inertiaScale, 1.25, 30, 0.0, 0.0);
+    for (sim::SeriesRow& row : r.series) row.bigPsi = 0.5 * (1.0 - std::exp(-row.quake / 1000.0));
+    r.analysis = sim::analyzeSeries(r.series);
+    return r;
+  };
+  std::vector<sim::RunRecord> runs = {slow(1.0), slow(100.0), slow(INFINITY)};
+  for (const sim::RunRecord& r : runs) ASSERT_FALSE(sim::shownFit(r.analysis).ok()) << r.label;
+  const auto figures = paperFigures(runs);
+  const Figure* f = find(figures, "fig9_10_inertia.png");
+  ASSERT_NE(f, nullptr);
+  const Panel& quality = f->panels[0];
+  EXPECT_NE(quality.title.find("undetermined"), std::string::npos) << quality.title;
+  ASSERT_TRUE(quality.xMin && quality.xMax);
+  EXPECT_EQ(*quality.xMin, 1.0);
+  EXPECT_EQ(*quality.xMax, 100.0);
+}
+
 TEST(PaperFigures, StrengthFigureHasTheRisePanel) {
   std::vector<sim::RunRecord> runs = {linearRun(1e4, 1.0, 10, 0.0, 0.001),
                                       linearRun(1e4, 1.5, 10, 0.0, 0.003)};
