@@ -9,7 +9,7 @@ set -euo pipefail
 root=${1:?usage: scripts/paper_reports.sh CAMPAIGN_ROOT}
 rubble=${RUBBLE:-build/rubble}
 cd "$(dirname "$0")/.."
-for name in fig3 fig4 fig5_8 fig9_10 jstar_scan fig3_torque_damping; do
+for name in fig3 fig4 fig4_long fig5_8 fig9_10 jstar_scan fig3_torque_damping; do
   [ -f "$root/$name/jobs.csv" ] && scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
 done
 finished() {  # run directories of DIR/runs whose summary says completed
@@ -20,6 +20,8 @@ finished() {  # run directories of DIR/runs whose summary says completed
 }
 have() { [ -n "$(finished "docs/results/$1")" ]; }
 have fig4 && "$rubble" report docs/results/fig4 --out docs/results/fig4/report > /dev/null
+have fig4_long && "$rubble" report docs/results/fig4_long docs/results/fig4 \
+  --out docs/results/fig4_long/report > /dev/null
 have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
   --out docs/results/fig5_8/report > /dev/null
 have fig9_10 && "$rubble" report docs/results/fig9_10 --out docs/results/fig9_10/report > /dev/null
