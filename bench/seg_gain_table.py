@@ -4,7 +4,10 @@ per file Ψ(0), the gain Ψ(q) − Ψ(0) at q = 10, 25, 50 and the last quake, t
 to the last (which leaves out the first quakes' transient, where the collapse still settles), and
 the rotational energy at the period ends from quake 10 on (min–max). Files whose names differ
 only in _seedN are also summarised as mean ± standard error over the seeds.
-Run: bench/seg_gain_table.py SERIES.csv [...]"""
+A series.csv inside a run directory is named by the directory (a sweep's job index and -seedN
+left out of the group's name). --at Q reads every series at quake Q instead of its last (a file
+without quake Q is left out, and says so on stderr).
+Run: bench/seg_gain_table.py [--at Q] SERIES.csv [...]"""
 import csv
 import math
 import re
@@ -24,17 +27,26 @@ def stats(v):
 
 
 rows, groups = [], {}
-for path in sys.argv[1:]:
+args = sys.argv[1:]
+at = None
+if args[:1] == ["--at"]:
+    at, args = int(args[1]), args[2:]
+for path in args:
     r = load(path)
-    last = max(r)
+    last = max(r) if at is None else at
+    if last not in r:
+        print(f"seg_gain_table.py: {path} has no quake {last}, left out", file=sys.stderr)
+        continue
+    r = {q: v for q, v in r.items() if q <= last}
     psi = {q: float(r[q]["Psi"]) for q in r}
     marks = [q for q in (10, 25, 50) if q < last] + [last]
     gains = {q: psi[q] - psi[0] for q in marks}
     late = psi[last] - psi[10] if 10 in psi else float("nan")
     erot = [float(r[q]["rotational"]) for q in r if q >= 10]
-    name = path.rsplit("/", 1)[-1].removesuffix(".csv")
+    parts = path.rstrip("/").split("/")
+    name = parts[-2] if parts[-1] == "series.csv" and len(parts) > 1 else parts[-1].removesuffix(".csv")
     rows.append((name, psi[0], gains, late, min(erot), max(erot), last))
-    key = re.sub(r"_seed\d+", "", name)
+    key = re.sub(r"^\d{3}-", "", re.sub(r"[_-]seed\d+", "", name))
     groups.setdefault((key, last), []).append((gains[last], late))
 
 print("| series | Ψ(0) | gain at 10 | 25 | 50 | last (quake) | gain 10 → last | E_rot from quake 10 [J] |")
