@@ -210,6 +210,18 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     roomForLegend(c);
     markUndetermined(a, all, strength);
     markUndetermined(b, all, strength);
+    {  // one T_S √g axis for the three panels, the data's range and 5 % on either side
+      double lo = INFINITY, hi = -INFINITY;
+      for (const sim::RunRecord* r : all) {
+        lo = std::min(lo, strength(*r));
+        hi = std::max(hi, strength(*r));
+      }
+      const double pad = 0.05 * (hi - lo);
+      for (Panel* p : {&a, &b, &c}) {
+        p->xMin = lo - pad;
+        p->xMax = hi + pad;
+      }
+    }
     f.height = 1100;
     f.panels = {a, b, c};
     gridLayout(f, 3, 1);
