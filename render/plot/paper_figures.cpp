@@ -147,8 +147,8 @@ void markUndetermined(Panel& p, const std::vector<const sim::RunRecord*>& runs, 
     p.xMin = lo;
     p.xMax = hi;
   }
-  p.yMin = 0.0;
-  p.yMax = 1.0;
+  p.yMin = p.yLog ? 1.0 : 0.0;  // τ [quakes] on a log axis: one to a thousand
+  p.yMax = p.yLog ? 1000.0 : 1.0;
 }
 
 // Room above the rise panel's points and lines for its legend: y from min(0, data) to 1.4 times

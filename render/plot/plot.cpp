@@ -56,6 +56,11 @@ struct Range {
 // Axis limits in plot coordinates (log10 for log axes), with a 5 % margin when not fixed.
 void limits(Range r, bool log, std::optional<double> fixedLo, std::optional<double> fixedHi,
             double& lo, double& hi) {
+  // a fixed limit a log axis cannot take (≤ 0) or that is not a number is no limit: PLplot would
+  // loop for ever drawing the ticks of an axis from log10(0) = −∞
+  auto usable = [&](const std::optional<double>& v) { return v && std::isfinite(*v) && (!log || *v > 0); };
+  if (!usable(fixedLo)) fixedLo.reset();
+  if (!usable(fixedHi)) fixedHi.reset();
   if (log) {
     r.lo = std::log10(r.lo);
     r.hi = std::log10(r.hi);

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -78,6 +81,27 @@ TEST(PaperFigures, AQualityPanelWithNoResolvedFitSaysUndetermined) {
   ASSERT_TRUE(quality.xMin && quality.xMax);
   EXPECT_EQ(*quality.xMin, 1.0);
   EXPECT_EQ(*quality.xMax, 100.0);
+}
+
+// Every figure of runs that resolve nothing is drawn (it once hung: an undetermined τ panel on a
+// log axis got the limit 0, and PLplot looped over the ticks from log10(0)).
+TEST(PaperFigures, FiguresOfRunsThatResolveNothingAreDrawn) {
+  auto flat = [](double duration, double inertiaScale) {
+    sim::RunRecord r = linearRun(inertiaScale, duration, 1, -0.06, 0.002);
+    r.scene.contact.mu = duration;  // vary μ too, so that every figure applies
+    r.analysis = sim::analyzeSeries(r.series);
+    return r;
+  };
+  std::vector<sim::RunRecord> runs = {flat(0.75, 1.0), flat(1.25, 100.0), flat(1.75, INFINITY)};
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rubble_paper_figures_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const auto& [name, figure] : paperFigures(runs)) {
+    const auto saved = savePlot(figure, (dir / name).string());
+    EXPECT_TRUE(saved) << name;
+    EXPECT_GT(std::filesystem::file_size(dir / name), 1000u) << name;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(PaperFigures, StrengthFigureHasTheRisePanel) {
