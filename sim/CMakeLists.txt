@@ -27,11 +27,12 @@ rubble_expose_headers(rubble_sim sim EXCLUDE io analysis)
 # loops that need an epilogue). Element-wise IEEE operations only: the bits do not change.
 # -fno-math-errno and -fno-trapping-math let loops with square roots, divisions and selects
 # vectorise (sqrt need not set errno; an operation whose result a select discards may be
-# evaluated anyway). Neither changes a value: IEEE results are the same, only errno and the
+# evaluated anyway). -fopenmp-simd honours `#pragma omp simd` (no OpenMP runtime), which the
+# sweeps need (verlet.h). Neither changes a value: IEEE results are the same, only errno and the
 # exception flags, which rubble never reads, differ. Not -ffast-math, which would.
 set_source_files_properties(backends/soft/soft_backend.cpp backends/soft/contact_forces.cpp
   neighbor_list.cpp
-  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>;-fno-math-errno;-fno-trapping-math")
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>;-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
 
 if(RUBBLE_WITH_BOX2D)
   find_package(box2d 2.4.1...<3.0 QUIET)  # 2.4.1: per-fixture restitution threshold; 3.x is another API

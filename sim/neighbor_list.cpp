@@ -17,6 +17,7 @@ std::int64_t cellIndex(double v, double cell) {
 
 void NeighborList::configure(double skin, double maxRadius, std::size_t grainCount) {
   skin_ = skin;
+  buildSkin_ = skin;
   cell_ = 2.0 * maxRadius + skin;
   builds_ = 0;
   std::uint64_t buckets = 16;
@@ -54,9 +55,10 @@ std::uint64_t NeighborList::bucketOf(std::int64_t cx, std::int64_t cy) const {
   return ((ux * 0x9E3779B97F4A7C15ULL) ^ uy) * 0xC2B2AE3D27D4EB4FULL >> shift_;
 }
 
-void NeighborList::build(const GrainModel& model, const GrainState& state) {
+void NeighborList::build(const GrainModel& model, const GrainState& state, double skin) {
   const std::size_t n = model.size();
   ++builds_;
+  buildSkin_ = std::min(skin, skin_);
   first_.swap(oldFirst_);
   second_.swap(oldSecond_);
   history_.swap(oldHistory_);
@@ -97,7 +99,7 @@ void NeighborList::build(const GrainModel& model, const GrainState& state) {
           const std::uint32_t j = bucketGrains_[k];
           if (j <= i || cellX_[j] != cx || cellY_[j] != cy) continue;  // hash collisions
           const double ex = state.x[j] - xi, ey = state.y[j] - yi;
-          const double cut = ri + model.radius[j] + skin_;
+          const double cut = ri + model.radius[j] + buildSkin_;
           if (ex * ex + ey * ey < cut * cut) candidates_.push_back(j);
         }
       }

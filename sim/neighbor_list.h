@@ -15,18 +15,25 @@ namespace rubble::sim {
 
 class NeighborList {
  public:
-  /// skin [m] (typ. 0.3); maxRadius = largest R_i [m], fixes the cell size 2 maxRadius + skin.
+  /// skin [m] (typ. 0.3), the largest a build may use; maxRadius = largest R_i [m], fixes the
+  /// cell size 2 maxRadius + skin.
   void configure(double skin, double maxRadius, std::size_t grainCount);
-  /// Squared displacement beyond which a grain may miss a pair: (skin/2)² [m²]. The backend
-  /// tracks max |r - r_build|² while it drifts the grains and rebuilds past this.
-  double staleLimit2() const { return 0.25 * skin_ * skin_; }
+  /// Squared displacement beyond which a grain may miss a pair: (s/2)² [m²] for the skin s of
+  /// the last build. The backend tracks max |r - r_build|² while it drifts the grains and
+  /// rebuilds past this.
+  double staleLimit2() const { return 0.25 * buildSkin_ * buildSkin_; }
+  /// The skin of the last build [m].
+  double buildSkin() const { return buildSkin_; }
   /// Positions at the last build [m], length n.
   const double* xBuild() const { return xBuild_.data(); }
   const double* yBuild() const { return yBuild_.data(); }
   /// Rebuilds the pairs with |r_j - r_i| < R_i + R_j + skin, carrying each surviving pair's
   /// tangential history and touching flag over. Allocation-free once the buffers have grown to the
   /// pile's needs.
-  void build(const GrainModel& model, const GrainState& state);
+  void build(const GrainModel& model, const GrainState& state) { build(model, state, skin_); }
+  /// The same with a smaller skin for this build, min(skin, configured skin) [m]: fewer pairs
+  /// when grains are slow, so that a build lasts long anyway (the cells stay as configured).
+  void build(const GrainModel& model, const GrainState& state, double skin);
   /// Number of pairs.
   std::size_t size() const { return first_.size(); }
   /// Rebuilds since configure().
@@ -44,7 +51,8 @@ class NeighborList {
  private:
   std::uint64_t bucketOf(std::int64_t cx, std::int64_t cy) const;
 
-  double skin_ = 0.3;
+  double skin_ = 0.3;       // the configured (largest) skin [m]
+  double buildSkin_ = 0.3;  // the skin of the last build [m]
   double cell_ = 1.0;
   std::int64_t builds_ = 0;
   std::vector<std::uint32_t> first_, second_;  // pair (i, j), i < j, sorted; length P

@@ -1,6 +1,9 @@
 #include "sim/backends/soft/contact_forces.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace rubble::sim::soft {
@@ -45,7 +48,8 @@ std::size_t ContactScratch::memoryBytes() const {
 }
 
 void ContactScratch::reserve(std::size_t pairs) {
-  if (engaged_.size() < pairs) engaged_.resize(pairs);
+  // The vector passes below store a whole vector of indices where fewer may count: 16 spare.
+  if (engaged_.size() < pairs + 16) engaged_.resize(pairs + 16);
 }
 
 namespace {
@@ -71,6 +75,103 @@ namespace {
   }
   return m;
 }
+
+// (1) for a part's own rows (slots = list indices), vectorised: the same test, the same IEEE
+// operations on the same operands (x_j - x_i, dx² + dy² against rsum², NaN counting as
+// touching), so the same pairs in the same order. AVX-512: gathers and a compressed store of the
+// engaged indices; AVX2: gathers and a table of the 16 ways to keep some of 4 indices.
+// GCC 12's own intrinsic headers start some intrinsics from an "undefined" vector and then warn
+// that it may be used uninitialised (-Wmaybe-uninitialized): silenced for these two functions.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+[[gnu::target("avx512f")]] std::size_t engagedOwnAvx512(
+    std::size_t begin, std::size_t end, const std::uint32_t* __restrict first,
+    const std::uint32_t* __restrict second, const double* __restrict rsum,
+    const std::uint8_t* __restrict touched, const double* __restrict x,
+    const double* __restrict y, std::uint32_t* __restrict out) {
+  std::size_t m = 0, s = begin;
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m512d zero = _mm512_setzero_pd();
+  for (; s + 8 <= end; s += 8) {
+    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(first + s));
+    const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(second + s));
+    const __m512d dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, x, 8),
+                                     _mm512_mask_i32gather_pd(zero, 0xff, vi, x, 8));
+    const __m512d dy = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, y, 8),
+                                     _mm512_mask_i32gather_pd(zero, 0xff, vi, y, 8));
+    const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+    const __m512d r = _mm512_loadu_pd(rsum + s);
+    const __mmask8 apart = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(r, r), _CMP_GE_OQ);
+    const __m512i was = _mm512_cvtepu8_epi64(
+        _mm_loadl_epi64(reinterpret_cast<const __m128i*>(touched + s)));
+    const __mmask8 keep = static_cast<__mmask8>(~apart | _mm512_test_epi64_mask(was, was));
+    const __m256i slots = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(s)), lanes);
+    _mm512_mask_compressstoreu_epi32(out + m, keep, _mm512_castsi256_si512(slots));
+    m += static_cast<std::size_t>(__builtin_popcount(keep));
+  }
+  for (; s < end; ++s) {
+    const std::uint32_t i = first[s], j = second[s];
+    const double dx = x[j] - x[i], dy = y[j] - y[i], r = rsum[s];
+    out[m] = static_cast<std::uint32_t>(s);
+    m += (!(dx * dx + dy * dy >= r * r)) | touched[s];
+  }
+  return m;
+}
+
+// The byte shuffles that move the kept ones of 4 indices (bit l of the mask: keep index l) to
+// the front, in order.
+constexpr std::array<std::array<std::uint8_t, 16>, 16> keepTable() {
+  std::array<std::array<std::uint8_t, 16>, 16> t{};
+  for (int mask = 0; mask < 16; ++mask) {
+    int k = 0;
+    for (int l = 0; l < 4; ++l)
+      if (mask & (1 << l)) {
+        for (int b = 0; b < 4; ++b) t[mask][4 * k + b] = static_cast<std::uint8_t>(4 * l + b);
+        ++k;
+      }
+    for (; k < 4; ++k)
+      for (int b = 0; b < 4; ++b) t[mask][4 * k + b] = 0x80;  // zero: not counted anyway
+  }
+  return t;
+}
+alignas(64) constexpr auto kKeep = keepTable();
+
+[[gnu::target("avx2")]] std::size_t engagedOwnAvx2(
+    std::size_t begin, std::size_t end, const std::uint32_t* __restrict first,
+    const std::uint32_t* __restrict second, const double* __restrict rsum,
+    const std::uint8_t* __restrict touched, const double* __restrict x,
+    const double* __restrict y, std::uint32_t* __restrict out) {
+  std::size_t m = 0, s = begin;
+  const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3);
+  for (; s + 4 <= end; s += 4) {
+    const __m128i vi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(first + s));
+    const __m128i vj = _mm_loadu_si128(reinterpret_cast<const __m128i*>(second + s));
+    const __m256d dx = _mm256_sub_pd(_mm256_i32gather_pd(x, vj, 8), _mm256_i32gather_pd(x, vi, 8));
+    const __m256d dy = _mm256_sub_pd(_mm256_i32gather_pd(y, vj, 8), _mm256_i32gather_pd(y, vi, 8));
+    const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+    const __m256d r = _mm256_loadu_pd(rsum + s);
+    const int apart = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(r, r), _CMP_GE_OQ));
+    std::uint32_t was4;
+    __builtin_memcpy(&was4, touched + s, 4);
+    const __m128i wasv = _mm_cvtepu8_epi32(_mm_cvtsi32_si128(static_cast<int>(was4)));
+    const int was = _mm_movemask_ps(_mm_castsi128_ps(
+        _mm_xor_si128(_mm_cmpeq_epi32(wasv, _mm_setzero_si128()), _mm_set1_epi32(-1))));
+    const int keep = (~apart | was) & 0xf;
+    const __m128i slots = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(s)), lanes);
+    const __m128i packed = _mm_shuffle_epi8(
+        slots, _mm_load_si128(reinterpret_cast<const __m128i*>(kKeep[keep].data())));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + m), packed);
+    m += static_cast<std::size_t>(__builtin_popcount(keep));
+  }
+  for (; s < end; ++s) {
+    const std::uint32_t i = first[s], j = second[s];
+    const double dx = x[j] - x[i], dy = y[j] - y[i], r = rsum[s];
+    out[m] = static_cast<std::uint32_t>(s);
+    m += (!(dx * dx + dy * dy >= r * r)) | touched[s];
+  }
+  return m;
+}
+#pragma GCC diagnostic pop
 
 // The law for one pair of the block, kFresh: a contact that began within this step (its onset
 // time and dashpot weight, contact_law.h). The plain loop's expressions, so the same bits.
@@ -201,8 +302,15 @@ class PartLoop {
         engagedPairs(0, part_.incomingCount, part_.incoming, pairs_.first, pairs_.second,
                      pairs_.radiusSum, part_.incomingTouching, g_.x, g_.y, list);
     blocks<true>(list, m);
-    m = engagedPairs(part_.pairBegin, part_.pairEnd, nullptr, pairs_.first, pairs_.second,
-                     pairs_.radiusSum, pairs_.touching, g_.x, g_.y, list);
+    if constexpr (kIsa == Isa::kAvx512)
+      m = engagedOwnAvx512(part_.pairBegin, part_.pairEnd, pairs_.first, pairs_.second,
+                           pairs_.radiusSum, pairs_.touching, g_.x, g_.y, list);
+    else if constexpr (kIsa == Isa::kAvx2)
+      m = engagedOwnAvx2(part_.pairBegin, part_.pairEnd, pairs_.first, pairs_.second,
+                         pairs_.radiusSum, pairs_.touching, g_.x, g_.y, list);
+    else
+      m = engagedPairs(part_.pairBegin, part_.pairEnd, nullptr, pairs_.first, pairs_.second,
+                       pairs_.radiusSum, pairs_.touching, g_.x, g_.y, list);
     blocks<false>(list, m);
     flushRow();
     totals_.contacts = touching_;

@@ -19,6 +19,7 @@ SoftBackend::SoftBackend(const SceneDef& scene) {
   attractive_ = scene.contact.attractiveDashpot;
   trackSliding_ = scene.soft.trackSliding;
   skin_ = scene.soft.skin;
+  dt_ = scene.dt;
   threadsWanted_ = scene.soft.threads;
 }
 
@@ -66,9 +67,24 @@ void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   for (std::size_t i = 0; i < n; ++i) uwr_[i] = state.omega[i] * model.radius[i];
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
-  list_.build(model, state);
+  list_.build(model, state, skinFor(state.vx.data(), state.vy.data(), n));
   pairConstants(model);
   useThreads(threadsWanted_);
+}
+
+// The skin of a build: large enough that no grain at its speed now crosses half of it in
+// kListSteps steps (2 v_max dt kListSteps), between kMinSkinShare of the scene's soft.skin and
+// soft.skin itself. At rest, when grains creep, a thin skin lists far fewer pairs that do not
+// touch; in flight the scene's skin. Any skin gives the same bits: the list holds every pair
+// that touches (a grain that outruns its skin triggers a rebuild, as before) and keeps them in
+// (i, j) order, and pairs that do not touch add nothing.
+double SoftBackend::skinFor(const double* vx, const double* vy, std::size_t n) const {
+  constexpr double kListSteps = 150.0;
+  constexpr double kMinSkinShare = 0.05;
+  double v2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) v2 = std::max(v2, vx[i] * vx[i] + vy[i] * vy[i]);
+  const double want = 2.0 * std::sqrt(v2) * dt_ * kListSteps;
+  return std::clamp(want, kMinSkinShare * skin_, skin_);
 }
 
 void SoftBackend::useIsa(Isa isa) {
@@ -174,6 +190,37 @@ void SoftBackend::combineTotals() {
     }
 }
 
+// The two sweeps (verlet.h) for each instruction set: the same element-wise operations, so the
+// same bits (isa.h).
+namespace {
+struct Sweep {  // the arrays of kickDriftField, offset to one part's grains
+  std::size_t n;
+  double dt, c, limit2;
+  const double *im, *ij, *mass, *xb, *yb, *rad, *vx, *vy, *w;
+  double *x, *y, *th, *ux, *uy, *uw, *uwr, *fx, *fy, *tq, *vpx, *vpy;
+};
+[[gnu::always_inline]] inline int openSweep(const Sweep& a) {
+  return kickDriftField(a.n, a.dt, a.c, a.limit2, a.im, a.ij, a.mass, a.xb, a.yb, a.rad, a.vx,
+                        a.vy, a.w, a.x, a.y, a.th, a.ux, a.uy, a.uw, a.uwr, a.fx, a.fy, a.tq,
+                        a.vpx, a.vpy);
+}
+struct Kick {  // the arrays of closingKick, likewise
+  std::size_t n;
+  double h;
+  const double *im, *ij, *fx, *fy, *tq, *ux, *uy, *uw;
+  double *vx, *vy, *w;
+};
+[[gnu::always_inline]] inline void closeSweep(const Kick& a) {
+  closingKick(a.n, a.h, a.im, a.ij, a.fx, a.fy, a.tq, a.ux, a.uy, a.uw, a.vx, a.vy, a.w);
+}
+int openSweepSse2(const Sweep& a) { return openSweep(a); }
+[[gnu::target("avx2")]] int openSweepAvx2(const Sweep& a) { return openSweep(a); }
+[[gnu::target("avx512f")]] int openSweepAvx512(const Sweep& a) { return openSweep(a); }
+void closeSweepSse2(const Kick& a) { closeSweep(a); }
+[[gnu::target("avx2")]] void closeSweepAvx2(const Kick& a) { closeSweep(a); }
+[[gnu::target("avx512f")]] void closeSweepAvx512(const Kick& a) { closeSweep(a); }
+}  // namespace
+
 // Stage (1) of part p: opening kick, drift, the field force at the new positions; and the copy of
 // the part's incoming pair state, which no part writes before stage (3).
 void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, GrainState& s) {
@@ -185,7 +232,7 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
   const double* xb = list_.xBuild() + begin;
   const double* yb = list_.yBuild() + begin;
   const double* rad = model.radius.data() + begin;
-  if (in.drag > 0.0)
+  if (in.drag > 0.0) {
     part.stale = kickDriftFieldDrag(
         end - begin, in.dt, in.fieldEnd, in.drag, list_.staleLimit2(), im, ij, mass,
         model.inertia.data() + begin, xb, yb, rad, s.vx.data() + begin, s.vy.data() + begin,
@@ -193,13 +240,24 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
         ux_.data() + begin, uy_.data() + begin, uw_.data() + begin, uwr_.data() + begin,
         s.fx.data() + begin, s.fy.data() + begin, s.torque.data() + begin, vpx_.data() + begin,
         vpy_.data() + begin);
-  else
-    part.stale = kickDriftField(
-        end - begin, in.dt, in.fieldEnd, list_.staleLimit2(), im, ij, mass, xb, yb, rad,
-        s.vx.data() + begin, s.vy.data() + begin, s.omega.data() + begin, s.x.data() + begin,
-        s.y.data() + begin, s.angle.data() + begin, ux_.data() + begin, uy_.data() + begin,
-        uw_.data() + begin, uwr_.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
-        s.torque.data() + begin, vpx_.data() + begin, vpy_.data() + begin);
+  } else {
+    const Sweep a{end - begin,         in.dt,
+                  in.fieldEnd,         list_.staleLimit2(),
+                  im,                  ij,
+                  mass,                xb,
+                  yb,                  rad,
+                  s.vx.data() + begin, s.vy.data() + begin,
+                  s.omega.data() + begin, s.x.data() + begin,
+                  s.y.data() + begin,  s.angle.data() + begin,
+                  ux_.data() + begin,  uy_.data() + begin,
+                  uw_.data() + begin,  uwr_.data() + begin,
+                  s.fx.data() + begin, s.fy.data() + begin,
+                  s.torque.data() + begin, vpx_.data() + begin,
+                  vpy_.data() + begin};
+    part.stale = isa_ == Isa::kAvx512 ? openSweepAvx512(a)
+                 : isa_ == Isa::kAvx2 ? openSweepAvx2(a)
+                                      : openSweepSse2(a);
+  }
   snapshotIncoming(part);
 }
 
@@ -212,10 +270,25 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
   kernel_(params_, pairs(), part.view, grains(model, s), in.dt, part.totals, part.scratch);
   const auto t1 = std::chrono::steady_clock::now();
   const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
-  closingKick(end - begin, 0.5 * in.dt, model.invMass.data() + begin,
-              model.invInertia.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
-              s.torque.data() + begin, ux_.data() + begin, uy_.data() + begin, uw_.data() + begin,
-              s.vx.data() + begin, s.vy.data() + begin, s.omega.data() + begin);
+  const Kick a{end - begin,
+               0.5 * in.dt,
+               model.invMass.data() + begin,
+               model.invInertia.data() + begin,
+               s.fx.data() + begin,
+               s.fy.data() + begin,
+               s.torque.data() + begin,
+               ux_.data() + begin,
+               uy_.data() + begin,
+               uw_.data() + begin,
+               s.vx.data() + begin,
+               s.vy.data() + begin,
+               s.omega.data() + begin};
+  if (isa_ == Isa::kAvx512)
+    closeSweepAvx512(a);
+  else if (isa_ == Isa::kAvx2)
+    closeSweepAvx2(a);
+  else
+    closeSweepSse2(a);
   if (profile_) {
     part.contactSeconds = std::chrono::duration<double>(t1 - t0).count();
     part.kickSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -241,7 +314,8 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
   for (const Part& part : parts_) stale = stale || part.stale;
   if (stale) {  // (2) rebuild the pairs once a grain has moved skin/2 since the last build
     StageTimer t(profile_ ? &profile_->neighborSeconds : nullptr);
-    list_.build(model, s);
+    dt_ = in.dt;
+    list_.build(model, s, skinFor(ux_.data(), uy_.data(), model.size()));
     pairConstants(model);
     partition();
     for (Part& part : parts_) snapshotIncoming(part);

@@ -82,7 +82,9 @@ class SoftBackend final : public Backend {
   ContactParams params_;
   bool attractive_ = false;
   bool trackSliding_ = true;
-  double skin_ = 0.3;
+  double skin_ = 0.3;  // soft.skin: the largest skin a build uses [m]
+  double dt_ = 5e-4;   // soft.dt [s], for the skin of a build
+  double skinFor(const double* vx, const double* vy, std::size_t n) const;
   bool rotation_ = true;  // some grain has 1/J > 0
   Isa isa_ = bestIsa();
   int threadsWanted_ = 1;  // soft.threads (0 = automatic)

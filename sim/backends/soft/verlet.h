@@ -12,9 +12,11 @@
 // half-step velocity would not do). The tangential slip uses the half-step ω, so no predicted ω
 // is kept.
 //
-// The sweeps take restrict-qualified arrays so that the compiler vectorises them (GCC honours
-// restrict reliably on parameters, not on locals); they are element-wise IEEE operations, so
-// vectorising does not change a bit.
+// The sweeps take restrict-qualified arrays and carry `omp simd` (-fopenmp-simd, no OpenMP
+// runtime) so that the compiler vectorises them: without it GCC 12 splits the first sweep into
+// pieces and leaves its main part scalar (58 instructions per grain, callgrind, session 4).
+// They are element-wise IEEE operations, so vectorising does not change a bit; the backend
+// compiles them for SSE2, AVX2 and AVX-512 and picks one at run time (isa.h).
 
 #include <cstddef>
 
@@ -30,7 +32,7 @@ namespace rubble::sim::soft {
 /// velocity while another thread's closing kick writes v(t + dt).
 /// Returns nonzero if a grain is now more than √limit2 [m] from its position at the last list
 /// build (xb, yb): then the neighbour list is stale. An OR reduction vectorises; a max would not.
-inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
+[[gnu::always_inline]] inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
                           const double* __restrict im, const double* __restrict ij,
                           const double* __restrict mass, const double* __restrict xb,
                           const double* __restrict yb, const double* __restrict rad,
@@ -42,6 +44,7 @@ inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
                           double* __restrict vpy) {
   const double h = 0.5 * dt;
   int stale = 0;
+#pragma omp simd reduction(| : stale)
   for (std::size_t i = 0; i < n; ++i) {
     const double ax = fx[i] * im[i], ay = fy[i] * im[i], al = tq[i] * ij[i];
     vpx[i] = vx[i] + dt * ax;
@@ -88,12 +91,13 @@ inline int kickDriftFieldDrag(
 
 /// Closing kick by h = dt/2 with the forces and torques at t + dt: v(t + dt) from the half-step
 /// velocities u.
-inline void closingKick(std::size_t n, double h, const double* __restrict im,
+[[gnu::always_inline]] inline void closingKick(std::size_t n, double h, const double* __restrict im,
                         const double* __restrict ij, const double* __restrict fx,
                         const double* __restrict fy, const double* __restrict tq,
                         const double* __restrict ux, const double* __restrict uy,
                         const double* __restrict uw, double* __restrict vx, double* __restrict vy,
                         double* __restrict w) {
+#pragma omp simd
   for (std::size_t i = 0; i < n; ++i) {
     vx[i] = ux[i] + h * fx[i] * im[i];
     vy[i] = uy[i] + h * fy[i] * im[i];
