@@ -7,6 +7,8 @@ namespace {
 
 // Spins this many times (several microseconds) before a waiting thread gives up its core.
 constexpr int kSpins = 20000;
+// In claim_'s part field: this job has one part per thread, run by that thread (nothing to claim).
+constexpr std::uint64_t kFixed = 0x80000000u;
 
 inline void pause() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -18,7 +20,7 @@ inline void pause() {
 
 WorkerPool::WorkerPool(int threads) : threads_(std::max(1, threads)) {
   workers_.reserve(threads_ - 1);
-  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this] { work(); });
+  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
 WorkerPool::~WorkerPool() {
@@ -38,10 +40,17 @@ void WorkerPool::forEach(int parts, const std::function<void(int)>& job) {
   parts_ = parts;
   done_.store(0, std::memory_order_relaxed);
   const std::uint32_t generation = generation_.load(std::memory_order_relaxed) + 1;
-  claim_.store(static_cast<std::uint64_t>(generation) << 32, std::memory_order_release);
+  const bool fixed = parts == threads_;
+  claim_.store(static_cast<std::uint64_t>(generation) << 32 | (fixed ? kFixed : 0),
+               std::memory_order_release);
   generation_.store(generation, std::memory_order_release);
   generation_.notify_all();
-  claimParts(generation);
+  if (fixed) {
+    job(0);
+    done_.fetch_add(1, std::memory_order_release);
+  } else {
+    claimParts(generation);
+  }
   for (int spin = 0; done_.load(std::memory_order_acquire) < parts; ++spin) {
     if (spin < kSpins)
       pause();
@@ -66,8 +75,8 @@ void WorkerPool::claimParts(std::uint32_t generation) {
   }
 }
 
-void WorkerPool::work() {
-  std::uint32_t seen = 0;
+void WorkerPool::work(int self) {
+  std::uint32_t seen = 0;  // the last job this thread looked at
   for (;;) {
     std::uint32_t now = generation_.load(std::memory_order_acquire);
     for (int spin = 0; now == seen && spin < kSpins; ++spin) {
@@ -78,9 +87,18 @@ void WorkerPool::work() {
       generation_.wait(seen, std::memory_order_acquire);
       continue;
     }
-    seen = now;
     if (stop_.load(std::memory_order_relaxed)) return;
-    claimParts(now);
+    // The job is the one claim_ names (published before generation_, so never older than now).
+    const std::uint64_t c = claim_.load(std::memory_order_acquire);
+    const auto job = static_cast<std::uint32_t>(c >> 32);
+    if (job == seen) continue;  // generation_ lags claim_ by a moment: nothing new
+    seen = job;
+    if (c & kFixed) {  // our own part, on this thread every time; the caller waits for it
+      (*job_)(self);
+      done_.fetch_add(1, std::memory_order_release);
+    } else {
+      claimParts(job);
+    }
   }
 }
 

@@ -1,10 +1,12 @@
 #pragma once
-// A fixed set of threads for the solver's steps: a job is a number of parts, each run exactly once
-// by whichever thread claims it first, the calling thread included. Made for jobs of a few
-// microseconds (half a time step): workers spin briefly before they sleep, so a job starts in well
-// under a microsecond when the cores are free; and because parts are claimed, not assigned, a
-// worker that wakes late or is descheduled (a shared machine) holds up only a part it has already
-// claimed. Nothing here decides what is summed in which order: a job whose parts each write their
+// A fixed set of threads for the solver's steps: a job is a number of parts, each run exactly once.
+// Made for jobs of a few microseconds (half a time step): workers spin briefly before they sleep,
+// so a job starts in well under a microsecond when the cores are free. A job of one part per
+// thread runs part t on thread t (the caller is thread 0), every time, so that a part's grains
+// stay in one core's cache from step to step: when parts were claimed by whichever thread came
+// first, they wandered between the cores with their data, and two threads were slower than one
+// (docs/PERFORMANCE.md). The price: a descheduled worker (a loaded machine) holds up the step.
+// Any other job's parts are claimed by whichever thread comes first, the calling thread included. Nothing here decides what is summed in which order: a job whose parts each write their
 // own data, combined afterwards in part order, gives the same bits on any number of threads.
 
 #include <atomic>
@@ -30,7 +32,7 @@ class WorkerPool {
   void forEach(int parts, const std::function<void(int part)>& job);
 
  private:
-  void work();
+  void work(int self);
   // Claims and runs parts of job `generation` until none is left.
   void claimParts(std::uint32_t generation);
 
@@ -38,7 +40,7 @@ class WorkerPool {
   std::vector<std::thread> workers_;
   const std::function<void(int)>* job_ = nullptr;
   int parts_ = 0;
-  std::atomic<std::uint64_t> claim_{0};       // job generation << 32 | next part to claim
+  std::atomic<std::uint64_t> claim_{0};  // job generation << 32 | next part to claim (or kFixed)
   std::atomic<int> done_{0};                  // parts finished in the current job
   std::atomic<std::uint32_t> generation_{0};  // bumped per job; idle workers sleep on it
   std::atomic<bool> stop_{false};
