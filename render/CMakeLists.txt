@@ -30,12 +30,16 @@ add_library(rubble_render STATIC
   grain_values.cpp
   image.cpp
   jpeg_io.cpp
+  movie_reader.cpp
   movie_writer.cpp
   pictures.cpp
   png_io.cpp
   renderer.cpp
   scene_builder.cpp
+  yuv.cpp
 )
+# The colour conversion runs over every pixel of every movie frame: vectorised at -O3.
+set_source_files_properties(yuv.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 rubble_expose_headers(rubble_render render)
 target_link_libraries(rubble_render
   PUBLIC rubble_io

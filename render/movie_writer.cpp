@@ -10,6 +10,7 @@ extern "C" {
 #include <cstdio>
 
 #include "render/png_io.h"
+#include "render/yuv.h"
 #include "sim/io/atomic_file.h"
 
 namespace rubble::render {
@@ -27,14 +28,14 @@ struct MovieWriter::Av {
   AVFormatContext* format = nullptr;
   AVCodecContext* codec = nullptr;
   AVStream* stream = nullptr;
-  AVFrame* frame = nullptr;
+  std::vector<AVFrame*> frames;  // every frame buffer (the queue's and the spares')
   AVPacket* packet = nullptr;
   SwsContext* sws = nullptr;
   bool fileOpen = false;
   ~Av() {
     sws_freeContext(sws);
     av_packet_free(&packet);
-    av_frame_free(&frame);
+    for (AVFrame*& f : frames) av_frame_free(&f);
     avcodec_free_context(&codec);
     if (format) {
       if (fileOpen) avio_closep(&format->pb);
@@ -88,6 +89,13 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
     av.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   av_opt_set(av.codec->priv_data, "preset", o.preset.c_str(), 0);
   av_opt_set(av.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
+  if (o.threads < 0)
+    return sim::Error{"movie encoder threads " + std::to_string(o.threads) + ": 0 (auto) or more"};
+  av.codec->thread_count = o.threads;
+  if (!o.params.empty() &&
+      av_opt_set(av.codec->priv_data, "x264-params", o.params.c_str(), 0) < 0)
+    return sim::Error{"encoder settings '" + o.params + "': '" + o.encoder +
+                      "' takes no x264-params"};
   if ((err = avcodec_open2(av.codec, encoder, nullptr)) < 0)
     return sim::Error{"cannot open encoder '" + o.encoder + "' for " + std::to_string(o.width) +
                       "x" + std::to_string(o.height) + " at " + std::to_string(o.fps) +
@@ -103,18 +111,25 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
   err = avformat_write_header(av.format, &muxOptions);
   av_dict_free(&muxOptions);
   if (err < 0) return sim::Error{"cannot start MP4 '" + w->tmpPath_ + "': " + avError(err)};
-  av.frame = av_frame_alloc();
-  av.frame->format = AV_PIX_FMT_YUV420P;
-  av.frame->width = o.width;
-  av.frame->height = o.height;
-  if ((err = av_frame_get_buffer(av.frame, 0)) < 0)
-    return sim::Error{"cannot allocate a video frame: " + avError(err)};
+  for (std::size_t k = 0; k <= kQueueDepth; ++k) {
+    AVFrame* f = av_frame_alloc();
+    if (!f) return sim::Error{"cannot allocate a video frame"};
+    av.frames.push_back(f);
+    f->format = AV_PIX_FMT_YUV420P;
+    f->width = o.width;
+    f->height = o.height;
+    if ((err = av_frame_get_buffer(f, 0)) < 0)
+      return sim::Error{"cannot allocate a video frame: " + avError(err)};
+    w->spare_.push_back(f);
+  }
   av.packet = av_packet_alloc();
-  av.sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height, AV_PIX_FMT_YUV420P,
-                          SWS_BILINEAR, nullptr, nullptr, nullptr);
-  if (!av.sws) return sim::Error{"libswscale cannot convert RGBA to YUV 4:2:0"};
-  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-  sws_setColorspaceDetails(av.sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  if (o.swscale) {
+    av.sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height,
+                            AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+    if (!av.sws) return sim::Error{"libswscale cannot convert RGBA to YUV 4:2:0"};
+    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    sws_setColorspaceDetails(av.sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  }
   w->worker_ = std::thread(&MovieWriter::work, w.get());
   return w;
 }
@@ -125,14 +140,14 @@ void MovieWriter::work() {
   while (true) {
     changed_.wait(lock, [&] { return closing_ || !queue_.empty(); });
     if (queue_.empty()) return;  // closing, and nothing left
-    Image frame = std::move(queue_.front());
+    AVFrame* frame = queue_.front();
     queue_.pop_front();
     const bool failed = !error_;
     lock.unlock();
     sim::Status s = failed ? sim::okStatus() : encode(frame, pts++);
     lock.lock();
     if (!s && error_) error_ = s;
-    spare_.push_back(std::move(frame));
+    spare_.push_back(frame);
     changed_.notify_all();
   }
 }
@@ -154,32 +169,41 @@ sim::Status MovieWriter::addFrame(const Image& image) {
     return sim::Error{"movie frame of " + std::to_string(image.width) + "x" +
                       std::to_string(image.height) + " px, the movie is " +
                       std::to_string(options_.width) + "x" + std::to_string(options_.height)};
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < kQueueDepth || !error_; });
-  if (!error_) return error_;
-  Image copy;
-  if (!spare_.empty()) {
-    copy = std::move(spare_.back());
+  AVFrame* frame = nullptr;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return !spare_.empty() || !error_; });
+    if (!error_) return error_;
+    frame = spare_.back();
     spare_.pop_back();
   }
-  copy.width = image.width;
-  copy.height = image.height;
-  copy.rgba.assign(image.rgba.begin(), image.rgba.end());
-  queue_.push_back(std::move(copy));
+  // A spare frame is the caller's alone: the encoder let go of it before the worker returned
+  // it (libavcodec drops its reference once the frame is encoded; should it keep one, the
+  // frame gets a buffer of its own here).
+  if (int err = av_frame_make_writable(frame); err < 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    spare_.push_back(frame);
+    return sim::Error{"video frame not writable: " + avError(err)};
+  }
+  if (options_.swscale) {
+    const std::uint8_t* src[1] = {image.rgba.data()};
+    const int srcStride[1] = {image.stride()};
+    sws_scale(av_->sws, src, srcStride, 0, image.height, frame->data, frame->linesize);
+  } else {
+    rgbaToYuv420(image, {frame->data[0], frame->data[1], frame->data[2], frame->linesize[0],
+                         frame->linesize[1], frame->linesize[2]});
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  queue_.push_back(frame);
   ++frames_;
   changed_.notify_all();
   return sim::okStatus();
 }
 
-sim::Status MovieWriter::encode(const Image& image, std::int64_t pts) {
+sim::Status MovieWriter::encode(AVFrame* frame, std::int64_t pts) {
   Av& av = *av_;
-  if (int err = av_frame_make_writable(av.frame); err < 0)
-    return sim::Error{"video frame not writable: " + avError(err)};
-  const std::uint8_t* src[1] = {image.rgba.data()};
-  const int srcStride[1] = {image.stride()};
-  sws_scale(av.sws, src, srcStride, 0, image.height, av.frame->data, av.frame->linesize);
-  av.frame->pts = pts;
-  if (int err = avcodec_send_frame(av.codec, av.frame); err < 0)
+  frame->pts = pts;
+  if (int err = avcodec_send_frame(av.codec, frame); err < 0)
     return sim::Error{"encoding frame " + std::to_string(pts) + " failed: " + avError(err)};
   return drain();
 }

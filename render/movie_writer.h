@@ -1,10 +1,11 @@
 #pragma once
 // H.264 MP4 movies through libavcodec/libavformat (Debian 12: ffmpeg 5.1, encoder libx264).
-// Frames are RGBA images, converted to YUV 4:2:0 (BT.709, limited range) with libswscale.
+// Frames are RGBA images, converted to YUV 4:2:0 (BT.709, limited range) by render/yuv.h (or
+// libswscale, kept for comparison) on the caller's thread, straight from the caller's image.
 // The file is written beside the target and renamed into place by finish(): a failed or
-// interrupted movie never leaves a half-written file under the requested name. Conversion and
-// encoding run on a worker thread fed through a short queue, so the caller renders frame k + 1
-// while frame k is encoded (the same frames in the same order: the same file).
+// interrupted movie never leaves a half-written file under the requested name. Encoding runs on
+// a worker thread fed through a short queue of converted frames, so the caller renders frame
+// k + 1 while frame k is encoded (the same frames in the same order: the same file).
 
 #include <condition_variable>
 #include <cstdint>
@@ -18,6 +19,8 @@
 #include "render/image.h"
 #include "sim/result.h"
 
+struct AVFrame;  // libavutil
+
 namespace rubble::render {
 
 /// Encoder settings.
@@ -28,6 +31,11 @@ struct MovieOptions {
   int crf = 20;                     ///< x264 constant rate factor: 0 lossless .. 51; 18–23 good
   std::string preset = "veryfast";  ///< x264 speed preset (ultrafast … veryslow)
   std::string encoder = "libx264";  ///< libavcodec encoder name
+  int threads = 0;                  ///< encoder threads (0: the encoder's choice)
+  /// Extra libx264 settings "key=value:…", for experiments (bench/movie_speed); libavcodec 5.1
+  /// warns of an unknown key and goes on without it.
+  std::string params;
+  bool swscale = false;             ///< convert with libswscale instead of render/yuv.h
 };
 
 class MovieWriter {
@@ -41,8 +49,8 @@ class MovieWriter {
   MovieWriter(const MovieWriter&) = delete;
   MovieWriter& operator=(const MovieWriter&) = delete;
 
-  /// Queues one frame for encoding (copied; waits while the queue is full); it must have the
-  /// movie's size. Returns the first encoding error of an earlier frame, if any.
+  /// Converts one frame to YUV and queues it for encoding (waits while the queue is full); it
+  /// must have the movie's size. Returns the first encoding error of an earlier frame, if any.
   sim::Status addFrame(const Image& frame);
   /// Drains the encoder, writes the trailer and renames the file into place.
   sim::Status finish();
@@ -51,7 +59,7 @@ class MovieWriter {
 
  private:
   MovieWriter() = default;
-  sim::Status encode(const Image& frame, std::int64_t pts);
+  sim::Status encode(AVFrame* frame, std::int64_t pts);
   sim::Status drain();
   void work();
   void stopWorker();
@@ -61,14 +69,15 @@ class MovieWriter {
   MovieOptions options_;
   std::int64_t frames_ = 0;
   bool finished_ = false;
-  // The encoder thread and its queue; every libav call after open() happens on it (or after it
-  // is joined), so libav is never entered from two threads.
-  static constexpr std::size_t kQueueDepth = 2;
+  // The encoder thread and its queue; every codec and muxer call after open() happens on it (or
+  // after it is joined), so those are never entered from two threads. The caller's thread only
+  // fills spare frames (plain memory; libswscale's context is the caller's alone).
+  static constexpr std::size_t kQueueDepth = 3;
   std::thread worker_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<Image> queue_;   // frames waiting for the encoder
-  std::vector<Image> spare_;  // buffers to reuse
+  std::deque<AVFrame*> queue_;   // converted frames waiting for the encoder
+  std::vector<AVFrame*> spare_;  // frames to fill (kQueueDepth + 1 in all)
   bool closing_ = false;
   sim::Status error_ = sim::okStatus();  // the first encoding error
 };

@@ -93,7 +93,12 @@ sim::Result<MoviePlan> planRunMovie(const MovieRequest& request, const PictureLo
 /// Where a movie goes: an MP4 (`mp4` set) or a PNG sequence in `framesDir`.
 struct MovieOutput {
   std::string mp4;                 ///< H.264 file
-  MovieOptions encoder{.fps = 0};  ///< fps (0: heldFrameRate), crf, preset (size: the plan's)
+  /// fps (0: heldFrameRate), crf, preset, threads (size: the plan's)
+  MovieOptions encoder = [] {
+    MovieOptions o;
+    o.fps = 0;
+    return o;
+  }();
   std::string framesDir;           ///< or frame_000000.png, … here
 };
 /// The frame rate of a movie of `frames` frames when the user sets none: 30 fps once there are

@@ -9,6 +9,7 @@ rubble_test(render_unit_tests
     grain_values_test.cpp
     png_io_test.cpp
     scene_builder_test.cpp
+    yuv_test.cpp
   LIBS rubble_render)
 
 # The movie test decodes with the same ffmpeg libraries (imported GLOBAL by render/).

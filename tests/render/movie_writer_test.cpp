@@ -1,6 +1,7 @@
 // Movies decode back (libavformat + libavcodec) with the frame count, size and colours written.
 
 #include "render/movie_writer.h"
+#include "render/movie_reader.h"
 #include "sim/io/atomic_file.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,12 @@ extern "C" {
 
 #include <sys/stat.h>
 
+#include <chrono>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
 
 namespace rubble::render {
 namespace {
@@ -169,6 +175,128 @@ TEST_F(Movie, AnAbandonedMovieLeavesNoFile) {
   }
   EXPECT_FALSE(fs::exists(path));
   EXPECT_FALSE(fs::exists(sim::temporaryPathFor(path)));
+}
+
+// Frame k: a dark background with a bright 16 x 16 square in cell k of a 6 x 4 grid and a
+// colour that changes with k: no two frames alike, each recognisable after encoding.
+Image numbered(int k) {
+  Image im = flat(96, 64, {20, 30, 40, 255});
+  const int cx = (k % 6) * 16, cy = (k / 6 % 4) * 16;
+  const Rgba8 c{static_cast<std::uint8_t>(200 + k % 3 * 20), 220,
+                static_cast<std::uint8_t>(60 + k * 7 % 150), 255};
+  for (int y = cy; y < cy + 16; ++y)
+    for (int x = cx; x < cx + 16; ++x) std::memcpy(&im.rgba[(y * 96 + x) * 4], &c, 4);
+  return im;
+}
+
+double meanSquare(const Image& a, const Image& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4)
+    for (int c = 0; c < 3; ++c) {
+      const double d = double(a.rgba[i + c]) - double(b.rgba[i + c]);
+      s += d * d;
+    }
+  return s / double(a.rgba.size() / 4 * 3);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Writes frames 0..n-1 of numbered(); `pause` waits between frames so that the encoder thread
+// has emptied the queue before the next one comes (the frames then go through one at a time,
+// as a serial writer would take them).
+std::string writeNumbered(const std::string& path, int n, MovieOptions o, bool pause) {
+  o.width = 96;
+  o.height = 64;
+  o.fps = 10;
+  auto movie = MovieWriter::open(path, o);
+  if (!movie) return movie.error().message;
+  for (int k = 0; k < n; ++k) {
+    if (sim::Status s = (*movie)->addFrame(numbered(k)); !s) return s.error().message;
+    if (pause) std::this_thread::sleep_for(std::chrono::milliseconds(15));
+  }
+  if (sim::Status s = (*movie)->finish(); !s) return s.error().message;
+  return "";
+}
+
+TEST_F(Movie, FramesComeOutInTheOrderGiven) {
+  const int n = 30;
+  for (const bool swscale : {false, true}) {
+    MovieOptions o;
+    o.swscale = swscale;
+    const std::string path = (dir / (swscale ? "sws.mp4" : "own.mp4")).string();
+    ASSERT_EQ(writeNumbered(path, n, o, false), "");
+    std::vector<int> order;
+    auto info = readMovie(path, [&](std::int64_t, const Image& im) {
+      int best = -1;
+      double bestError = 1e30;
+      for (int k = 0; k < n; ++k)
+        if (const double e = meanSquare(im, numbered(k)); e < bestError) {
+          bestError = e;
+          best = k;
+        }
+      EXPECT_LT(bestError, 4.0) << "frame " << order.size() << (swscale ? " (libswscale)" : "");
+      order.push_back(best);
+      return true;
+    });
+    ASSERT_TRUE(info) << info.error().message;
+    EXPECT_EQ(info->frames, n);
+    ASSERT_EQ(order.size(), std::size_t(n));
+    for (int k = 0; k < n; ++k) EXPECT_EQ(order[std::size_t(k)], k) << (swscale ? "sws" : "own");
+  }
+}
+
+TEST_F(Movie, ThePipelineWritesTheFileASerialWriterWould) {
+  // The same frames added as fast as the queue takes them and one at a time, for the encoder's
+  // own thread count and for one thread: the same bytes.
+  for (const int threads : {0, 1}) {
+    MovieOptions o;
+    o.threads = threads;
+    const std::string fast = (dir / "fast.mp4").string(), slow = (dir / "slow.mp4").string();
+    ASSERT_EQ(writeNumbered(fast, 40, o, false), "");
+    ASSERT_EQ(writeNumbered(slow, 40, o, true), "");
+    const std::string a = slurp(fast), b = slurp(slow);
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_TRUE(a == b) << "threads " << threads << ": " << a.size() << " vs " << b.size()
+                        << " bytes";
+  }
+}
+
+TEST_F(Movie, OwnConversionShowsWhatLibswscaleShows) {
+  const std::string own = (dir / "own.mp4").string(), sws = (dir / "sws.mp4").string();
+  MovieOptions o;
+  o.crf = 0;  // lossless: only the conversions differ
+  ASSERT_EQ(writeNumbered(own, 6, o, false), "");
+  o.swscale = true;
+  ASSERT_EQ(writeNumbered(sws, 6, o, false), "");
+  std::vector<Image> a;
+  ASSERT_TRUE(readMovie(own, [&](std::int64_t, const Image& im) {
+    a.push_back(im);
+    return true;
+  }));
+  std::size_t k = 0;
+  ASSERT_TRUE(readMovie(sws, [&](std::int64_t, const Image& im) {
+    EXPECT_LT(meanSquare(im, a.at(k)), 2.0) << "frame " << k;  // edges of the square differ
+    ++k;
+    return true;
+  }));
+  EXPECT_EQ(k, 6u);
+}
+
+TEST_F(Movie, BadEncoderSettingsAreTold) {
+  MovieOptions negative;
+  negative.threads = -1;
+  auto a = MovieWriter::open((dir / "a.mp4").string(), negative);
+  ASSERT_FALSE(a);
+  EXPECT_NE(a.error().message.find("threads -1"), std::string::npos) << a.error().message;
+  EXPECT_FALSE(fs::exists(dir / "a.mp4"));
+  auto missing = readMovie((dir / "none.mp4").string(), [](std::int64_t, const Image&) {
+    return true;
+  });
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().message.find("none.mp4"), std::string::npos);
 }
 
 }  // namespace
