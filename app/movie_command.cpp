@@ -21,7 +21,7 @@ struct MovieArgs {
   int crf = 20, pngLevel = 1;
   long long every = 1;
   std::optional<long long> from, to;
-  std::string preset = "veryfast", encoder = "libx264";
+  std::string preset = "ultrafast", encoder = "libx264";
   LookArgs look;
 };
 
@@ -101,7 +101,9 @@ Action defineMovie(CLI::App& app) {
   app.add_option("--size", a->size, "frame size WxH, even (default 1920x1080)");
   app.add_option("--crf", a->crf, "x264 quality, 0 lossless .. 51 (default 20)")
       ->check(wholeIn(0, 51));
-  app.add_option("--preset", a->preset, "x264 speed preset (default veryfast)");
+  app.add_option("--preset", a->preset,
+                 "x264 speed preset (default ultrafast: >= 60 frames/s at 1080p on 2 cores, "
+                 "closest to the rendered frames; veryfast: files 2.6x smaller, 0.65x the speed)");
   app.add_option("--encoder", a->encoder, "libavcodec encoder (default libx264)");
   app.add_option("--png-level", a->pngLevel, "zlib level of a PNG sequence 0-9 (default 1)")
       ->check(wholeIn(0, 9));

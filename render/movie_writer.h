@@ -29,7 +29,10 @@ struct MovieOptions {
   int height = 1080;                ///< frame height [px], even
   int fps = 30;                     ///< frames per second, 1..240
   int crf = 20;                     ///< x264 constant rate factor: 0 lossless .. 51; 18–23 good
-  std::string preset = "veryfast";  ///< x264 speed preset (ultrafast … veryslow)
+  /// x264 speed preset (ultrafast … veryslow). ultrafast: the fastest, and at CRF 20 the
+  /// closest to the rendered frames (no psychovisual tuning), in files 2.6× veryfast's
+  /// (docs/PERFORMANCE.md, "Movies").
+  std::string preset = "ultrafast";
   std::string encoder = "libx264";  ///< libavcodec encoder name
   int threads = 0;                  ///< encoder threads (0: the encoder's choice)
   /// Extra libx264 settings "key=value:…", for experiments (bench/movie_speed); libavcodec 5.1

@@ -55,7 +55,7 @@ TEST(Yuv, KnownColoursGiveTheirCodes) {
 }
 
 TEST(Yuv, EveryPixelWithinOneCodeOfTheStandard) {
-  const int w = 38, h = 12;  // stride of the chroma rows differs from the luma rows'
+  const int w = 70, h = 12;  // 64 pixels a row in 16-pixel blocks, 6 one by one (chroma: 32, 3)
   Image im;
   im.resize(w, h);
   std::mt19937 bits(5);
