@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -57,6 +60,48 @@ TEST(PaperFigures, InertiaFigureShowsTheRiseAtTheCommonLastQuakeAndJStarInfinity
   EXPECT_NEAR(rise.series[0].y[1], 0.040, 1e-12);
   ASSERT_EQ(rise.references.size(), 1u);  // J* = ∞: the mean over its two seeds
   EXPECT_NEAR(rise.references[0].y, 0.5 * (0.080 + 0.120), 1e-12);
+}
+
+// Runs of 30 quakes of a rise with τ = 1000 quakes: no fit resolves, so the Ψ∞ panel has no point
+// and says "undetermined" over the J* the runs have, instead of an empty frame.
+TEST(PaperFigures, AQualityPanelWithNoResolvedFitSaysUndetermined) {
+  auto slow = [](double inertiaScale) {
+    sim::RunRecord r = linearRun(inertiaScale, 1.25, 30, 0.0, 0.0);
+    for (sim::SeriesRow& row : r.series) row.bigPsi = 0.5 * (1.0 - std::exp(-row.quake / 1000.0));
+    r.analysis = sim::analyzeSeries(r.series);
+    return r;
+  };
+  std::vector<sim::RunRecord> runs = {slow(1.0), slow(100.0), slow(INFINITY)};
+  for (const sim::RunRecord& r : runs) ASSERT_FALSE(sim::shownFit(r.analysis).ok()) << r.label;
+  const auto figures = paperFigures(runs);
+  const Figure* f = find(figures, "fig9_10_inertia.png");
+  ASSERT_NE(f, nullptr);
+  const Panel& quality = f->panels[0];
+  EXPECT_NE(quality.title.find("undetermined"), std::string::npos) << quality.title;
+  ASSERT_TRUE(quality.xMin && quality.xMax);
+  EXPECT_EQ(*quality.xMin, 1.0);
+  EXPECT_EQ(*quality.xMax, 100.0);
+}
+
+// Every figure of runs that resolve nothing is drawn (it once hung: an undetermined τ panel on a
+// log axis got the limit 0, and PLplot looped over the ticks from log10(0)).
+TEST(PaperFigures, FiguresOfRunsThatResolveNothingAreDrawn) {
+  auto flat = [](double duration, double inertiaScale) {
+    sim::RunRecord r = linearRun(inertiaScale, duration, 1, -0.06, 0.002);
+    r.scene.contact.mu = duration;  // vary μ too, so that every figure applies
+    r.analysis = sim::analyzeSeries(r.series);
+    return r;
+  };
+  std::vector<sim::RunRecord> runs = {flat(0.75, 1.0), flat(1.25, 100.0), flat(1.75, INFINITY)};
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rubble_paper_figures_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const auto& [name, figure] : paperFigures(runs)) {
+    const auto saved = savePlot(figure, (dir / name).string());
+    EXPECT_TRUE(saved) << name;
+    EXPECT_GT(std::filesystem::file_size(dir / name), 1000u) << name;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(PaperFigures, StrengthFigureHasTheRisePanel) {
