@@ -109,13 +109,7 @@ namespace {
     _mm512_mask_compressstoreu_epi32(out + m, keep, _mm512_castsi256_si512(slots));
     m += static_cast<std::size_t>(__builtin_popcount(keep));
   }
-  for (; s < end; ++s) {
-    const std::uint32_t i = first[s], j = second[s];
-    const double dx = x[j] - x[i], dy = y[j] - y[i], r = rsum[s];
-    out[m] = static_cast<std::uint32_t>(s);
-    m += (!(dx * dx + dy * dy >= r * r)) | touched[s];
-  }
-  return m;
+  return m + engagedPairs(s, end, nullptr, first, second, rsum, touched, x, y, out + m);  // tail
 }
 
 // The byte shuffles that move the kept ones of 4 indices (bit l of the mask: keep index l) to
@@ -163,13 +157,7 @@ alignas(64) constexpr auto kKeep = keepTable();
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out + m), packed);
     m += static_cast<std::size_t>(__builtin_popcount(keep));
   }
-  for (; s < end; ++s) {
-    const std::uint32_t i = first[s], j = second[s];
-    const double dx = x[j] - x[i], dy = y[j] - y[i], r = rsum[s];
-    out[m] = static_cast<std::uint32_t>(s);
-    m += (!(dx * dx + dy * dy >= r * r)) | touched[s];
-  }
-  return m;
+  return m + engagedPairs(s, end, nullptr, first, second, rsum, touched, x, y, out + m);  // tail
 }
 #pragma GCC diagnostic pop
 
