@@ -8,14 +8,10 @@ extern "C" {
 
 #include <filesystem>
 
+#include "render/av_error.h"
+
 namespace rubble::render {
 namespace {
-
-std::string avError(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
 
 struct Decoder {
   AVFormatContext* format = nullptr;

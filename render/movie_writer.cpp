@@ -9,20 +9,12 @@ extern "C" {
 
 #include <cstdio>
 
+#include "render/av_error.h"
 #include "render/png_io.h"
 #include "render/yuv.h"
 #include "sim/io/atomic_file.h"
 
 namespace rubble::render {
-namespace {
-
-std::string avError(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
-
-}  // namespace
 
 struct MovieWriter::Av {
   AVFormatContext* format = nullptr;
