@@ -181,7 +181,7 @@ class Converter {
       // TOML 1.0's eight escapes (toml++ describes an unknown one outside ASCII by way of its
       // undefined lookup: seed regress-escape-non-ascii).
       const char e = at(i + 1);
-      if (std::string_view("btnfr\"\\uU").find(e) == std::string_view::npos || e == '\0')
+      if (std::string_view("btnfr\"\\uU").find(e) == std::string_view::npos)  // also the end
         return bad("an unknown escape in a string (TOML has \\b \\t \\n \\f \\r \\\" \\\\ \\u \\U)");
       out_ += c;
       out_ += e;
@@ -207,8 +207,10 @@ class Converter {
     if (c == '\'' && (!ml || (at(i + 1) == '\'' && at(i + 2) == '\''))) {
       if (ml) i += 2;
       in_ = In::Text;
-      if (literalNonAscii_) return rewriteLiteral(ml);
-      out_.append(ml ? 3 : 1, '\'');
+      if (literalNonAscii_)
+        rewriteLiteral(ml);
+      else
+        out_.append(ml ? 3 : 1, '\'');
       return okStatus();
     }
     // Bytes stay as they are until the string closes (it may need rewriting).
@@ -226,7 +228,7 @@ class Converter {
 
   // The literal string just closed holds characters outside ASCII: write it as the basic string
   // with the same value, escaping what a basic string reads differently.
-  Status rewriteLiteral(bool ml) {
+  void rewriteLiteral(bool ml) {
     const std::size_t open = ml ? 3 : 1;
     const std::string body = out_.substr(literalStart_ + open);
     out_.resize(literalStart_);
@@ -246,7 +248,6 @@ class Converter {
       }
     }
     out_ += quotes;
-    return okStatus();
   }
 
   std::string_view t_;
