@@ -148,7 +148,9 @@ TEST_F(RunSafety, ARunWithoutItsSeriesIsStillARun) {
 // the first one's pid, and the directory holds one seed's run, whole.
 TEST_F(RunSafety, ASecondWriterIsRefusedNamingTheFirst) {
   const std::string out = (dir / "run").string(), bin = rubble::testing::rubbleBinary();
-  const std::string slow = " --quakes 40 --no-frames --checkpoint-seconds 0 --out " + out;
+  // Long enough that the first run still holds the lock when the second starts 0.3 s later (40
+  // quakes of this pile took ~0.3 s once the solver got faster, and the test raced).
+  const std::string slow = " --quakes 400 --no-frames --checkpoint-seconds 0 --out " + out;
   Ran r =
       shell(bin + " run " + scene + " --set init.seed=1" + slow + " > " + (dir / "a.txt").string() +
             " 2>&1 & a=$!; sleep 0.3; " + bin + " run " + scene + " --set init.seed=2" + slow +
@@ -161,7 +163,7 @@ TEST_F(RunSafety, ASecondWriterIsRefusedNamingTheFirst) {
             std::string::npos)
       << refused;
   // The winner's run, uninterleaved: the same series as the seed-1 run made alone.
-  ASSERT_EQ(rubble("run " + scene + " --set init.seed=1 --quakes 40 --no-frames --out " +
+  ASSERT_EQ(rubble("run " + scene + " --set init.seed=1 --quakes 400 --no-frames --out " +
                    (dir / "alone").string())
                 .code,
             0);
