@@ -6,12 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <initializer_list>
 
 namespace rubble::render {
 namespace {
 
-// Disks: one instanced quad per grain. The fragment shader works in image pixels (the
+// Disks: one quad per grain. The fragment shader works in image pixels (the
 // projection maps image row 0 to window row 0, so gl_FragCoord is already in image order).
 // Coverage clamp(r - d + 0.5, 0, 1) is a one-pixel box-filtered edge.
 constexpr const char* kDiskVertex = R"(#version 330 core
@@ -19,13 +20,13 @@ layout(location = 0) in vec4 aDisk;   // centre x, y [px], radius [px], mark ang
 layout(location = 1) in float aMark;  // 1 to draw the orientation mark
 layout(location = 2) in vec4 aFill;   // sRGB + alpha
 uniform vec2 uSize;
-out vec2 vLocal;
+noperspective out vec2 vLocal;
 flat out vec4 vFill;
 flat out float vRadius;
 flat out vec2 vDir;
 flat out float vMark;
 void main() {
-  vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) * 2.0 - 1.0;
+  vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1)) * 2.0 - 1.0;
   float extent = aDisk.z + 1.0;
   vLocal = corner * extent;
   vFill = aFill;
@@ -36,8 +37,11 @@ void main() {
 }
 )";
 
-constexpr const char* kDiskFragment = R"(#version 330 core
-in vec2 vLocal;
+// Compiled twice: with MARKS 0 for disks none of which has a mark (the mark's arithmetic runs
+// for every fragment otherwise, llvmpipe executing both sides of a branch under a mask), and
+// with MARKS 1. A disk without a mark gets the same bits from either.
+constexpr const char* kDiskFragment = R"(
+noperspective in vec2 vLocal;
 flat in vec4 vFill;
 flat in float vRadius;
 flat in vec2 vDir;
@@ -49,12 +53,13 @@ uniform float uMarkWidth;     // fraction of r
 uniform float uMarkShade;     // mark = fill * shade
 out vec4 outColor;
 void main() {
-  float d = length(vLocal);
+  float d = length(vLocal);  // vLocal noperspective: w = 1, the same bits, no division
   float cover = clamp(vRadius - d + 0.5, 0.0, 1.0);
   if (cover <= 0.0) discard;
   vec3 c = vFill.rgb;
   if (uOutline > 0.0) c = mix(c, vFill.rgb * uOutlineShade,
                               clamp(d - (vRadius - uOutline) + 0.5, 0.0, 1.0));
+#if MARKS
   if (vMark > 0.5) {
     float along = dot(vLocal, vDir);
     float across = abs(dot(vLocal, vec2(-vDir.y, vDir.x)));
@@ -64,6 +69,7 @@ void main() {
               clamp(min(along, len - along) + 0.5, 0.0, 1.0);
     c = mix(c, vFill.rgb * uMarkShade, m);
   }
+#endif
   outColor = vec4(c, vFill.a * cover);
 }
 )";
@@ -95,7 +101,7 @@ void main() {
   vec2 dir = len > 0.0 ? delta / len : vec2(1.0, 0.0);
   vec2 normal = vec2(-dir.y, dir.x);
   float grow = uTextured ? 0.0 : 1.0;
-  vec2 st = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
+  vec2 st = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
   vLocal = vec2(mix(-grow, len + grow, st.x), mix(-aParam.x - grow, aParam.x + grow, st.y));
   vLength = len;
   vHalf = aParam.x;
@@ -206,15 +212,13 @@ struct Attribute {
   std::size_t offset;
 };
 
-// Points the attributes at instances `first`, `first` + 1, … of the buffer.
-void bindInstances(GLuint buffer, GLsizei stride, std::initializer_list<Attribute> attributes,
-                   std::size_t first = 0) {
+// Points the attributes at the vertices of the buffer (four per item, uploadQuads).
+void bindQuads(GLuint buffer, GLsizei stride, std::initializer_list<Attribute> attributes) {
   glBindBuffer(GL_ARRAY_BUFFER, buffer);
   for (const Attribute& a : attributes) {
     glEnableVertexAttribArray(a.location);
     glVertexAttribPointer(a.location, a.components, a.type, a.normalised, stride,
-                          reinterpret_cast<const void*>(a.offset + first * stride));
-    glVertexAttribDivisor(a.location, 1);
+                          reinterpret_cast<const void*>(a.offset));
   }
 }
 
@@ -240,13 +244,52 @@ void drawClipped(std::size_t count, const std::vector<ClipRegion>& clips, End en
 
 }  // namespace
 
+// Quads without instancing: llvmpipe's draw module runs its vertex pipeline once per instance,
+// so each item is four vertices of one plain indexed draw instead (about 1.5 ms less CPU in a 1080p
+// frame of 1000 disks; docs/PERFORMANCE.md, "Movies"), its vertex shader taking the corner from
+// gl_VertexID's low two bits (the index, 4 item + corner) and the item's attributes repeated on
+// its four vertices. Triangles (0, 1, 2), (2, 1, 3) are the ones GL_TRIANGLE_STRIP made of the
+// instanced quad, in the same order: the same pixels, bit for bit.
+void Renderer::uploadQuads(unsigned buffer, const void* items, std::size_t count,
+                           std::size_t size) {
+  staging_.resize(4 * count * size);
+  const auto* in = static_cast<const unsigned char*>(items);
+  for (std::size_t i = 0; i < count; ++i)
+    for (int k = 0; k < 4; ++k)
+      std::memcpy(staging_.data() + (4 * i + k) * size, in + i * size, size);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(staging_.size()), staging_.data(),
+               GL_STREAM_DRAW);
+  if (count > indexQuads_) {
+    indexQuads_ = std::max<std::size_t>(count, 2 * indexQuads_);
+    std::vector<GLuint> index(6 * indexQuads_);
+    for (std::size_t q = 0; q < indexQuads_; ++q) {
+      const auto v = static_cast<GLuint>(4 * q);
+      const GLuint corners[6] = {v, v + 1, v + 2, v + 2, v + 1, v + 3};
+      std::copy(corners, corners + 6, index.begin() + static_cast<std::ptrdiff_t>(6 * q));
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index.size() * sizeof(GLuint)),
+                 index.data(), GL_STATIC_DRAW);
+  }
+}
+
+void Renderer::drawQuads(std::size_t first, std::size_t count) {
+  if (count == 0) return;
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(6 * count), GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(6 * first * sizeof(GLuint)));
+}
+
 Renderer::~Renderer() {
   if (!context_) return;
   for (auto& [atlas, texture] : textures_) glDeleteTextures(1, &texture);
-  if (diskProgram_) glDeleteProgram(diskProgram_);
+  for (unsigned p : diskProgram_)
+    if (p) glDeleteProgram(p);
   if (lineProgram_) glDeleteProgram(lineProgram_);
   if (diskBuffer_) glDeleteBuffers(1, &diskBuffer_);
   if (lineBuffer_) glDeleteBuffers(1, &lineBuffer_);
+  if (indexBuffer_) glDeleteBuffers(1, &indexBuffer_);
   if (vao_) glDeleteVertexArrays(1, &vao_);
 }
 
@@ -264,9 +307,13 @@ sim::Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& o
 }
 
 sim::Status Renderer::initGl() {
-  auto disk = link(kDiskVertex, kDiskFragment, "disk");
-  if (!disk) return disk.error();
-  diskProgram_ = *disk;
+  for (int marks : {0, 1}) {
+    const std::string fragment =
+        std::string("#version 330 core\n#define MARKS ") + std::to_string(marks) + kDiskFragment;
+    auto disk = link(kDiskVertex, fragment.c_str(), marks ? "disk" : "disk (no marks)");
+    if (!disk) return disk.error();
+    diskProgram_[marks] = *disk;
+  }
   auto line = link(kLineVertex, kLineFragment, "line");
   if (!line) return line.error();
   lineProgram_ = *line;
@@ -274,6 +321,7 @@ sim::Status Renderer::initGl() {
   glBindVertexArray(vao_);
   glGenBuffers(1, &diskBuffer_);
   glGenBuffers(1, &lineBuffer_);
+  glGenBuffers(1, &indexBuffer_);
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
   // Colour blends "over"; alpha accumulates so an opaque background stays opaque.
@@ -314,27 +362,30 @@ void Renderer::drawDisks(const DrawList& list) {
   instances.reserve(list.disks.size());
   for (const DiskItem& d : list.disks)
     instances.push_back({d.x, d.y, d.r, d.markAngle, d.mark ? 1.0f : 0.0f, toRgba8(d.fill)});
-  glUseProgram(diskProgram_);
-  glUniform2f(glGetUniformLocation(diskProgram_, "uSize"), static_cast<float>(list.width),
-              static_cast<float>(list.height));
   const DiskStyle& st = list.diskStyle;
-  glUniform1f(glGetUniformLocation(diskProgram_, "uOutline"), st.outlineWidth);
-  glUniform1f(glGetUniformLocation(diskProgram_, "uOutlineShade"), st.outlineShade);
-  glUniform1f(glGetUniformLocation(diskProgram_, "uMarkLength"), st.markLength);
-  glUniform1f(glGetUniformLocation(diskProgram_, "uMarkWidth"), st.markWidth);
-  glUniform1f(glGetUniformLocation(diskProgram_, "uMarkShade"), st.markShade);
-  glBindBuffer(GL_ARRAY_BUFFER, diskBuffer_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(DiskInstance)),
-               instances.data(), GL_STREAM_DRAW);
+  for (unsigned p : diskProgram_) {
+    glUseProgram(p);
+    glUniform2f(glGetUniformLocation(p, "uSize"), static_cast<float>(list.width),
+                static_cast<float>(list.height));
+    glUniform1f(glGetUniformLocation(p, "uOutline"), st.outlineWidth);
+    glUniform1f(glGetUniformLocation(p, "uOutlineShade"), st.outlineShade);
+    glUniform1f(glGetUniformLocation(p, "uMarkLength"), st.markLength);
+    glUniform1f(glGetUniformLocation(p, "uMarkWidth"), st.markWidth);
+    glUniform1f(glGetUniformLocation(p, "uMarkShade"), st.markShade);
+  }
+  uploadQuads(diskBuffer_, instances.data(), instances.size(), sizeof(DiskInstance));
+  bindQuads(diskBuffer_, sizeof(DiskInstance),
+            {{0, 4, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x)},
+             {1, 1, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, mark)},
+             {2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill)}});
   drawClipped(
       instances.size(), list.clips, [](const ClipRegion& c) { return c.disksEnd; },
       [&](std::size_t first, std::size_t n) {
-        bindInstances(diskBuffer_, sizeof(DiskInstance),
-                      {{0, 4, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x)},
-                       {1, 1, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, mark)},
-                       {2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, fill)}},
-                      first);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+        const bool marks = std::any_of(list.disks.begin() + static_cast<std::ptrdiff_t>(first),
+                                       list.disks.begin() + static_cast<std::ptrdiff_t>(first + n),
+                                       [](const DiskItem& d) { return d.mark; });
+        glUseProgram(diskProgram_[marks ? 1 : 0]);
+        drawQuads(first, n);
       });
 }
 
@@ -345,15 +396,13 @@ void Renderer::drawLines(const void* instances, std::size_t count, bool textured
               static_cast<float>(image_.height));
   glUniform1i(glGetUniformLocation(lineProgram_, "uTextured"), textured ? 1 : 0);
   glUniform1i(glGetUniformLocation(lineProgram_, "uAtlas"), 0);
-  glBindBuffer(GL_ARRAY_BUFFER, lineBuffer_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(count * sizeof(LineInstance)), instances,
-               GL_STREAM_DRAW);
-  bindInstances(lineBuffer_, sizeof(LineInstance),
-                {{0, 4, GL_FLOAT, GL_FALSE, offsetof(LineInstance, x0)},
-                 {1, 4, GL_FLOAT, GL_FALSE, offsetof(LineInstance, halfWidth)},
-                 {2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(LineInstance, color)},
-                 {3, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(LineInstance, endColor)}});
-  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
+  uploadQuads(lineBuffer_, instances, count, sizeof(LineInstance));
+  bindQuads(lineBuffer_, sizeof(LineInstance),
+            {{0, 4, GL_FLOAT, GL_FALSE, offsetof(LineInstance, x0)},
+             {1, 4, GL_FLOAT, GL_FALSE, offsetof(LineInstance, halfWidth)},
+             {2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(LineInstance, color)},
+             {3, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(LineInstance, endColor)}});
+  drawQuads(0, count);
 }
 
 unsigned Renderer::atlasTexture(const GlyphAtlas& atlas) {

@@ -1,5 +1,5 @@
 #pragma once
-// The OSMesa renderer: draws a DrawList into an image with three instanced programs (analytic
+// The OSMesa renderer: draws a DrawList into an image with three programs (analytic
 // anti-aliased disks with rim and orientation mark; anti-aliased segments for chains, bars and
 // rectangles; glyph quads over FreeType atlases). One draw call per item kind, never per item.
 
@@ -47,12 +47,17 @@ class Renderer {
   void drawLines(const void* instances, std::size_t count, bool textured);
   void drawTexts(const DrawList& list);
   unsigned atlasTexture(const GlyphAtlas& atlas);
+  void uploadQuads(unsigned buffer, const void* items, std::size_t count, std::size_t size);
+  void drawQuads(std::size_t first, std::size_t count);
 
   std::unique_ptr<GlContext> context_;
   std::unique_ptr<FontLibrary> fonts_;
   Image image_;
-  unsigned vao_ = 0, diskBuffer_ = 0, lineBuffer_ = 0;
-  unsigned diskProgram_ = 0, lineProgram_ = 0;
+  unsigned vao_ = 0, diskBuffer_ = 0, lineBuffer_ = 0, indexBuffer_ = 0;
+  std::size_t indexQuads_ = 0;          // quads the index buffer holds
+  std::vector<unsigned char> staging_;  // vertices of the quads being drawn
+  unsigned diskProgram_[2] = {0, 0};  // without and with orientation marks
+  unsigned lineProgram_ = 0;
   std::map<const GlyphAtlas*, unsigned> textures_;
 };
 
