@@ -76,7 +76,7 @@ sim::Result<DrawList> buildFigure(const std::vector<sim::PileFrame>& panels,
   if (style.colorBar) {
     if (style.values)
       addColorBar(list, layout.colorBar, colormap, style.values->scale, style.panel,
-                  style.values->title);
+                  style.values->title, style.values->swatches);
     else
       addColorBar(list, layout.colorBar, colormap, scale, style.panel);
   }

@@ -126,7 +126,8 @@ sim::Result<GrainValues> grainValues(ColorBy mode, const std::vector<ValueInputs
   switch (mode) {
     case ColorBy::Population:
       out.scale = {0.0, 1.0};
-      out.title = "large 1\nsmall 0";
+      out.title = "population";
+      out.swatches = {{1.0, "large"}, {0.0, "small"}};
       break;
     case ColorBy::Speed:
       out.scale = {0.0, top};

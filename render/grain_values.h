@@ -44,7 +44,8 @@ struct ValueInputs {
 
 /// The values, scale and colour-bar title of every panel for `mode` (not Size, which colours by
 /// radius). Scales are shared by the panels: [0, the 99th percentile rounded up] for speed and
-/// displacement, symmetric about 0 for spin, [0, 1] for the population. Errors: a rate without an
+/// displacement, symmetric about 0 for spin, [0, 1] for the population (whose colour bar is two
+/// swatches, large and small). Errors: a rate without an
 /// earlier frame or velocities, a displacement without a reference.
 sim::Result<GrainValues> grainValues(ColorBy mode, const std::vector<ValueInputs>& panels);
 

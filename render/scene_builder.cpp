@@ -170,14 +170,66 @@ std::vector<double> colorBarTicks(double lo, double hi) {
   return ticks;
 }
 
+namespace {
+
+// The title above a colour bar whose top is `top`, one text per line, the last line nearest the
+// bar: the strip is narrow, and "speed [m/s]" over "mean over 0.25 s" fits where one line would
+// be cut off.
+void addBarTitle(DrawList& list, const std::string& title, float x, float top, int size,
+                 Color color) {
+  std::vector<std::string> lines;
+  for (std::size_t start = 0;;) {
+    const std::size_t end = title.find('\n', start);
+    lines.push_back(title.substr(start, end == std::string::npos ? end : end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  const float lineHeight = 1.2f * static_cast<float>(size);
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    list.texts.push_back({lines[k], x,
+                          top - 0.8f * static_cast<float>(size) -
+                              static_cast<float>(lines.size() - 1 - k) * lineHeight,
+                          size, false, color, TextAnchor::BottomLeft});
+}
+
+// A rectangle's one-pixel frame just outside [x0, x1] × [y0, y1].
+void addFrame(DrawList& list, float x0, float y0, float x1, float y1, Color color) {
+  list.addRect(x0 - 1, y0 - 1, x1 + 1, y0, color);
+  list.addRect(x0 - 1, y1, x1 + 1, y1 + 1, color);
+  list.addRect(x0 - 1, y0, x0, y1, color);
+  list.addRect(x1, y0, x1 + 1, y1, color);
+}
+
+}  // namespace
+
 void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
-                 const ColorScale& scale, const PanelStyle& style, const std::string& title) {
+                 const ColorScale& scale, const PanelStyle& style, const std::string& title,
+                 const std::vector<ColorBarSwatch>& swatches) {
   if (strip.w <= 0 || strip.h <= 0) return;
   const int size = std::max(10, static_cast<int>(std::lround(0.2 * strip.w)));
   const float barX0 = std::round(strip.x + 0.12f * strip.w);
   const float barX1 = barX0 + std::max(8.0f, std::round(0.2f * strip.w));
   const float top = std::round(strip.y + 0.15f * strip.h);
   const float bottom = std::round(strip.y + 0.85f * strip.h);
+  const Color frame = style.text;
+  if (!swatches.empty()) {
+    // Squares of the bar's width, a third of one apart, from the top down (shrunk if the strip
+    // cannot hold them all).
+    const float gap = std::round((barX1 - barX0) / 3.0f);
+    const auto n = static_cast<float>(swatches.size());
+    const float side =
+        std::max(1.0f, std::min(barX1 - barX0, std::floor((bottom - top - (n - 1) * gap) / n)));
+    float y = top;
+    for (const ColorBarSwatch& sw : swatches) {
+      list.addRect(barX0, y, barX0 + side, y + side, colormap.sample(scale.unit(sw.value)));
+      addFrame(list, barX0, y, barX0 + side, y + side, frame);
+      list.texts.push_back({sw.label, barX0 + side + 0.4f * (barX1 - barX0), y + 0.5f * side,
+                            size, false, frame, TextAnchor::MiddleLeft});
+      y += side + gap;
+    }
+    addBarTitle(list, title, barX0, top, size, frame);
+    return;
+  }
   // The bar shows [barLo, barHi] of the scale, t0 .. t1 of the map, upwards from the bottom: one
   // gradient per interval between stops (the colormap's own linear interpolation, clipped at t0
   // and t1), drawn in a few dozen quads rather than one rectangle per pixel row.
@@ -202,11 +254,7 @@ void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
     g.endColor = colormap.sample(ts[k + 1]);
     list.lines.push_back(g);
   }
-  const Color frame = style.text;
-  list.addRect(barX0 - 1, top - 1, barX1 + 1, top, frame);
-  list.addRect(barX0 - 1, bottom, barX1 + 1, bottom + 1, frame);
-  list.addRect(barX0 - 1, top, barX0, bottom, frame);
-  list.addRect(barX1, top, barX1 + 1, bottom, frame);
+  addFrame(list, barX0, top, barX1, bottom, frame);
   const std::vector<double> ticks = colorBarTicks(vLo, vHi);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
   // As many decimals as the step needs: 0.2 → "%.1f", 0.025 → "%.3f".
@@ -218,21 +266,7 @@ void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
     list.texts.push_back({formatNumber(format.c_str(), v), barX1 + 0.4f * (barX1 - barX0), y, size,
                           false, frame, TextAnchor::MiddleLeft});
   }
-  // The title above the bar, one text per line, the last line nearest the bar: the strip is
-  // narrow, and "speed [m/s]" over "mean over 0.25 s" fits where one line would be cut off.
-  std::vector<std::string> lines;
-  for (std::size_t start = 0;;) {
-    const std::size_t end = title.find('\n', start);
-    lines.push_back(title.substr(start, end == std::string::npos ? end : end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  const float lineHeight = 1.2f * static_cast<float>(size);
-  for (std::size_t k = 0; k < lines.size(); ++k)
-    list.texts.push_back({lines[k], barX0,
-                          top - 0.8f * static_cast<float>(size) -
-                              static_cast<float>(lines.size() - 1 - k) * lineHeight,
-                          size, false, frame, TextAnchor::BottomLeft});
+  addBarTitle(list, title, barX0, top, size, frame);
 }
 
 }  // namespace rubble::render

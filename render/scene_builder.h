@@ -49,12 +49,21 @@ View fitView(const std::vector<sim::PileFrame>& panels, double margin = 0.04);
 /// the colour bar shows the radii that exist, [0.4, 1.2] (shownLo, shownHi).
 ColorScale radiusScale(ColormapKind kind, const std::vector<const sim::PileModel*>& models);
 
+/// One category of a categorical colour bar: the colour of `value` on the scale, and its name.
+struct ColorBarSwatch {
+  double value = 0.0;  ///< e.g. 1 for the large population
+  std::string label;   ///< e.g. "large"
+};
+
 /// Per-grain values that colour the grains instead of their radius (speed, rotation rate,
 /// displacement, population: the viewer's colour modes, render/grain_values.h).
 struct GrainValues {
   std::vector<std::vector<double>> perPanel;  ///< one value per grain, for each panel in order
   ColorScale scale;                           ///< value range laid over the colormap
   std::string title;                          ///< colour-bar title; '\n' between lines
+  /// Categories (the population: large, small): the colour bar shows one swatch each instead
+  /// of a continuous gradient with ticks. Empty for a continuous quantity.
+  std::vector<ColorBarSwatch> swatches;
 };
 
 /// Grains of a frame as disks; fill = colormap(scale.unit(R)), or of `values` (one per grain)
@@ -71,10 +80,14 @@ void addForceChains(DrawList& list, const sim::PileFrame& frame, const PanelMapp
 void addOverlays(DrawList& list, const sim::PileFrame& frame, const Rect& panel,
                  const std::string& label, const PanelStyle& style);
 /// A vertical colour bar in `strip` over the scale's shown range (barLo at the bottom), with
-/// ticks and a title ('\n' separates its lines).
+/// ticks and a title ('\n' separates its lines). With `swatches`, a categorical bar instead:
+/// one framed square per category from the top down, filled with colormap(scale.unit(value))
+/// (the colour addGrains gives a grain of that value) and labelled to its right; no gradient,
+/// no ticks.
 void addColorBar(DrawList& list, const Rect& strip, const Colormap& colormap,
                  const ColorScale& scale, const PanelStyle& style,
-                 const std::string& title = "radius");
+                 const std::string& title = "radius",
+                 const std::vector<ColorBarSwatch>& swatches = {});
 
 /// The overlay lines, for tests and captions: "quake 500", "t = 6262.5 s", "Ψ = 0.418",
 /// "reference · soft".

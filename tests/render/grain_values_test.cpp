@@ -72,6 +72,15 @@ TEST(GrainValues, ScalesAreSharedRoundAndTitled) {
   auto pop = grainValues(ColorBy::Population, {live});
   ASSERT_TRUE(pop);
   EXPECT_EQ(pop->perPanel[0], (std::vector<double>{0, 1}));
+  // Two categories: the colour bar is two swatches, not a gradient from 0 to 1.
+  EXPECT_EQ(pop->title, "population");
+  ASSERT_EQ(pop->swatches.size(), 2u);
+  EXPECT_EQ(pop->swatches[0].label, "large");
+  EXPECT_DOUBLE_EQ(pop->swatches[0].value, 1.0);
+  EXPECT_EQ(pop->swatches[1].label, "small");
+  EXPECT_DOUBLE_EQ(pop->swatches[1].value, 0.0);
+  EXPECT_TRUE(w->swatches.empty());
+  EXPECT_TRUE(s->swatches.empty());
 }
 
 TEST(GrainValues, AFewOutliersDoNotSetTheScale) {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "render/colormap.h"
+#include "render/figure.h"
 #include "render/scene_builder.h"
 #include "test_snapshots.h"
 
@@ -204,6 +205,52 @@ TEST_F(RendererTest, TheColourBarShowsTheColormapRowByRowWithoutSeams) {
     ++checked;
   }
   EXPECT_EQ(checked, 280);
+}
+
+TEST_F(RendererTest, APopulationFigureShowsTwoSwatchesInTheGrainsColours) {
+  // Coloured by population, the colour bar's swatches have exactly the colours of the large and
+  // the small grain (centre pixels of the disks and of the squares), and the bar column holds no
+  // colour of a gradient between them.
+  auto cm = Colormap::load(kDefaultColormap, kAssets);
+  ASSERT_TRUE(cm);
+  const testing::TestPile pile = testing::makeSnapshot({{-4, 0, 0.5, false}, {4, 0, 1.0, true}});
+  FigureStyle style;
+  style.panelSize = 300;
+  GrainValues values;
+  values.perPanel = {{0.0, 1.0}};
+  values.scale = {0.0, 1.0};
+  values.title = "population";
+  values.swatches = {{1.0, "large"}, {0.0, "small"}};
+  style.values = values;
+  auto list = buildFigure({pile}, {""}, *cm, style);
+  ASSERT_TRUE(list) << list.error().message;
+  const LineItem* swatch[2] = {nullptr, nullptr};
+  for (const LineItem& l : list->lines) {
+    ASSERT_FALSE(l.gradient);
+    for (int k = 0; k < 2; ++k)
+      if (toRgba8(l.color) == toRgba8(list->disks[1 - k].fill)) swatch[k] = &l;
+  }
+  ASSERT_NE(swatch[0], nullptr);
+  ASSERT_NE(swatch[1], nullptr);
+  const Image& im = draw(*list);
+  for (int k = 0; k < 2; ++k) {
+    const DiskItem& d = list->disks[static_cast<std::size_t>(1 - k)];
+    const Rgba8 grain = im.at(static_cast<int>(d.x), static_cast<int>(d.y));
+    EXPECT_EQ(grain, toRgba8(d.fill));
+    const LineItem& s = *swatch[k];
+    EXPECT_EQ(im.at(static_cast<int>(0.5f * (s.x0 + s.x1)), static_cast<int>(s.y0)), grain);
+  }
+  // Down the swatches' middle column from the first swatch's top to the last one's bottom: only
+  // the two colours, the frame and the background.
+  const int x = static_cast<int>(0.5f * (swatch[0]->x0 + swatch[0]->x1));
+  const Rgba8 frame = toRgba8(PanelStyle{}.text), background = toRgba8(list->background);
+  for (int y = static_cast<int>(swatch[0]->y0 - swatch[0]->halfWidth);
+       y < static_cast<int>(swatch[1]->y0 + swatch[1]->halfWidth); ++y) {
+    const Rgba8 c = im.at(x, y);
+    EXPECT_TRUE(c == toRgba8(list->disks[1].fill) || c == toRgba8(list->disks[0].fill) ||
+                c == frame || c == background)
+        << "row " << y;
+  }
 }
 
 TEST_F(RendererTest, ClipRegionsKeepAPanelsGrainsInside) {

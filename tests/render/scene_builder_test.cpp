@@ -190,6 +190,48 @@ TEST(SceneBuilder, ColourBarShowsOnlyTheRadiiThereAre) {
   }
 }
 
+TEST(SceneBuilder, ACategoricalColourBarIsOneSwatchPerCategory) {
+  // The population (large 1, small 0) is two categories, not a continuum: two framed squares in
+  // the grains' own colours, large above small, each named beside it; no gradient, no ticks.
+  const Colormap cm = defaultMap();
+  const ColorScale scale{0.0, 1.0};
+  DrawList list;
+  addColorBar(list, {600, 0, 100, 400}, cm, scale, PanelStyle{}, "population",
+              {{1.0, "large"}, {0.0, "small"}});
+  const Rgba8 large = toRgba8(cm.sample(scale.unit(1.0)));
+  const Rgba8 small = toRgba8(cm.sample(scale.unit(0.0)));
+  ASSERT_NE(large, small);
+  const LineItem* swatch[2] = {nullptr, nullptr};
+  for (const LineItem& l : list.lines) {
+    EXPECT_FALSE(l.gradient);
+    const Rgba8 c = toRgba8(l.color);
+    for (int k = 0; k < 2; ++k)
+      if (c == (k == 0 ? large : small)) {
+        EXPECT_EQ(swatch[k], nullptr) << "one rectangle per category";
+        swatch[k] = &l;
+      }
+  }
+  ASSERT_NE(swatch[0], nullptr);
+  ASSERT_NE(swatch[1], nullptr);
+  for (const LineItem* s : swatch) {
+    EXPECT_FLOAT_EQ(s->x1 - s->x0, 2.0f * s->halfWidth);  // square
+    EXPECT_GE(s->x0, 600.0f);
+    EXPECT_LE(s->x1, 700.0f);
+  }
+  EXPECT_FLOAT_EQ(swatch[0]->y0, 60.0f + swatch[0]->halfWidth);  // from the bar's top down
+  EXPECT_LT(swatch[0]->y0 + swatch[0]->halfWidth, swatch[1]->y0 - swatch[1]->halfWidth);
+  std::vector<std::string> texts;
+  for (const auto& t : list.texts) texts.push_back(t.text);
+  EXPECT_EQ(texts, (std::vector<std::string>{"large", "small", "population"}));
+  for (int k = 0; k < 2; ++k) {
+    const TextItem& label = list.texts[static_cast<std::size_t>(k)];
+    EXPECT_FLOAT_EQ(label.y, swatch[k]->y0);  // at the swatch's middle row
+    EXPECT_GT(label.x, swatch[k]->x1);
+    EXPECT_EQ(label.anchor, TextAnchor::MiddleLeft);
+  }
+  EXPECT_LT(list.texts[2].y, swatch[0]->y0 - swatch[0]->halfWidth);  // the title above
+}
+
 TEST(SceneBuilder, TicksAndLetters) {
   const auto t = colorBarTicks(0.2, 1.2);
   ASSERT_EQ(t.size(), 6u);
