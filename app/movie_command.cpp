@@ -1,5 +1,5 @@
 // rubble movie RUN [RUN …] --out lobes.mp4 [--fps 30] [--from Q --to Q] [--every K]
-//              [--size 1920x1080] [--frames-dir DIR] [look options]
+//              [--size 1920x1080] [--frames-dir DIR] [--x264-params K=V:…] [look options]
 // Every recorded frame of quakes FROM..TO, one movie frame each, as H.264 MP4 or a numbered PNG
 // sequence (render/pictures.h); several runs play side by side, frames matched by their clock.
 
@@ -21,7 +21,7 @@ struct MovieArgs {
   int crf = 20, pngLevel = 1;
   long long every = 1;
   std::optional<long long> from, to;
-  std::string preset = "ultrafast", encoder = "libx264";
+  std::string preset = "ultrafast", encoder = "libx264", x264Params;
   LookArgs look;
 };
 
@@ -59,6 +59,7 @@ int execute(const MovieArgs& a) {
   output.encoder.crf = a.crf;
   output.encoder.preset = a.preset;
   output.encoder.encoder = a.encoder;
+  output.encoder.params = a.x264Params;
   Progress bar("movie", static_cast<double>(plan->frameCount()), "frames");
   const sim::Status s =
       render::writeMovie(*plan, output, [&](std::size_t done, std::size_t, std::int64_t quake) {
@@ -105,6 +106,9 @@ Action defineMovie(CLI::App& app) {
                  "x264 speed preset (default ultrafast: >= 60 frames/s at 1080p on 2 cores, "
                  "closest to the rendered frames; veryfast: files 2.6x smaller, 0.65x the speed)");
   app.add_option("--encoder", a->encoder, "libavcodec encoder (default libx264)");
+  app.add_option("--x264-params", a->x264Params,
+                 "extra libx264 settings key=value:key=value (e.g. keyint=60); a setting x264 "
+                 "does not take is an error");
   app.add_option("--png-level", a->pngLevel, "zlib level of a PNG sequence 0-9 (default 1)")
       ->check(wholeIn(0, 9));
   addLookOptions(app, a->look);

@@ -7,7 +7,10 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <cstdarg>
 #include <cstdio>
+#include <mutex>
+#include <utility>
 
 #include "render/av_error.h"
 #include "render/png_io.h"
@@ -15,6 +18,45 @@ extern "C" {
 #include "sim/io/atomic_file.h"
 
 namespace rubble::render {
+namespace {
+
+// libavcodec's libx264 wrapper only warns of an x264-params entry that x264_param_parse rejects
+// ("Error parsing option 'key = value'.") and opens the encoder without it. To make that an
+// error, the warnings logged on this thread while the encoder opens are collected: a log
+// callback installed once forwards every other message to libavutil's own.
+thread_local std::vector<std::string>* tWarnings = nullptr;
+
+void collectWarnings(void* avcl, int level, const char* fmt, va_list args) {
+  if (tWarnings && level <= AV_LOG_WARNING) {
+    char line[1024];
+    int prefix = 1;
+    av_log_format_line2(avcl, level, fmt, args, line, sizeof line, &prefix);
+    tWarnings->push_back(line);
+    return;
+  }
+  av_log_default_callback(avcl, level, fmt, args);
+}
+
+// "key=value:key=value" as its entries; an entry without '=' or with an empty key is an error.
+sim::Result<std::vector<std::pair<std::string, std::string>>> splitParams(
+    const std::string& params) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (std::size_t start = 0; start < params.size();) {
+    std::size_t end = params.find(':', start);
+    if (end == std::string::npos) end = params.size();
+    const std::string item = params.substr(start, end - start);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      return sim::Error{"encoder settings '" + params + "': '" + item +
+                        "' is not key=value (the form is key=value:key=value, e.g. "
+                        "keyint=60:bframes=0)"};
+    out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
 
 struct MovieWriter::Av {
   AVFormatContext* format = nullptr;
@@ -84,14 +126,27 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
   if (o.threads < 0)
     return sim::Error{"movie encoder threads " + std::to_string(o.threads) + ": 0 (auto) or more"};
   av.codec->thread_count = o.threads;
+  auto params = splitParams(o.params);
+  if (!params) return params.error();
   if (!o.params.empty() &&
       av_opt_set(av.codec->priv_data, "x264-params", o.params.c_str(), 0) < 0)
     return sim::Error{"encoder settings '" + o.params + "': '" + o.encoder +
                       "' takes no x264-params"};
-  if ((err = avcodec_open2(av.codec, encoder, nullptr)) < 0)
+  static std::once_flag logHook;
+  std::call_once(logHook, [] { av_log_set_callback(collectWarnings); });
+  std::vector<std::string> warnings;
+  tWarnings = &warnings;
+  err = avcodec_open2(av.codec, encoder, nullptr);
+  tWarnings = nullptr;
+  if (err < 0)
     return sim::Error{"cannot open encoder '" + o.encoder + "' for " + std::to_string(o.width) +
                       "x" + std::to_string(o.height) + " at " + std::to_string(o.fps) +
                       " fps: " + avError(err)};
+  for (const auto& [key, value] : *params)
+    for (const std::string& w : warnings)
+      if (w.find("Error parsing option '" + key + " = ") != std::string::npos)
+        return sim::Error{"encoder settings '" + o.params + "': x264 has no setting '" + key +
+                          "' or refuses its value '" + value + "' (x264 --fullhelp lists them)"};
   av.stream = avformat_new_stream(av.format, nullptr);
   av.stream->time_base = av.codec->time_base;
   avcodec_parameters_from_context(av.stream->codecpar, av.codec);

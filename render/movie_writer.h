@@ -35,8 +35,9 @@ struct MovieOptions {
   std::string preset = "ultrafast";
   std::string encoder = "libx264";  ///< libavcodec encoder name
   int threads = 0;                  ///< encoder threads (0: the encoder's choice)
-  /// Extra libx264 settings "key=value:…", for experiments (bench/movie_speed); libavcodec 5.1
-  /// warns of an unknown key and goes on without it.
+  /// Extra libx264 settings "key=value:…" (`rubble movie --x264-params`, bench/movie_speed).
+  /// An entry x264 does not take (unknown key, bad value) or one that is not key=value is an
+  /// error of open() naming it; libavcodec 5.1 alone would only warn and go on without it.
   std::string params;
   bool swscale = false;             ///< convert with libswscale instead of render/yuv.h
 };
@@ -44,7 +45,8 @@ struct MovieOptions {
 class MovieWriter {
  public:
   /// Opens the encoder and the MP4 muxer. Errors: encoder missing (names it and the
-  /// alternative, a PNG sequence), odd frame size, unwritable path.
+  /// alternative, a PNG sequence), odd frame size, a bad x264 setting (names it), unwritable
+  /// path. Nothing is written before the encoder is open.
   static sim::Result<std::unique_ptr<MovieWriter>> open(const std::string& path,
                                                         const MovieOptions& options);
   /// Abandons an unfinished movie (its temporary file is removed).

@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
 extern "C" {
 #include <libavformat/avformat.h>
 }
@@ -18,6 +23,7 @@ using testing::rubble;
 
 struct Probe {
   int frames = 0, width = 0, height = 0;
+  int keyFrames = 0;
   double fps = 0.0;  // the stream's average frame rate
 };
 
@@ -32,6 +38,7 @@ Probe probe(const std::string& path) {
   AVPacket* pkt = av_packet_alloc();
   while (av_read_frame(fmt, pkt) >= 0) {
     p.frames += pkt->stream_index == 0;
+    p.keyFrames += pkt->stream_index == 0 && (pkt->flags & AV_PKT_FLAG_KEY);
     av_packet_unref(pkt);
   }
   av_packet_free(&pkt);
@@ -127,6 +134,49 @@ TEST_F(PictureRun, MovieErrorsSayWhatToDo) {
   EXPECT_NE(r.output.find("no recorded frame between quakes 50"), std::string::npos) << r.output;
   r = rubble("movie " + run);
   EXPECT_EQ(r.code, 2);
+}
+
+TEST_F(PictureRun, ABadX264SettingIsAnErrorNamingItAndLosesNothing) {
+  // libavcodec alone only warns of a setting x264 does not know and encodes without it; here
+  // it stops the movie before anything is written: the file already there is untouched and no
+  // temporary file is left beside it.
+  const std::filesystem::path out = dir / "kept.mp4";
+  std::filesystem::remove(out);
+  { std::ofstream(out) << "an earlier movie"; }
+  const auto entries = [&] {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> before = entries();
+  const auto contents = [&] {
+    std::ifstream in(out);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  auto r = rubble("movie " + run + " --out " + out.string() +
+                  " --size 160x120 --x264-params keyint=10:no_such_key=3");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("x264 has no setting 'no_such_key'"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("keyint'"), std::string::npos) << r.output;  // the good one is fine
+  EXPECT_EQ(contents(), "an earlier movie");
+  EXPECT_EQ(entries(), before);
+  // A known key with a value x264 refuses, and an entry that is not key=value.
+  r = rubble("movie " + run + " --out " + out.string() + " --size 160x120 --x264-params bframes=many");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("'bframes' or refuses its value 'many'"), std::string::npos) << r.output;
+  r = rubble("movie " + run + " --out " + out.string() + " --size 160x120 --x264-params keyint");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("'keyint' is not key=value"), std::string::npos) << r.output;
+  EXPECT_EQ(contents(), "an earlier movie");
+  EXPECT_EQ(entries(), before);
+  // Settings x264 takes are used: a key frame every 2 frames.
+  r = rubble("movie " + run + " --out " + out.string() +
+             " --size 160x120 --x264-params keyint=2:min-keyint=1:scenecut=0");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(probe(out.string()).frames, kAllFrames);
+  EXPECT_EQ(probe(out.string()).keyFrames, (kAllFrames + 1) / 2);
 }
 
 }  // namespace
