@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <set>
 #include <utility>
 #include <vector>
@@ -140,7 +141,7 @@ TEST(NeighborList, RebuildAfterMovingPastHalfTheSkinMatchesBruteForceAndKeepsHis
     p.state.y[i] += dy;
     moved2 = std::max(moved2, dx * dx + dy * dy);
   }
-  ASSERT_GT(moved2, list.staleLimit2());
+  ASSERT_GT(moved2, list.staleLimit2()[0]);
   list.build(p.model, p.state);
   EXPECT_EQ(list.builds(), 2);
   const auto after = listed(list);
@@ -166,9 +167,74 @@ TEST(NeighborList, RebuildAfterMovingPastHalfTheSkinMatchesBruteForceAndKeepsHis
 }
 
 TEST(NeighborList, StaleLimitIsHalfTheSkinSquared) {
+  const Pile p = randomPile(7, 50);
   NeighborList list;
-  list.configure(0.3, 1.2, 10);
-  EXPECT_DOUBLE_EQ(list.staleLimit2(), 0.15 * 0.15);
+  list.configure(0.3, 1.2, p.model.size());
+  for (std::size_t i = 0; i < p.model.size(); ++i)
+    EXPECT_DOUBLE_EQ(list.staleLimit2()[i], 0.15 * 0.15) << "before any build, grain " << i;
+  list.build(p.model, p.state);
+  for (std::size_t i = 0; i < p.model.size(); ++i)
+    EXPECT_DOUBLE_EQ(list.staleLimit2()[i], 0.15 * 0.15) << "grain " << i;
+}
+
+// Margins of their own: grain i gets h_i = 0.01 .. 0.14 m (and a few out of range, clamped).
+std::vector<double> someMargins(std::size_t n) {
+  std::vector<double> h(n);
+  for (std::size_t i = 0; i < n; ++i) h[i] = 0.01 + 0.13 * static_cast<double>(i % 7) / 6.0;
+  h[3] = -1.0;                                       // clamped to 0
+  h[5] = 5.0;                                        // clamped to skin/2
+  h[8] = std::numeric_limits<double>::quiet_NaN();  // taken as skin/2
+  return h;
+}
+
+TEST(NeighborList, MarginsOfTheirOwnListExactlyThePairsWithinTheSumOfBoth) {
+  for (std::uint64_t seed : {11, 12}) {
+    const Pile p = randomPile(seed, 600);
+    std::vector<double> h = someMargins(p.model.size());
+    NeighborList list;
+    list.configure(kSkin, 1.2, p.model.size());
+    list.build(p.model, p.state, h.data());
+    h[3] = 0.0;
+    h[5] = h[8] = 0.5 * kSkin;
+    PairSet expected;
+    const std::size_t n = p.model.size();
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j) {
+        const double ex = p.state.x[j] - p.state.x[i], ey = p.state.y[j] - p.state.y[i];
+        const double cut = p.model.radius[i] + h[i] + (p.model.radius[j] + h[j]);
+        if (ex * ex + ey * ey < cut * cut) expected.insert({i, j});
+      }
+    const auto got = listed(list);
+    EXPECT_EQ(PairSet(got.begin(), got.end()), expected) << "seed " << seed;
+    EXPECT_TRUE(std::is_sorted(got.begin(), got.end()));
+    EXPECT_LT(expected.size(), bruteForce(p, kSkin).size()) << "thinner margins, fewer pairs";
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(list.staleLimit2()[i], h[i] * h[i]) << i;
+  }
+}
+
+TEST(NeighborList, GrainsWithinTheirOwnMarginsMissNoContact) {
+  // The guarantee behind the per-grain rule: grains i and j that moved less than h_i and h_j
+  // closed their gap by less than h_i + h_j, so every pair touching now was listed.
+  Pile p = randomPile(13, 600);
+  const std::vector<double> h = someMargins(p.model.size());
+  NeighborList list;
+  list.configure(kSkin, 1.2, p.model.size());
+  list.build(p.model, p.state, h.data());
+  const auto got = listed(list);
+  const PairSet at(got.begin(), got.end());
+  Rng rng(56);
+  for (std::size_t i = 0; i < p.model.size(); ++i) {
+    const double a = rng.uniform(0.0, 6.283185307179586);
+    const double step = 0.999 * std::sqrt(list.staleLimit2()[i]);
+    p.state.x[i] += step * std::cos(a);
+    p.state.y[i] += step * std::sin(a);
+  }
+  std::size_t touching = 0;
+  for (const auto& ij : bruteForce(p, 0.0)) {
+    ++touching;
+    EXPECT_TRUE(at.count(ij)) << ij.first << "," << ij.second;
+  }
+  EXPECT_GT(touching, 50u);
 }
 
 }  // namespace

@@ -69,24 +69,28 @@ void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   for (std::size_t i = 0; i < n; ++i) uwr_[i] = state.omega[i] * model.radius[i];
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
-  list_.build(model, state, skinFor(state.vx.data(), state.vy.data(), n));
+  margin_.resize(n);
+  list_.build(model, state, margins(state.vx.data(), state.vy.data(), n));
   pairConstants(model);
   useThreads(threadsWanted_);
 }
 
-// The skin of a build: large enough that no grain at its speed now crosses half of it in
-// kListSteps steps (2 v_max dt kListSteps), between kMinSkinShare of the scene's soft.skin and
-// soft.skin itself. At rest, when grains creep, a thin skin lists far fewer pairs that do not
-// touch; in flight the scene's skin. Any skin gives the same bits: the list holds every pair
-// that touches (a grain that outruns its skin triggers a rebuild, as before) and keeps them in
-// (i, j) order, and pairs that do not touch add nothing.
-double SoftBackend::skinFor(const double* vx, const double* vy, std::size_t n) const {
-  constexpr double kListSteps = 150.0;
-  constexpr double kMinSkinShare = 0.05;
-  double v2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) v2 = std::max(v2, vx[i] * vx[i] + vy[i] * vy[i]);
-  const double want = 2.0 * std::sqrt(v2) * dt_ * kListSteps;
-  return std::clamp(want, kMinSkinShare * skin_, skin_);
+// The margins of a build (sim/neighbor_list.h): each grain's wide enough that at its speed now it
+// does not cross it in kListSteps steps (|v_i| dt kListSteps), between kMinSkinShare of half the
+// scene's soft.skin and half soft.skin itself. A pile at rest creeps while a few ejecta fly: thin
+// margins for the creeping grains list far fewer pairs that do not touch, and the ejecta's wide
+// ones (few neighbours out there) keep the list alive as long as one skin for all did. Any
+// margins give the same bits: the list holds every pair that touches (a grain that outruns its
+// margin triggers a rebuild) and keeps them in (i, j) order, and pairs that do not touch add
+// nothing.
+const double* SoftBackend::margins(const double* vx, const double* vy, std::size_t n) {
+  constexpr double kListSteps = 1000.0;
+  constexpr double kMinSkinShare = 0.2;
+  const double largest = 0.5 * skin_, smallest = kMinSkinShare * largest;
+  const double reach = dt_ * kListSteps;
+  for (std::size_t i = 0; i < n; ++i)
+    margin_[i] = std::clamp(std::sqrt(vx[i] * vx[i] + vy[i] * vy[i]) * reach, smallest, largest);
+  return margin_.data();
 }
 
 void SoftBackend::useIsa(Isa isa) {
@@ -197,12 +201,12 @@ void SoftBackend::combineTotals() {
 namespace {
 struct Sweep {  // the arrays of kickDriftField, offset to one part's grains
   std::size_t n;
-  double dt, c, limit2;
-  const double *im, *ij, *mass, *xb, *yb, *rad, *vx, *vy, *w;
+  double dt, c;
+  const double *lim2, *im, *ij, *mass, *xb, *yb, *rad, *vx, *vy, *w;
   double *x, *y, *th, *ux, *uy, *uw, *uwr, *fx, *fy, *tq, *vpx, *vpy;
 };
 [[gnu::always_inline]] inline int openSweep(const Sweep& a) {
-  return kickDriftField(a.n, a.dt, a.c, a.limit2, a.im, a.ij, a.mass, a.xb, a.yb, a.rad, a.vx,
+  return kickDriftField(a.n, a.dt, a.c, a.lim2, a.im, a.ij, a.mass, a.xb, a.yb, a.rad, a.vx,
                         a.vy, a.w, a.x, a.y, a.th, a.ux, a.uy, a.uw, a.uwr, a.fx, a.fy, a.tq,
                         a.vpx, a.vpy);
 }
@@ -234,12 +238,13 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
   const double* xb = list_.xBuild() + begin;
   const double* yb = list_.yBuild() + begin;
   const double* rad = model.radius.data() + begin;
+  const double* lim2 = list_.staleLimit2() + begin;
   if (torqueDamping_ > 0.0)  // eq. D2 on τ(t) with ω(t), in place: the kick zeroes τ after use
     dampTorques(end - begin, torqueDamping_, s.omega.data() + begin, s.torque.data() + begin,
                 s.torque.data() + begin);
   if (in.drag > 0.0) {
     part.stale = kickDriftFieldDrag(
-        end - begin, in.dt, in.fieldEnd, in.drag, list_.staleLimit2(), im, ij, mass,
+        end - begin, in.dt, in.fieldEnd, in.drag, lim2, im, ij, mass,
         model.inertia.data() + begin, xb, yb, rad, s.vx.data() + begin, s.vy.data() + begin,
         s.omega.data() + begin, s.x.data() + begin, s.y.data() + begin, s.angle.data() + begin,
         ux_.data() + begin, uy_.data() + begin, uw_.data() + begin, uwr_.data() + begin,
@@ -247,7 +252,7 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
         vpy_.data() + begin);
   } else {
     const Sweep a{end - begin,         in.dt,
-                  in.fieldEnd,         list_.staleLimit2(),
+                  in.fieldEnd,         lim2,
                   im,                  ij,
                   mass,                xb,
                   yb,                  rad,
@@ -327,7 +332,7 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
   if (stale) {  // (2) rebuild the pairs once a grain has moved skin/2 since the last build
     StageTimer t(profile_ ? &profile_->neighborSeconds : nullptr);
     dt_ = in.dt;
-    list_.build(model, s, skinFor(ux_.data(), uy_.data(), model.size()));
+    list_.build(model, s, margins(ux_.data(), uy_.data(), model.size()));
     pairConstants(model);
     partition();
     for (Part& part : parts_) snapshotIncoming(part);
@@ -355,7 +360,7 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
 std::size_t SoftBackend::memoryBytes() const {
   std::size_t bytes = list_.memoryBytes();
   for (const auto* v :
-       {&invRadius_, &vpx_, &vpy_, &ux_, &uy_, &uw_, &uwr_, &radiusSum_, &invRadiusMax_})
+       {&invRadius_, &vpx_, &vpy_, &ux_, &uy_, &uw_, &uwr_, &margin_, &radiusSum_, &invRadiusMax_})
     bytes += v->capacity() * sizeof(double);
   for (const Part& part : parts_)
     bytes += part.incoming.capacity() * sizeof(std::uint32_t) +

@@ -45,6 +45,8 @@ class SoftBackend final : public Backend {
   std::size_t memoryBytes() const;
   /// Neighbour-list rebuilds so far (benchmarks, tests).
   std::int64_t listBuilds() const { return list_.builds(); }
+  /// Pairs in the neighbour list now (benchmarks).
+  std::size_t listedPairs() const { return list_.size(); }
 
  private:
   /// One part of a step: consecutive grains, their rows of the list, the incoming pairs.
@@ -82,9 +84,10 @@ class SoftBackend final : public Backend {
   ContactParams params_;
   bool attractive_ = false;
   bool trackSliding_ = true;
-  double skin_ = 0.3;  // soft.skin: the largest skin a build uses [m]
-  double dt_ = 5e-4;   // soft.dt [s], for the skin of a build
-  double skinFor(const double* vx, const double* vy, std::size_t n) const;
+  double skin_ = 0.3;  // soft.skin: a build's margins are at most half of it [m]
+  double dt_ = 5e-4;   // soft.dt [s], for the margins of a build
+  /// Each grain's margin for a build from its velocity (vx, vy) [m/s], into margin_.
+  const double* margins(const double* vx, const double* vy, std::size_t n);
   bool rotation_ = true;  // some grain has 1/J > 0
   Isa isa_ = bestIsa();
   int threadsWanted_ = 1;  // soft.threads (0 = automatic)
@@ -98,6 +101,7 @@ class SoftBackend final : public Backend {
   std::vector<double> ux_, uy_, uw_;  // half-step velocities v(t+dt/2) [m/s], ω [rad/s]; n
   std::vector<double> uwr_;           // half-step ω R [m/s]; length n
   std::vector<double> dtq_;           // damped torques of the closing kick (α > 0 only); n
+  std::vector<double> margin_;        // the margins of the next build [m]; n
   std::vector<double> radiusSum_, invRadiusMax_;  // pair constants; length: listed pairs
   std::vector<Part> parts_;                       // one per thread
   std::vector<std::uint32_t> bounds_;             // first grain of each part, then n

@@ -31,9 +31,11 @@ namespace rubble::sim::soft {
 /// spin, for the pair loop), not to the state's velocities: those hold v(t)
 /// until the closing kick, so that the pair loop's threads can read every grain's half-step
 /// velocity while another thread's closing kick writes v(t + dt).
-/// Returns nonzero if a grain is now more than √limit2 [m] from its position at the last list
-/// build (xb, yb): then the neighbour list is stale. An OR reduction vectorises; a max would not.
-[[gnu::always_inline]] inline int kickDriftField(std::size_t n, double dt, double c, double limit2,
+/// Returns nonzero if a grain i is now more than √lim2[i] [m] (its margin) from its position at the
+/// last list build (xb, yb): then the neighbour list is stale. An OR reduction vectorises; a max
+/// would not.
+[[gnu::always_inline]] inline int kickDriftField(std::size_t n, double dt, double c,
+                          const double* __restrict lim2,
                           const double* __restrict im, const double* __restrict ij,
                           const double* __restrict mass, const double* __restrict xb,
                           const double* __restrict yb, const double* __restrict rad,
@@ -60,7 +62,7 @@ namespace rubble::sim::soft {
     y[i] = ny;
     th[i] += dt * hw;
     const double ex = nx - xb[i], ey = ny - yb[i];
-    stale |= ex * ex + ey * ey > limit2;
+    stale |= ex * ex + ey * ey > lim2[i];
     fx[i] = centralFieldForce(c, mass[i], nx);
     fy[i] = centralFieldForce(c, mass[i], ny);
     tq[i] = 0.0;
@@ -73,14 +75,15 @@ namespace rubble::sim::soft {
 /// half-step one, as for the slip): the damped initial collapse (SceneDef::init.collapseDamping).
 /// A separate sweep, so that β = 0 runs the undamped one.
 inline int kickDriftFieldDrag(
-    std::size_t n, double dt, double c, double drag, double limit2, const double* __restrict im,
+    std::size_t n, double dt, double c, double drag, const double* __restrict lim2,
+    const double* __restrict im,
     const double* __restrict ij, const double* __restrict mass, const double* __restrict inertia,
     const double* __restrict xb, const double* __restrict yb, const double* __restrict rad,
     const double* __restrict vx, const double* __restrict vy, const double* __restrict w,
     double* __restrict x, double* __restrict y, double* __restrict th, double* __restrict ux,
     double* __restrict uy, double* __restrict uw, double* __restrict uwr, double* __restrict fx,
     double* __restrict fy, double* __restrict tq, double* __restrict vpx, double* __restrict vpy) {
-  const int stale = kickDriftField(n, dt, c, limit2, im, ij, mass, xb, yb, rad, vx, vy, w, x, y, th,
+  const int stale = kickDriftField(n, dt, c, lim2, im, ij, mass, xb, yb, rad, vx, vy, w, x, y, th,
                                    ux, uy, uw, uwr, fx, fy, tq, vpx, vpy);
   for (std::size_t i = 0; i < n; ++i) {
     fx[i] -= drag * mass[i] * vpx[i];
