@@ -78,40 +78,13 @@ namespace {
 
 // (1) for a part's own rows (slots = list indices), vectorised: the same test, the same IEEE
 // operations on the same operands (x_j - x_i, dx² + dy² against rsum², NaN counting as
-// touching), so the same pairs in the same order. AVX-512: gathers and a compressed store of the
-// engaged indices; AVX2: gathers and a table of the 16 ways to keep some of 4 indices.
+// touching), so the same pairs in the same order. AVX2: gathers and a table of the 16 ways to
+// keep some of 4 indices (AVX-512 fuses this test with the gather: fillOwnAvx512 below).
 // GCC 12's own intrinsic headers start some intrinsics from an "undefined" vector and then warn
-// that it may be used uninitialised (-Wmaybe-uninitialized): silenced for these two functions.
+// that it may be used uninitialised (-Wmaybe-uninitialized): silenced for the functions that
+// use them.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-[[gnu::target("avx512f")]] std::size_t engagedOwnAvx512(
-    std::size_t begin, std::size_t end, const std::uint32_t* __restrict first,
-    const std::uint32_t* __restrict second, const double* __restrict rsum,
-    const std::uint8_t* __restrict touched, const double* __restrict x,
-    const double* __restrict y, std::uint32_t* __restrict out) {
-  std::size_t m = 0, s = begin;
-  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m512d zero = _mm512_setzero_pd();
-  for (; s + 8 <= end; s += 8) {
-    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(first + s));
-    const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(second + s));
-    const __m512d dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, x, 8),
-                                     _mm512_mask_i32gather_pd(zero, 0xff, vi, x, 8));
-    const __m512d dy = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, y, 8),
-                                     _mm512_mask_i32gather_pd(zero, 0xff, vi, y, 8));
-    const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
-    const __m512d r = _mm512_loadu_pd(rsum + s);
-    const __mmask8 apart = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(r, r), _CMP_GE_OQ);
-    const __m512i was = _mm512_cvtepu8_epi64(
-        _mm_loadl_epi64(reinterpret_cast<const __m128i*>(touched + s)));
-    const __mmask8 keep = static_cast<__mmask8>(~apart | _mm512_test_epi64_mask(was, was));
-    const __m256i slots = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(s)), lanes);
-    _mm512_mask_compressstoreu_epi32(out + m, keep, _mm512_castsi256_si512(slots));
-    m += static_cast<std::size_t>(__builtin_popcount(keep));
-  }
-  return m + engagedPairs(s, end, nullptr, first, second, rsum, touched, x, y, out + m);  // tail
-}
-
 // The byte shuffles that move the kept ones of 4 indices (bit l of the mask: keep index l) to
 // the front, in order.
 constexpr std::array<std::array<std::uint8_t, 16>, 16> keepTable() {
@@ -253,6 +226,121 @@ template <class Normal, bool kRotation, bool kIncoming>
   gatherAndLaw<Normal, kRotation, kIncoming>(p, pairs, part, g, slots, m, b, dt);
 }
 
+// (1)-(2) fused for a part's own rows, AVX-512: the engaged test of engagedOwnAvx512 on 8 listed
+// pairs at a time, and the engaged ones' pair data compressed straight into the block (slot, i,
+// j, x_j - x_i, y_j - y_i, R_i + R_j, max 1/R, ξ, the touching flag), so that nothing is looked up
+// again through the slot; then the velocities of the block's pairs by vector gathers. The same
+// IEEE operations on the same operands as engagedPairs and gatherAndLaw, so the same bits.
+// Fills b from listed pair *s on until the block is nearly full or the rows end; returns the
+// block's pairs; *s moves past the pairs looked at.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// The kept ones of 8 indices, to the front, stored as 8 (the lanes past them are junk).
+[[gnu::target("avx512f"), gnu::always_inline]] inline void compress32(__mmask8 keep, __m256i v,
+                                                                     std::uint32_t* out) {
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out),
+                      _mm512_castsi512_si256(_mm512_maskz_compress_epi32(
+                          static_cast<__mmask16>(keep), _mm512_castsi256_si512(v))));
+}
+// v_i - v_j for the live lanes (0 in the others).
+[[gnu::target("avx512f"), gnu::always_inline]] inline __m512d gatherDiff(__mmask8 live, __m256i vi,
+                                                                        __m256i vj,
+                                                                        const double* v) {
+  const __m512d zero = _mm512_setzero_pd();
+  return _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, live, vi, v, 8),
+                       _mm512_mask_i32gather_pd(zero, live, vj, v, 8));
+}
+template <bool kRotation>
+[[gnu::target("avx512f")]] std::size_t fillOwnAvx512(std::size_t& cursor, std::size_t end,
+                                                     const PairArrays& pairs, const GrainArrays& g,
+                                                     LawBlock& b, std::uint32_t* slots) {
+  const std::uint32_t* __restrict first = pairs.first;
+  const std::uint32_t* __restrict second = pairs.second;
+  const double* __restrict rsum = pairs.radiusSum;
+  const double* __restrict invRmax = pairs.invRadiusMax;
+  const double* __restrict hist = pairs.history;
+  const std::uint8_t* __restrict touched = pairs.touching;
+  const double* __restrict x = g.x;
+  const double* __restrict y = g.y;
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m512d zero = _mm512_setzero_pd();
+  std::size_t m = 0, s = cursor;
+  for (; s + 8 <= end && m <= kBlock - 8; s += 8) {
+    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(first + s));
+    const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(second + s));
+    const __m512d dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, x, 8),
+                                     _mm512_mask_i32gather_pd(zero, 0xff, vi, x, 8));
+    const __m512d dy = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, y, 8),
+                                     _mm512_mask_i32gather_pd(zero, 0xff, vi, y, 8));
+    const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+    const __m512d r = _mm512_loadu_pd(rsum + s);
+    const __mmask8 apart = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(r, r), _CMP_GE_OQ);
+    const __m512i was = _mm512_cvtepu8_epi64(
+        _mm_loadl_epi64(reinterpret_cast<const __m128i*>(touched + s)));
+    const __mmask8 keep = static_cast<__mmask8>(~apart | _mm512_test_epi64_mask(was, was));
+    const __m256i slot = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(s)), lanes);
+    compress32(keep, slot, slots + m);
+    compress32(keep, vi, b.i + m);
+    compress32(keep, vj, b.j + m);
+    _mm512_storeu_pd(b.dx + m, _mm512_maskz_compress_pd(keep, dx));
+    _mm512_storeu_pd(b.dy + m, _mm512_maskz_compress_pd(keep, dy));
+    _mm512_storeu_pd(b.rsum + m, _mm512_maskz_compress_pd(keep, r));
+    _mm512_storeu_pd(b.invRmax + m, _mm512_maskz_compress_pd(keep, _mm512_loadu_pd(invRmax + s)));
+    _mm512_storeu_pd(b.hist + m, _mm512_maskz_compress_pd(keep, _mm512_loadu_pd(hist + s)));
+    _mm512_storeu_si512(b.old + m, _mm512_maskz_compress_epi64(keep, was));
+    m += static_cast<std::size_t>(__builtin_popcount(keep));
+  }
+  if (s + 8 > end && m + (end - s) <= kBlock)  // the rows' last pairs, one at a time
+    for (; s < end; ++s) {
+      const std::uint32_t i = first[s], j = second[s];
+      const double dx = x[j] - x[i], dy = y[j] - y[i], r = rsum[s];
+      slots[m] = static_cast<std::uint32_t>(s);
+      b.i[m] = i;
+      b.j[m] = j;
+      b.dx[m] = dx;
+      b.dy[m] = dy;
+      b.rsum[m] = r;
+      b.invRmax[m] = invRmax[s];
+      b.hist[m] = hist[s];
+      b.old[m] = touched[s];
+      m += (!(dx * dx + dy * dy >= r * r)) | touched[s];
+    }
+  cursor = s;
+  // The velocities of the block's pairs, 8 at a time (the last lanes masked).
+  for (std::size_t l = 0; l < m; l += 8) {
+    // Lanes past m hold indices of an earlier block (or 0): masked off, never dereferenced.
+    const __mmask8 live = static_cast<__mmask8>(m - l >= 8 ? 0xff : (1u << (m - l)) - 1);
+    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.i + l));
+    const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.j + l));
+    _mm512_storeu_pd(b.dvx + l, gatherDiff(live, vi, vj, g.vx));
+    _mm512_storeu_pd(b.dvy + l, gatherDiff(live, vi, vj, g.vy));
+    _mm512_storeu_pd(b.dvpx + l, gatherDiff(live, vi, vj, g.vpx));
+    _mm512_storeu_pd(b.dvpy + l, gatherDiff(live, vi, vj, g.vpy));
+    if constexpr (kRotation)
+      _mm512_storeu_pd(b.wr + l,
+                       _mm512_add_pd(_mm512_mask_i32gather_pd(zero, live, vi, g.omegaR, 8),
+                                     _mm512_mask_i32gather_pd(zero, live, vj, g.omegaR, 8)));
+  }
+  return m;
+}
+#pragma GCC diagnostic pop
+
+// (3) alone, over a block filled by fillOwnAvx512.
+template <class Normal, bool kRotation>
+[[gnu::target("avx512f")]] void lawAvx512(const ContactParams& params, std::size_t m, LawBlock& b,
+                                          double dt) {
+  const ContactParams p = params;
+  const bool stepping = dt > 0.0;
+  const double invDt = stepping ? 1.0 / dt : 0.0;
+  for (std::size_t l = 0; l < m; ++l) law<Normal, kRotation, false>(p, b, l, dt, invDt);
+  if (stepping)
+    for (std::size_t l = 0; l < m; ++l)
+      if (b.old[l] == 0) {
+        asm volatile("");
+        law<Normal, kRotation, true>(p, b, l, dt, invDt);
+      }
+}
+
 // The rest of the dashpot's pull of a pair that has just parted (attractive law): the force
 // fn n that grain i loses and grain j gains.
 struct Pull {
@@ -290,16 +378,27 @@ class PartLoop {
         engagedPairs(0, part_.incomingCount, part_.incoming, pairs_.first, pairs_.second,
                      pairs_.radiusSum, part_.incomingTouching, g_.x, g_.y, list);
     blocks<true>(list, m);
-    if constexpr (kIsa == Isa::kAvx512)
-      m = engagedOwnAvx512(part_.pairBegin, part_.pairEnd, pairs_.first, pairs_.second,
-                           pairs_.radiusSum, pairs_.touching, g_.x, g_.y, list);
-    else if constexpr (kIsa == Isa::kAvx2)
+    if constexpr (kIsa == Isa::kAvx512) {
+      LawBlock& b = scratch_.block();
+      for (std::size_t s = part_.pairBegin; s < part_.pairEnd;) {
+        const std::size_t filled = fillOwnAvx512<kRotation>(s, part_.pairEnd, pairs_, g_, b, list);
+        lawAvx512<Normal, kRotation>(p_, filled, b, dt_);
+        ownBlock(list, b, filled);
+      }
+      finish();
+      return;
+    } else if constexpr (kIsa == Isa::kAvx2)
       m = engagedOwnAvx2(part_.pairBegin, part_.pairEnd, pairs_.first, pairs_.second,
                          pairs_.radiusSum, pairs_.touching, g_.x, g_.y, list);
     else
       m = engagedPairs(part_.pairBegin, part_.pairEnd, nullptr, pairs_.first, pairs_.second,
                        pairs_.radiusSum, pairs_.touching, g_.x, g_.y, list);
     blocks<false>(list, m);
+    finish();
+  }
+
+ private:
+  void finish() {
     flushRow();
     totals_.contacts = touching_;
     totals_.contactSteps = touching_;
@@ -308,7 +407,6 @@ class PartLoop {
     totals_.maxOverlapRatio = maxRatio_;
   }
 
- private:
   template <bool kIncoming>
   void blocks(const std::uint32_t* list, std::size_t engaged) {
     LawBlock& b = scratch_.block();
