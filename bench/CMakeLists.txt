@@ -21,6 +21,7 @@ rubble_bench(bench_soft_step SOURCES bench_soft_step.cpp LIBS rubble_io rubble_s
   rubble_soft_baseline)
 rubble_bench(step_instructions SOURCES step_instructions.cpp LIBS rubble_io rubble_scenes
   rubble_soft_baseline)
+rubble_bench(grain_order SOURCES grain_order.cpp LIBS rubble_io rubble_scenes)
 rubble_bench(quake_energy SOURCES quake_energy.cpp LIBS rubble_io)
 rubble_bench(flywheel_study SOURCES flywheel_study.cpp LIBS rubble_io)
 rubble_bench(flywheel_plot SOURCES flywheel_plot.cpp LIBS rubble_plot)

@@ -2,8 +2,10 @@
 // against a reference (the soft backend at dt = 5e-5 s), measured side by side in one run, written
 // to docs/SPEED_VS_ERROR.md with a Pareto plot docs/img/speed_vs_error.png.
 //
-// Run: build/bench/speed_vs_error [--quick] [--docs DIR] [--threads N]
+// Run: build/bench/speed_vs_error [--quick] [--docs DIR] [--threads N] [--cost-only Q]
 //   --quick: 6 quakes instead of 50 and 2 seeds (a smoke test of the pipeline, not a result).
+//   --cost-only Q: the cost columns alone, from one seed and Q quakes per configuration (runs
+//   `threads` at a time as the full run does), printed as a table; no errors, nothing written.
 //
 // Errors: (a) restitution of two R = 0.4 grains against the exact solution; (b) position RMS
 // after one full quake from the same settled state, in units of the mean small radius (0.5 m);
@@ -222,10 +224,60 @@ std::string fmt(double v, const char* f = "%.3g") {
   return b;
 }
 
+// The cost columns alone (--cost-only): each configuration (and the reference) runs `quakes`
+// quakes of seed 1, `threads` runs at a time, longest first; wall s per period (the collapse
+// period counted as one, as in the full table) and µs of wall per simulated second.
+int costTable(const SceneDef& base, const std::vector<Config>& configs, const Config& refConfig,
+              int quakes, unsigned threads) {
+  std::vector<Config> all = configs;
+  all.push_back(refConfig);
+  std::vector<PsiRun> runs(all.size());
+  std::vector<std::size_t> order(all.size());
+  std::vector<double> stepOf(all.size());
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    order[c] = c;
+    const SceneDef s = configured(base, all[c]);
+    stepOf[c] = findBackend(s.backend)->timeStep(s);
+  }
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return stepOf[a] < stepOf[b]; });
+  std::mutex mu;
+  std::size_t next = 0;
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (;;) {
+        std::size_t c;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          if (next == order.size()) return;
+          c = order[next++];
+        }
+        PsiRun r = psiAfter(configured(base, all[c]), 1, quakes);
+        std::lock_guard<std::mutex> lock(mu);
+        runs[c] = r;
+      }
+    });
+  for (auto& t : pool) t.join();
+  const double paper = runs[2].wall / (quakes + 1);
+  std::printf("| configuration | cost: wall s / quake | speed-up vs paper dt | µs / simulated s |\n"
+              "|---|---|---|---|\n");
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    const PsiRun& r = runs[c];
+    const double perQuake = r.wall / (quakes + 1);
+    std::printf("| %s | %s | %s× | %s |%s\n", all[c].name.c_str(), fmt(perQuake).c_str(),
+                fmt(paper / perQuake, "%.2f").c_str(), fmt(1e6 * r.wall / r.simSeconds, "%.0f").c_str(),
+                r.failed ? (" FAILED: " + r.failure).c_str() : "");
+  }
+  std::printf("(%d quakes + the collapse period per configuration, seed 1, %u runs at a time)\n",
+              quakes, threads);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool quick = false;
+  int costOnly = 0;  // quakes per configuration of a cost-only run (0: the full run)
   std::string docs = RUBBLE_SOURCE_DIR "/docs";
   unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
   for (int i = 1; i < argc; ++i) {
@@ -235,8 +287,11 @@ int main(int argc, char** argv) {
       docs = argv[++i];
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
       threads = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--cost-only") && i + 1 < argc && std::atoi(argv[i + 1]) > 0)
+      costOnly = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: speed_vs_error [--quick] [--docs DIR] [--threads N]\n");
+      std::fprintf(stderr,
+                   "usage: speed_vs_error [--quick] [--docs DIR] [--threads N] [--cost-only Q]\n");
       return 2;
     }
   }
@@ -273,6 +328,7 @@ int main(int argc, char** argv) {
   }
   const Config refConfig{"reference soft dt=5e-5", "", {"dt=5e-5"}};
   const SceneDef ref = configured(*base, refConfig);
+  if (costOnly > 0) return costTable(*base, configs, refConfig, costOnly, threads);
 
   std::printf("settling the reference pile (dt = 5e-5 s)...\n");
   const Settled settled = settle(ref);
