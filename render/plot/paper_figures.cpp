@@ -175,11 +175,21 @@ void roomForLegend(Panel& p) {
 }  // namespace
 
 std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::RunRecord>& runs) {
+  // A point's Ψ∞ and τ are drawn only when the fit of every one of its seeds is determined
+  // (docs/OBSERVABLES.md, "Over seeds"): the mean of the seeds that happened to plateau early
+  // would be biased towards short τ.
+  std::map<std::string, std::pair<int, int>> seedFits;  // point key: (runs, determined fits)
+  for (const sim::RunRecord& r : runs) {
+    auto& [count, determined] = seedFits[sim::pointKey(r.scene)];
+    ++count;
+    determined += sim::shownFit(r.analysis).ok();
+  }
   std::vector<const sim::RunRecord*> fitted, unresolved, all;
   for (const sim::RunRecord& r : runs) {
     all.push_back(&r);
     const sim::ExponentialFit& f = sim::shownFit(r.analysis);
-    if (f.ok()) fitted.push_back(&r);
+    const auto& [count, determined] = seedFits[sim::pointKey(r.scene)];
+    if (f.ok() && determined == count) fitted.push_back(&r);
     if (f.unresolved() && f.tauLow >= 1.0) unresolved.push_back(&r);
   }
   auto mu = [](const sim::RunRecord& r) { return r.scene.contact.mu; };

@@ -14,11 +14,20 @@ RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows) {
   }
   a.fit = fitSaturatingExponential(n, psi);
   a.offsetFit = fitSaturatingExponential(n, psi, true);
-  // Mobility window: the first τ quakes (rows 1..ceil τ), all rows when τ is unknown or longer.
+  if (!psi.empty()) a.psiStart = psi.front();
+  if (psi.size() > 1) {
+    // Successive differences (von Neumann): the scatter without the slow trend.
+    double sum = 0.0;
+    for (std::size_t i = 1; i < psi.size(); ++i) sum += (psi[i] - psi[i - 1]) * (psi[i] - psi[i - 1]);
+    a.psiScatter = std::sqrt(sum / (2.0 * static_cast<double>(psi.size() - 1)));
+  }
+  // Mobility window: the first τ quakes (rows 1..ceil τ) of the shown fit, all rows when τ is
+  // unknown or longer.
+  const ExponentialFit& shown = shownFit(a);
   const int available = static_cast<int>(rows.size()) - 1;
   int window = available;
-  if (a.fit.ok() && std::ceil(a.fit.tau) <= available) {
-    window = std::max(1, static_cast<int>(std::ceil(a.fit.tau)));
+  if (shown.ok() && std::ceil(shown.tau) <= available) {
+    window = std::max(1, static_cast<int>(std::ceil(shown.tau)));
     a.mobility.coversTau = true;
   }
   a.mobility.quakes = std::max(0, window);
@@ -58,8 +67,8 @@ const ExponentialFit& shownFit(const RunAnalysis& a) {
   // show the paper's form bent through 0 exactly where the offset form says the series has
   // not seen its plateau.
   auto rises = [](const ExponentialFit& f) { return f.ok() || f.unresolved(); };
-  if (rises(offset) && (!rises(paper) || std::abs(offset.psi0) > 3.0 * offset.psi0Error))
-    return offset;
+  if (std::abs(a.psiStart) > 3.0 * a.psiScatter) return offset;
+  if (rises(offset) && !rises(paper)) return offset;
   return paper;
 }
 

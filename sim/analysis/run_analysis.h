@@ -21,6 +21,8 @@ struct Mobility {
 struct RunAnalysis {
   ExponentialFit fit;        ///< Ψ(n) = Ψ∞ (1 - e^{-n/τ}), rows n >= 0 (the paper's form)
   ExponentialFit offsetFit;  ///< Ψ0 + (Ψ∞ - Ψ0)(1 - e^{-n/τ}): the initial mixture's Ψ free
+  double psiStart = 0.0;     ///< Ψ of row 0 (the collapsed pile)
+  double psiScatter = 0.0;   ///< the series' own scatter: rms of Ψ's quake-to-quake steps / √2
   Mobility mobility;
   double alphaS = 0.0;        ///< mean of alpha_s over the rows of the mobility window
   double alphaSRest = 0.0;    ///< mean of alpha_s_rest over the same rows
@@ -33,9 +35,11 @@ struct RunAnalysis {
 RunAnalysis analyzeSeries(const std::vector<SeriesRow>& rows);
 
 /// The fit a plot, summary, report or comparison shows (the one policy; docs/OBSERVABLES.md):
-/// the form with a free Ψ0 when it finds a rise (ok or unresolved) and Ψ0 differs from 0 by
-/// more than 3 standard errors (the collapsed pile is not at Ψ = 0: the paper's form would bend
-/// through 0 and misplace Ψ∞), or when the paper's form finds none; else the paper's form.
+/// the form with a free Ψ0, whatever its verdict, when the series starts away from 0 — Ψ of
+/// row 0 more than 3 times the series' own scatter from 0 (the collapsed pile is not at Ψ = 0:
+/// the paper's form would jump from 0 to the data in the first quake and pass that jump for a
+/// fast rise) — or when it finds a rise (ok or unresolved) where the paper's form finds none;
+/// else the paper's form.
 /// Check ok() before using its numbers; unresolved() has only tauLow (describeFit words both).
 const ExponentialFit& shownFit(const RunAnalysis& analysis);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 namespace rubble::sim {
 
@@ -43,13 +44,16 @@ double profileSsr(const Eigen::VectorXd& n, const Eigen::VectorXd& y, double tau
 }
 
 // The 95 % profile-likelihood interval of τ: the τ whose profile SSR stays within
-// SSR_min e^{3.84/m} (a likelihood ratio of χ²₁ = 3.84 with σ² estimated from the data),
+// SSR_min e^{3.84/N_eff} (a likelihood ratio of χ²₁ = 3.84 with σ² estimated from the data,
+// N_eff the effective number of independent points, eq. F1),
 // searched on a log grid from the best τ outwards and refined by bisection. An end that is not
 // reached within 10⁴ of the best τ (or, above, where the straight line of τ → ∞ is inside) is
 // open: 0 below, +inf above.
 void profileInterval(const Eigen::VectorXd& n, const Eigen::VectorXd& y, bool offset,
                      ExponentialFit& fit, double ssrMin) {
-  const double limit = ssrMin * std::exp(3.84 / static_cast<double>(n.size())) + 1e-300;
+  // The likelihood ratio with the residuals' effective number of independent points (eq. F2 of
+  // docs/OBSERVABLES.md): correlated residuals carry less information than N independent ones.
+  const double limit = ssrMin * std::exp(3.84 / fit.effectivePoints) + 1e-300;
   auto inside = [&](double tau) { return profileSsr(n, y, tau, offset) <= limit; };
   auto bound = [&](double direction) {
     double in = fit.tau;
@@ -155,7 +159,33 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn,
   const double sst = (y.array() - mean).square().sum();
   fit.rmsResidual = std::sqrt(ssr / static_cast<double>(m));
   fit.rSquared = sst > 0 ? 1.0 - ssr / sst : 0.0;
-  const double s2 = ssr / static_cast<double>(m - np);
+  // The residuals of a Ψ series are not independent: Ψ wanders on a time scale of many quakes
+  // (lag-1 correlation 0.8-0.99 in the campaign's runs), and s² (JᵀJ)⁻¹ then understates the
+  // errors. For residuals with lag-1 correlation ρ (an AR(1) process) the variance of a
+  // least-squares estimate grows by (1 + ρ)/(1 - ρ): N points weigh as
+  // N_eff = N (1 - ρ)/(1 + ρ) independent ones (eq. F1, docs/OBSERVABLES.md), kept within
+  // [p + 1, N] (anticorrelated residuals do not earn more than N points).
+  {
+    const double rMean = r.mean();
+    double s0 = 0.0, s1 = 0.0;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      s0 += (r[i] - rMean) * (r[i] - rMean);
+      if (i > 0) s1 += (r[i] - rMean) * (r[i - 1] - rMean);
+    }
+    fit.residualCorrelation = s0 > 0.0 ? s1 / s0 : 0.0;
+    const double rho = std::clamp(fit.residualCorrelation, -0.999, 0.999);
+    fit.effectivePoints = std::clamp(static_cast<double>(m) * (1.0 - rho) / (1.0 + rho),
+                                     static_cast<double>(np + 1), static_cast<double>(m));
+  }
+  // The sampling interval Δn: the median spacing of the observations (1 for a series per quake).
+  {
+    std::vector<double> gaps;
+    for (Eigen::Index i = 1; i < m; ++i) gaps.push_back(std::abs(n[i] - n[i - 1]));
+    std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+    fit.sampling = gaps[gaps.size() / 2];
+  }
+  const double s2 = ssr / static_cast<double>(m - np) *
+                    (static_cast<double>(m) / fit.effectivePoints);  // eq. F1
   const Eigen::MatrixXd cov = s2 * (J.transpose() * J).inverse();
   fit.psiInfError = std::sqrt(std::max(0.0, cov(0, 0)));
   fit.tauError = std::sqrt(std::max(0.0, cov(1, 1)));
@@ -179,9 +209,15 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn,
   if (std::abs(fit.psiInf - fit.psi0) < 2.0 * std::hypot(fit.psiInfError, fit.psi0Error)) {
     fit.status = "no-trend";
     fit.reason = "the rise Psi_inf - Psi_0 is within 2 standard errors of 0";
-  } else if (fit.tau < 1.0) {
-    fit.status = "no-trend";
-    fit.reason = "tau < 1 quake: the data are a constant";
+  } else if (fit.tau < 3.0 * fit.sampling) {
+    // Two observations fix a step; a third inside the first e-fold is what tests the curve.
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "tau = %.2g is under 3 observation intervals (%.3g): a step between "
+                  "observations, not a resolved rise",
+                  fit.tau, fit.sampling);
+    fit.status = "step";
+    fit.reason = why;
   } else if (fit.tau > 10.0 * span) {
     fit.status = "no-trend";
     fit.reason = "tau > 10x the span of the data: no saturation seen";
@@ -194,19 +230,30 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn,
     // since they assume the model holds out to n → ∞.
     fit.span = span;
     profileInterval(n, y, withOffset, fit, ssr);
-    char why[160];
+    // Every τ the data allow must have its plateau in them: 3 τ_high, not 3 τ. An early plateau
+    // of a short run fits a τ near span/3 whose interval reaches past it.
+    char why[200];
+    bool step = false;
     if (std::isinf(fit.tauHigh)) {
       std::snprintf(why, sizeof why, "tau has no upper bound (95 %% profile likelihood)");
-    } else if (span < 3.0 * fit.tau) {
-      std::snprintf(why, sizeof why, "the series spans %.0f quakes, less than 3 tau = %.0f", span,
-                    3.0 * fit.tau);
+    } else if (span < 3.0 * fit.tauHigh) {
+      std::snprintf(why, sizeof why,
+                    "the series spans %.0f quakes, less than 3 tau_high = %.0f (tau = %.3g, 95 %% "
+                    "interval [%.3g, %.3g])",
+                    span, 3.0 * fit.tauHigh, fit.tau, fit.tauLow, fit.tauHigh);
+    } else if (fit.tauLow < fit.sampling) {
+      std::snprintf(why, sizeof why,
+                    "tau's 95 %% interval reaches %.2g, below one observation interval (%.3g): "
+                    "the data do not tell the rise from a step",
+                    fit.tauLow, fit.sampling);
+      step = true;
     } else if (fit.psiInf < fit.psi0 || fit.psiInf > 1.0) {
       std::snprintf(why, sizeof why, "Psi_inf = %.3g lies outside [Psi_0, 1] = [%.3g, 1]",
                     fit.psiInf, fit.psi0);
     } else {
       why[0] = '\0';
     }
-    fit.status = why[0] ? "unresolved" : "ok";
+    fit.status = step ? "step" : why[0] ? "unresolved" : "ok";
     fit.reason = why;
   }
   fit.span = span;

@@ -14,7 +14,7 @@ struct ExponentialFit {
   bool withOffset = false;                ///< fitted Ψ0 too (else Ψ0 = 0, the paper's form)
   double psi0 = 0.0;                      ///< Ψ0, the value at n = 0
   double psi0Error = 0.0;                 ///< its standard error
-  std::string status = "too-few-points";  ///< ok | unresolved | no-trend | not-converged |
+  std::string status = "too-few-points";  ///< ok | unresolved | step | no-trend | not-converged |
                                           ///< too-few-points
   std::string reason;                     ///< why the status is not ok
   double psiInf = 0.0;                    ///< Ψ∞
@@ -29,6 +29,9 @@ struct ExponentialFit {
   double span = 0.0;                      ///< quakes the data span, n_max - n_min
   double tauLow = 0.0;                    ///< 95 % profile-likelihood lower bound on τ [quakes]
   double tauHigh = 0.0;                   ///< upper bound [quakes]; +inf when none
+  double residualCorrelation = 0.0;       ///< lag-1 autocorrelation ρ of the residuals
+  double effectivePoints = 0.0;           ///< N_eff = N (1 - ρ)/(1 + ρ) in [p + 1, N] (eq. F1)
+  double sampling = 0.0;                  ///< Δn: median spacing of the observations [quakes]
   bool ok() const { return status == "ok"; }
   /// A rise whose τ the series does not resolve ("τ ≳ tauLow, Ψ∞ not determined").
   bool unresolved() const { return status == "unresolved"; }
@@ -38,12 +41,14 @@ struct ExponentialFit {
 
 /// Fits Ψ(n) = Ψ∞ (1 - e^{-n/τ}) (paper) or, withOffset, Ψ0 + (Ψ∞ - Ψ0)(1 - e^{-n/τ}) (for
 /// piles whose initial mixture is not exactly Ψ = 0) to (n, psi). Standard errors from
-/// s² (JᵀJ)⁻¹ with s² = SSR/(N - p), and the 95 % profile-likelihood interval of τ
-/// (docs/OBSERVABLES.md). Reports "no-trend" when the data do not determine a rise:
-/// |Ψ∞ - Ψ0| < 2σ, τ shorter than one quake (a constant), τ longer than 10× the span (a straight
-/// line), or a relative error on τ above 100 %; "unresolved" when they show a rise but not its
-/// end: the series spans less than 3 τ (95 % of the rise), the τ interval has no upper end, or
-/// Ψ∞ lies outside [Ψ0, 1] (Ψ = 1 is full segregation, paper eq. 4).
+/// s² (N/N_eff) (JᵀJ)⁻¹ with s² = SSR/(N - p) and N_eff the residuals' effective number of
+/// independent points (eq. F1), and the 95 % profile-likelihood interval of τ with N_eff
+/// (eq. F2; docs/OBSERVABLES.md). Reports "no-trend" when the data do not determine a rise:
+/// |Ψ∞ - Ψ0| < 2σ, τ longer than 10× the span (a straight line), or a relative error on τ above
+/// 100 %; "step" when the rise happens between observations: τ under 3 sampling intervals Δn,
+/// or its interval reaching below one; "unresolved" when they show a rise but not its end: the
+/// τ interval has no upper end, the series spans less than 3 τ_high (95 % of the rise for every
+/// τ the data allow), or Ψ∞ lies outside [Ψ0, 1] (Ψ = 1 is full segregation, paper eq. 4).
 ExponentialFit fitSaturatingExponential(const std::vector<double>& n,
                                         const std::vector<double>& psi, bool withOffset = false);
 

@@ -96,6 +96,11 @@ std::vector<PointStats> groupByPoint(const std::vector<RunRecord>& runs) {
       dl.push_back(r->analysis.mobility.dLarge);
       as.push_back(r->analysis.alphaS);
     }
+    for (double v : psiInf) p.fitsDetermined += std::isfinite(v);
+    if (p.fitsDetermined < static_cast<int>(psiInf.size())) {  // some seed undetermined
+      psiInf.assign(psiInf.size(), kNaN);
+      tau.assign(tau.size(), kNaN);
+    }
     p.psiInf = seedStats(psiInf);
     p.tau = seedStats(tau);
     p.dSmall = seedStats(ds);
@@ -109,15 +114,24 @@ std::string pointTableMarkdown(const std::vector<PointStats>& points) {
   std::string md =
       "| point | seeds | Ψ∞ | τ [quakes] | d̄_s [m] | d̄_l [m] | α_S |\n"
       "|---|---|---|---|---|---|---|\n";
-  for (const PointStats& p : points)
-    md += "| " + p.label + " | " + std::to_string(p.seeds.size()) + " | " + cell(p.psiInf) + " | " +
-          cell(p.tau) + " | " + cell(p.dSmall) + " | " + cell(p.dLarge) + " | " + cell(p.alphaS) +
-          " |\n";
+  for (const PointStats& p : points) {
+    // A point with some seeds determined says how many: "undetermined (1 of 3 seeds)".
+    auto fitCell = [&](const SeedStats& s) {
+      if (s.n == 0 && p.fitsDetermined > 0)
+        return "undetermined (" + std::to_string(p.fitsDetermined) + " of " +
+               std::to_string(p.seeds.size()) + " seeds)";
+      return cell(s);
+    };
+    md += "| " + p.label + " | " + std::to_string(p.seeds.size()) + " | " + fitCell(p.psiInf) +
+          " | " + fitCell(p.tau) + " | " + cell(p.dSmall) + " | " + cell(p.dLarge) + " | " +
+          cell(p.alphaS) + " |\n";
+  }
   md +=
       "\nmean ± standard error over the seeds (n = seeds with a value). Ψ∞ and τ come from the "
-      "fit each run shows; a run whose fit the data cannot support (too short, no trend) adds no "
-      "value, and a point with none is undetermined. Mobility and α_S over the first τ quakes "
-      "(all quakes when the run is shorter or τ is unknown).\n";
+      "fit each run shows, and only when every seed's fit is determined: a point where some seed's "
+      "data cannot support one (too short, no trend) is undetermined, with the count of the seeds "
+      "that do (their mean alone would favour the seeds that plateaued early). Mobility and α_S "
+      "over the first τ quakes (all quakes when the run is shorter or τ is unknown).\n";
   return md;
 }
 
@@ -149,6 +163,7 @@ std::string pointTableJson(const std::vector<PointStats>& points) {
     j["point"] = p.label;
     j["runs"] = p.runs;
     j["seeds"] = p.seeds;
+    j["fits_determined"] = p.fitsDetermined;
     j["psi_inf"] = statsJson(p.psiInf);
     j["tau"] = statsJson(p.tau);
     j["d_small"] = statsJson(p.dSmall);

@@ -22,8 +22,10 @@ struct PointStats {
   SceneDef scene;                    ///< the scene of its first run
   std::vector<std::string> runs;     ///< run directories, in the order given
   std::vector<std::uint64_t> seeds;  ///< their init.seed
-  SeedStats psiInf, tau;  ///< of the fit each run shows (sim/analysis/run_analysis.h); a run
-                          ///< whose fit is undetermined has NaN here and is left out of n
+  SeedStats psiInf, tau;  ///< of the fit each run shows (sim/analysis/run_analysis.h); only
+                          ///< when every seed's fit is determined (else all NaN, n = 0: the
+                          ///< seeds that plateau early would bias the mean)
+  int fitsDetermined = 0;  ///< seeds whose shown fit is determined (of seeds.size())
   SeedStats dSmall, dLarge, alphaS;  ///< mobility [m] and sliding fraction over the first τ quakes
 };
 

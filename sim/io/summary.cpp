@@ -18,6 +18,11 @@ Json fitJson(const ExponentialFit& f) {
   if (!f.reason.empty()) j["reason"] = f.reason;
   j["points"] = f.points;
   j["shown_as"] = describeFit(f);
+  if (f.status != "too-few-points" && f.status != "not-converged") {
+    // How much the residuals weigh (docs/OBSERVABLES.md eq. F1).
+    j["residual_correlation"] = f.residualCorrelation;
+    j["effective_points"] = f.effectivePoints;
+  }
   if (f.ok() || f.unresolved()) {
     // The 95 % profile-likelihood interval of τ; null for an open upper end.
     j["tau_lower_bound"] = f.tauLow;

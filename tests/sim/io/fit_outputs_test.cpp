@@ -32,6 +32,48 @@ std::vector<SeriesRow> demoSeries() {
   return rows;
 }
 
+std::vector<SeriesRow> rowsOf(const std::vector<double>& psi) {
+  std::vector<SeriesRow> rows;
+  for (std::size_t q = 0; q < psi.size(); ++q) {
+    SeriesRow r;
+    r.quake = static_cast<std::int64_t>(q);
+    r.bigPsi = psi[q];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(FitOutputs, ASeriesStartingAwayFromZeroIsNeverShownInThePapersForm) {
+  // Ψ starts at 0.04 (the collapsed pile) and climbs as a straight line, 0.0008 per quake, with
+  // a small wiggle: no saturation in the data. The paper's form, pinned to Ψ(0) = 0, jumps
+  // 0 → 0.04 in the first quakes and once passed that jump for a determined fast rise
+  // (docs/results/fig4 T_S = 1.25 s seed 2: "Ψ∞ = 0.145, τ = 49"). The shown fit is the free-Ψ0
+  // form, whatever it says, and it determines nothing.
+  std::vector<double> psi;
+  for (int q = 0; q <= 150; ++q) psi.push_back(0.04 + 0.0008 * q + 0.001 * std::sin(0.9 * q));
+  const RunAnalysis a = analyzeSeries(rowsOf(psi));
+  EXPECT_NEAR(a.psiStart, 0.04, 1e-12);
+  EXPECT_LT(a.psiScatter, 0.002);
+  const ExponentialFit& f = shownFit(a);
+  EXPECT_TRUE(f.withOffset);
+  EXPECT_FALSE(f.ok()) << describeFit(f);
+  EXPECT_FALSE(a.mobility.coversTau);  // no τ, so the mobility is over every row
+}
+
+TEST(FitOutputs, ASeriesStartingAtZeroIsShownInThePapersForm) {
+  // Ψ(0) within the series' own scatter of 0: the paper's form, and here it is determined.
+  std::vector<double> psi;
+  for (int q = 0; q <= 300; ++q)
+    psi.push_back(0.5 * (1 - std::exp(-q / 40.0)) + 0.003 * std::sin(2.1 * q + 0.3));
+  const RunAnalysis a = analyzeSeries(rowsOf(psi));
+  const ExponentialFit& f = shownFit(a);
+  EXPECT_FALSE(f.withOffset);
+  ASSERT_TRUE(f.ok()) << describeFit(f);
+  EXPECT_NEAR(f.tau, 40.0, 2.0);
+  EXPECT_TRUE(a.mobility.coversTau);
+  EXPECT_EQ(a.mobility.quakes, static_cast<int>(std::ceil(f.tau)));
+}
+
 TEST(FitOutputs, TheShownFitOfTheDemoIsTheUnresolvedOffsetForm) {
   const RunAnalysis a = analyzeSeries(demoSeries());
   const ExponentialFit& f = shownFit(a);

@@ -23,7 +23,7 @@ RunRecord run(double mu, std::uint64_t seed, double dSmall, bool fitOk, double p
 TEST(PointTable, SeedsOfOnePointGiveMeanAndStandardError) {
   const std::vector<RunRecord> runs = {run(0.3, 1, 1.0, true, 0.5), run(0.8, 1, 4.0, true, 0.9),
                                        run(0.3, 2, 3.0, true, 0.7), run(0.8, 2, 4.0, false, 0.0),
-                                       run(0.3, 3, 5.0, false, 0.0)};
+                                       run(0.3, 3, 5.0, true, 0.6)};
   const auto points = groupByPoint(runs);
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(points[0].label, "mu = 0.3");
@@ -33,14 +33,32 @@ TEST(PointTable, SeedsOfOnePointGiveMeanAndStandardError) {
   EXPECT_EQ(points[0].dSmall.n, 3);
   EXPECT_DOUBLE_EQ(points[0].dSmall.mean, 3.0);
   EXPECT_NEAR(points[0].dSmall.standardError(), 2.0 / std::sqrt(3.0), 1e-12);
-  // Ψ∞ only where the fit holds: 0.5 and 0.7 → mean 0.6 over 2 seeds; mu = 0.8 has one.
-  EXPECT_EQ(points[0].psiInf.n, 2);
+  // Ψ∞ of mu = 0.3, every seed determined: 0.5, 0.7, 0.6 → mean 0.6, sd 0.1, se 0.1/√3.
+  EXPECT_EQ(points[0].psiInf.n, 3);
+  EXPECT_EQ(points[0].fitsDetermined, 3);
   EXPECT_NEAR(points[0].psiInf.mean, 0.6, 1e-12);
-  EXPECT_EQ(points[1].psiInf.n, 1);
+  EXPECT_NEAR(points[0].psiInf.standardError(), 0.1 / std::sqrt(3.0), 1e-12);
   const std::string md = pointTableMarkdown(points);
-  EXPECT_NE(md.find("| mu = 0.3 | 3 | 0.6 ± 0.1 (2) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mu = 0.3 | 3 | 0.6 ± 0.058 (3) |"), std::string::npos) << md;
+}
+
+TEST(PointTable, APointWithSomeSeedUndeterminedIsUndetermined) {
+  // mu = 0.8: seed 1's fit is determined (0.9), seed 2's is not. Seed 1 alone would stand for
+  // the point only because it plateaued within its run: no mean, and the count is said.
+  const std::vector<RunRecord> runs = {run(0.8, 1, 4.0, true, 0.9), run(0.8, 2, 4.0, false, 0.0),
+                                       run(0.8, 3, 4.0, true, 0.8)};
+  const auto points = groupByPoint(runs);
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_EQ(points[0].psiInf.n, 0);
+  EXPECT_EQ(points[0].tau.n, 0);
+  EXPECT_EQ(points[0].fitsDetermined, 2);
+  EXPECT_EQ(points[0].dSmall.n, 3);  // the mobility is still over every seed
+  const std::string md = pointTableMarkdown(points);
+  EXPECT_NE(md.find("| all runs | 3 | undetermined (2 of 3 seeds) | undetermined (2 of 3 seeds) |"),
+            std::string::npos)
+      << md;
   const std::string csv = pointTableCsv(points);
-  EXPECT_NE(csv.find("\"mu = 0.8\",2,1,0.9,,"), std::string::npos) << csv;  // no se from one seed
+  EXPECT_NE(csv.find("\"all runs\",3,0,,,0,,,3,4,0,"), std::string::npos) << csv;
 }
 
 TEST(PointTable, APointWithoutAnyFitIsUndetermined) {
