@@ -2,14 +2,15 @@
 # Collects the paper-figure campaign (the sweeps of examples/sweeps/ run under CAMPAIGN_ROOT/NAME)
 # into docs/results/NAME with the checkpoints of unfinished jobs (scripts/collect_sweep.sh), and
 # remakes each figure from the copy: `rubble report` for Figs. 4, 5-8, 9-10 and the J* scan,
-# `rubble plot` for Fig. 3 and its damped variant. A sweep not started yet is skipped. Reports use
+# `rubble plot` for Fig. 3 and its damped variant; the friction sweep's own report (its runs are
+# done) is remade too, since the fit rule it shows may have changed. A sweep not started yet is skipped. Reports use
 # done jobs only (a sweep directory stands for its done jobs); the plots list finished runs.
 # Usage: scripts/paper_reports.sh CAMPAIGN_ROOT     (e.g. /work/campaign-runs)
 set -euo pipefail
 root=${1:?usage: scripts/paper_reports.sh CAMPAIGN_ROOT}
 rubble=${RUBBLE:-build/rubble}
 cd "$(dirname "$0")/.."
-for name in fig3 fig4 fig4_long fig5_8 fig9_10 jstar_scan fig3_torque_damping; do
+for name in fig3 fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan fig3_torque_damping; do
   [ -f "$root/$name/jobs.csv" ] && scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
 done
 finished() {  # run directories of DIR/runs whose summary says completed
@@ -24,7 +25,12 @@ have fig4_long && "$rubble" report docs/results/fig4_long docs/results/fig4 \
   --out docs/results/fig4_long/report > /dev/null
 have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
   --out docs/results/fig5_8/report > /dev/null
+# Figs. 6-7 at T_S = 1.75 s (mu = 0, 0.4, 0.8), pooled with the other long runs whose fits can
+# resolve: Fig. 4's 600-quake T_S = 1.5, 1.75 s and Fig. 3's 2000-quake runs
+have fig6_7 && "$rubble" report docs/results/fig6_7 $(finished docs/results/fig4_long) \
+  $(finished docs/results/fig3) --out docs/results/fig6_7/report > /dev/null
 have fig9_10 && "$rubble" report docs/results/fig9_10 --out docs/results/fig9_10/report > /dev/null
+"$rubble" report docs/results/friction --out docs/results/friction/report > /dev/null
 # the J* scan beside Fig. 3's finished J* = 1e4 and inf runs (the rise panel at the scan's length)
 have jstar_scan && "$rubble" report docs/results/jstar_scan $(finished docs/results/fig3) \
   --out docs/results/jstar_scan/report > /dev/null
