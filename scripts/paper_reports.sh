@@ -11,7 +11,10 @@ root=${1:?usage: scripts/paper_reports.sh CAMPAIGN_ROOT}
 rubble=${RUBBLE:-build/rubble}
 cd "$(dirname "$0")/.."
 for name in fig3 fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan fig3_torque_damping; do
-  [ -f "$root/$name/jobs.csv" ] && scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
+  [ -f "$root/$name/jobs.csv" ] || continue
+  scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
+  # results.csv again with this build's fit rule (the campaign binary wrote it with its own)
+  "$rubble" sweep status "docs/results/$name" > /dev/null
 done
 finished() {  # run directories of DIR/runs whose summary says completed
   local r
@@ -30,7 +33,20 @@ have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
 have fig6_7 && "$rubble" report docs/results/fig6_7 $(finished docs/results/fig4_long) \
   $(finished docs/results/fig3) --out docs/results/fig6_7/report > /dev/null
 have fig9_10 && "$rubble" report docs/results/fig9_10 --out docs/results/fig9_10/report > /dev/null
+"$rubble" sweep status docs/results/friction > /dev/null
 "$rubble" report docs/results/friction --out docs/results/friction/report > /dev/null
+# Fig. 12: the lobe measure over every run collected (docs/results/lobe_map.md)
+{
+  echo "# The lobe search: every run of the campaign (bench/lobe_map.py)"
+  echo
+  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig6_7,fig9_10,friction,jstar_scan}\`;"
+  echo "per run the largest lobe significance over its rows (quake, lobes there), then per"
+  echo "parameter point; lobes count above significance 3 (docs/OBSERVABLES.md). Partial series of"
+  echo "unfinished jobs are included: they are what was searched."
+  echo
+  python3 bench/lobe_map.py $(for n in fig3 fig3_torque_damping fig4 fig4_long fig5_8 fig6_7 fig9_10 \
+    friction jstar_scan; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done)
+} > docs/results/lobe_map.md
 # the J* scan beside Fig. 3's finished J* = 1e4 and inf runs (the rise panel at the scan's length)
 have jstar_scan && "$rubble" report docs/results/jstar_scan $(finished docs/results/fig3) \
   --out docs/results/jstar_scan/report > /dev/null
