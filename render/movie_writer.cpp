@@ -22,17 +22,20 @@ namespace {
 
 // libavcodec's libx264 wrapper only warns of an x264-params entry that x264_param_parse rejects
 // ("Error parsing option 'key = value'.") and opens the encoder without it. To make that an
-// error, the warnings logged on this thread while the encoder opens are collected: a log
-// callback installed once forwards every other message to libavutil's own.
+// error, the warnings logged on this thread while the encoder opens are collected by a log
+// callback installed once, which also passes every message on to libavutil's own (that prints
+// what the log level lets through, as before).
 thread_local std::vector<std::string>* tWarnings = nullptr;
 
 void collectWarnings(void* avcl, int level, const char* fmt, va_list args) {
   if (tWarnings && level <= AV_LOG_WARNING) {
     char line[1024];
     int prefix = 1;
-    av_log_format_line2(avcl, level, fmt, args, line, sizeof line, &prefix);
+    va_list copy;
+    va_copy(copy, args);
+    av_log_format_line2(avcl, level, fmt, copy, line, sizeof line, &prefix);
+    va_end(copy);
     tWarnings->push_back(line);
-    return;
   }
   av_log_default_callback(avcl, level, fmt, args);
 }
