@@ -18,7 +18,10 @@ inline void pause() {
 
 }  // namespace
 
-WorkerPool::WorkerPool(int threads) : threads_(std::max(1, threads)) {
+WorkerPool::WorkerPool(int threads)
+    : threads_(std::max(1, threads)),
+      taken_(std::make_unique<std::atomic<std::uint32_t>[]>(static_cast<std::size_t>(threads_))) {
+  for (int t = 0; t < threads_; ++t) taken_[t].store(0, std::memory_order_relaxed);
   workers_.reserve(threads_ - 1);
   for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
 }
@@ -48,6 +51,12 @@ void WorkerPool::forEach(int parts, const std::function<void(int)>& job) {
   if (fixed) {
     job(0);
     done_.fetch_add(1, std::memory_order_release);
+    // A part its thread has not taken yet (the thread sleeps or waits for a core): ours too.
+    for (int p = 1; p < parts; ++p)
+      if (take(p, generation)) {
+        job(p);
+        done_.fetch_add(1, std::memory_order_release);
+      }
   } else {
     claimParts(generation);
   }
@@ -57,6 +66,18 @@ void WorkerPool::forEach(int parts, const std::function<void(int)>& job) {
     else
       std::this_thread::yield();
   }
+}
+
+bool WorkerPool::take(int part, std::uint32_t generation) {
+  // Only forward: a worker that read an older job's generation and was then held up (while the
+  // caller finished that job and took this part of a newer one) must not take the newer job's
+  // part again. Generations compare by their difference, so wrapping past 2^32 is harmless.
+  std::uint32_t last = taken_[part].load(std::memory_order_acquire);
+  while (static_cast<std::int32_t>(generation - last) > 0)
+    if (taken_[part].compare_exchange_weak(last, generation, std::memory_order_acq_rel,
+                                           std::memory_order_acquire))
+      return true;
+  return false;
 }
 
 void WorkerPool::claimParts(std::uint32_t generation) {
@@ -93,9 +114,11 @@ void WorkerPool::work(int self) {
     const auto job = static_cast<std::uint32_t>(c >> 32);
     if (job == seen) continue;  // generation_ lags claim_ by a moment: nothing new
     seen = job;
-    if (c & kFixed) {  // our own part, on this thread every time; the caller waits for it
-      (*job_)(self);
-      done_.fetch_add(1, std::memory_order_release);
+    if (c & kFixed) {  // our own part, unless the caller took it while we were away
+      if (take(self, job)) {
+        (*job_)(self);
+        done_.fetch_add(1, std::memory_order_release);
+      }
     } else {
       claimParts(job);
     }
