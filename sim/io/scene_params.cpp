@@ -75,7 +75,9 @@ const Param kParams[] = {
      RUBBLE_REF(init.collapseDamping)},
 
     {"soft.skin", ParamKind::Double, 1e-3, 100, "m",
-     "Verlet-list skin; rebuilt when a grain moves skin/2", RUBBLE_REF(soft.skin)},
+     "Verlet-list skin: each grain's margin is at most skin/2 (from its speed); rebuilt when a "
+     "grain moves past its margin",
+     RUBBLE_REF(soft.skin)},
     {"soft.track_sliding", ParamKind::Bool, 0, 1, "", "count sliding contact-steps for alpha_S",
      RUBBLE_REF(soft.trackSliding)},
     {"soft.threads", ParamKind::Int, 0, 1024, "",
