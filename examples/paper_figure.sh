@@ -3,6 +3,7 @@
 #   fig3        Fig. 3: Ψ against quakes, J* = ∞ and 10⁴ (2000 quakes, 3 seeds)  -> rubble plot
 #   fig4        Fig. 4: Ψ∞, τ against T_S √g                                    -> rubble report
 #   fig5_8      Figs. 5-8: mobility, α_S against μ (with docs/results/friction's μ) -> rubble report
+#   fig6_7      Figs. 6-7: τ against 1/d̄, Ψ∞ against d̄_l − d̄_s (T_S = 1.75 s, 1000 q) -> rubble report
 #   fig9_10     Figs. 9-10: Ψ∞, τ against J* at μ = 0.5                          -> rubble report
 #   jstar_scan  the flywheel scan: μ = 0.8, J* = 10², 10³, 10⁵                   -> rubble report
 #
@@ -14,7 +15,7 @@
 # A run that was interrupted continues where it stopped when started again with the same
 # QUAKES and SEEDS (rubble sweep --resume).
 set -euo pipefail
-name=${1:?usage: examples/paper_figure.sh fig3|fig4|fig5_8|fig9_10|jstar_scan}
+name=${1:?usage: examples/paper_figure.sh fig3|fig4|fig5_8|fig6_7|fig9_10|jstar_scan}
 rubble=${RUBBLE:-build/rubble}
 spec=examples/sweeps/$name.toml
 [ -f "$spec" ] || { echo "paper_figure.sh: no sweep file $spec" >&2; exit 2; }
@@ -52,6 +53,7 @@ case "$name" in
   fig3) want=$out.png ;;
   fig4) want=$out/fig4_strength.png ;;
   fig5_8) want=$out/fig5_mobility_vs_mu.png ;;
+  fig6_7) want=$out/points.md ;;  # Figs. 6-7 need a fit or a τ bound: none at the short version's 1 quake
   fig9_10 | jstar_scan) want=$out/fig9_10_inertia.png ;;
 esac
 [ -s "$want" ] || { echo "paper_figure.sh: $want was not written" >&2; exit 1; }

@@ -23,6 +23,9 @@ finished() {  # run directories of DIR/runs whose summary says completed
   done
 }
 have() { [ -n "$(finished "docs/results/$1")" ]; }
+# A report skips a figure it has no values for, so the report folders start empty: a figure the
+# current fit rule cannot draw must not survive from an earlier report.
+for name in fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan friction; do rm -rf "docs/results/$name/report"; done
 have fig4 && "$rubble" report docs/results/fig4 --out docs/results/fig4/report > /dev/null
 have fig4_long && "$rubble" report docs/results/fig4_long docs/results/fig4 \
   --out docs/results/fig4_long/report > /dev/null
