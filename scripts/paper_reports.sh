@@ -10,7 +10,7 @@ set -euo pipefail
 root=${1:?usage: scripts/paper_reports.sh CAMPAIGN_ROOT}
 rubble=${RUBBLE:-build/rubble}
 cd "$(dirname "$0")/.."
-for name in fig3 fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan fig3_torque_damping; do
+for name in fig3 fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan jstar_scan_long fig3_torque_damping; do
   [ -f "$root/$name/jobs.csv" ] || continue
   scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
   # results.csv again with this build's fit rule (the campaign binary wrote it with its own)
@@ -25,7 +25,7 @@ finished() {  # run directories of DIR/runs whose summary says completed
 have() { [ -n "$(finished "docs/results/$1")" ]; }
 # A report skips a figure it has no values for, so the report folders start empty: a figure the
 # current fit rule cannot draw must not survive from an earlier report.
-for name in fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan friction; do rm -rf "docs/results/$name/report"; done
+for name in fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan jstar_scan_long friction; do rm -rf "docs/results/$name/report"; done
 have fig4 && "$rubble" report docs/results/fig4 --out docs/results/fig4/report > /dev/null
 have fig4_long && "$rubble" report docs/results/fig4_long docs/results/fig4 \
   --out docs/results/fig4_long/report > /dev/null
@@ -42,17 +42,19 @@ have fig9_10 && "$rubble" report docs/results/fig9_10 --out docs/results/fig9_10
 {
   echo "# The lobe search: every run of the campaign (bench/lobe_map.py)"
   echo
-  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig6_7,fig9_10,friction,jstar_scan}\`;"
+  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig6_7,fig9_10,friction,jstar_scan,jstar_scan_long}\`;"
   echo "per run the largest lobe significance over its rows (quake, lobes there), then per"
   echo "parameter point; lobes count above significance 3 (docs/OBSERVABLES.md). Partial series of"
   echo "unfinished jobs are included: they are what was searched."
   echo
   python3 bench/lobe_map.py $(for n in fig3 fig3_torque_damping fig4 fig4_long fig5_8 fig6_7 fig9_10 \
-    friction jstar_scan; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done)
+    friction jstar_scan jstar_scan_long; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done)
 } > docs/results/lobe_map.md
 # the J* scan beside Fig. 3's finished J* = 1e4 and inf runs (the rise panel at the scan's length)
 have jstar_scan && "$rubble" report docs/results/jstar_scan $(finished docs/results/fig3) \
   --out docs/results/jstar_scan/report > /dev/null
+have jstar_scan_long && "$rubble" report docs/results/jstar_scan_long $(finished docs/results/fig3) \
+  --out docs/results/jstar_scan_long/report > /dev/null
 have fig3 && "$rubble" plot $(finished docs/results/fig3) --out docs/img/fig3_campaign.png > /dev/null
 have fig3_torque_damping && "$rubble" plot $(finished docs/results/fig3_torque_damping) \
   $(finished docs/results/fig3) --out docs/img/fig3_torque_damping.png > /dev/null
