@@ -27,13 +27,15 @@ have() { [ -n "$(finished "docs/results/$1")" ]; }
 # current fit rule cannot draw must not survive from an earlier report.
 for name in fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan jstar_scan_long friction; do rm -rf "docs/results/$name/report"; done
 have fig4 && "$rubble" report docs/results/fig4 --out docs/results/fig4/report > /dev/null
-have fig4_long && "$rubble" report docs/results/fig4_long docs/results/fig4 \
-  --out docs/results/fig4_long/report > /dev/null
+# fig4_long alone: beside fig4's 150-quake runs its points would mix two run lengths
+have fig4_long && "$rubble" report docs/results/fig4_long --out docs/results/fig4_long/report > /dev/null
 have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
   --out docs/results/fig5_8/report > /dev/null
 # Figs. 6-7 at T_S = 1.75 s (mu = 0, 0.4, 0.8), pooled with the other long runs whose fits can
-# resolve: Fig. 4's 600-quake T_S = 1.5, 1.75 s and Fig. 3's 2000-quake runs
-have fig6_7 && "$rubble" report docs/results/fig6_7 $(finished docs/results/fig4_long) \
+# resolve: Fig. 4's 600-quake T_S = 1.5 s and Fig. 3's 2000-quake runs (not fig4_long's 1.75 s
+# runs: the same parameter point as fig6_7's mu = 0.8 at another length, and a point's Psi_inf
+# needs every one of its runs determined)
+have fig6_7 && "$rubble" report docs/results/fig6_7 $(finished docs/results/fig4_long | grep duration1.5-) \
   $(finished docs/results/fig3) --out docs/results/fig6_7/report > /dev/null
 have fig9_10 && "$rubble" report docs/results/fig9_10 --out docs/results/fig9_10/report > /dev/null
 "$rubble" sweep status docs/results/friction > /dev/null
