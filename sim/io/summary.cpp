@@ -18,7 +18,7 @@ Json fitJson(const ExponentialFit& f) {
   if (!f.reason.empty()) j["reason"] = f.reason;
   j["points"] = f.points;
   j["shown_as"] = describeFit(f);
-  if (f.status != "too-few-points" && f.status != "not-converged") {
+  if (f.effectivePoints > 0.0 && f.status != "not-converged") {  // computed at the best fit
     // How much the residuals weigh (docs/OBSERVABLES.md eq. F1).
     j["residual_correlation"] = f.residualCorrelation;
     j["effective_points"] = f.effectivePoints;
