@@ -100,8 +100,10 @@ void SoftBackend::useIsa(Isa isa) {
 
 void SoftBackend::useThreads(int threads) {
   threadsWanted_ = threads;
-  // Below a few hundred grains per part a step is too short to share: the syncs would cost more.
-  constexpr int kGrainsPerPart = 400;
+  // Automatic (threads = 0): a part per 4000 grains at least. Below that a step is too short to
+  // share: 2 threads measured 0.78-0.96x of one at 10^3 grains and 1.6-1.8x at 10^4
+  // (docs/PERFORMANCE.md, session 5), so a 1000-grain pile steps on one.
+  constexpr int kGrainsPerPart = 4000;
   const int useful = std::max<int>(1, static_cast<int>(invRadius_.size()) / kGrainsPerPart);
   const int parts = threads > 0 ? threads : resolveThreads(0, useful);
   if (parts != this->threads()) pool_ = parts > 1 ? std::make_unique<WorkerPool>(parts) : nullptr;
