@@ -153,9 +153,10 @@ Action defineRun(CLI::App& app) {
                "observation) and print the table");
   app.add_option("--threads", a->threads,
                  "threads the soft solver steps on, the same as --set soft.threads=N (default: "
-                 "the scene's soft.threads, 1 unless it says otherwise; 0 = every core). Any "
-                 "number gives the same bits. Use 1 when several runs share the machine (a "
-                 "sweep): a descheduled thread holds up the whole step. Also on --resume")
+                 "the scene's soft.threads, 1 unless it says otherwise; 0 = automatic: a thread "
+                 "per 4000 grains, at most every core). Any number gives the same bits. Use 1 "
+                 "when several runs share the machine (a sweep): two 1-thread runs give more "
+                 "than one 2-thread run. Also on --resume")
       ->check(wholeIn(0LL, 1024LL));
   // A resumed run records as it started: the trajectory holds the recording plan.
   for (CLI::Option* o : {fq, fe, fc, nf}) resume->excludes(o);
