@@ -224,6 +224,30 @@ std::string fmt(double v, const char* f = "%.3g") {
   return b;
 }
 
+// Runs task(k) for k = 0 ... n-1 on `threads` threads, started in that order (the callers sort
+// the longest first); done(k, result) runs under one lock, so results and output never interleave.
+template <class Task, class Done>
+void runQueue(std::size_t n, unsigned threads, Task task, Done done) {
+  std::mutex mu;
+  std::size_t next = 0;
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (;;) {
+        std::size_t k;
+        {
+          std::lock_guard<std::mutex> lock(mu);
+          if (next == n) return;
+          k = next++;
+        }
+        auto r = task(k);
+        std::lock_guard<std::mutex> lock(mu);
+        done(k, r);
+      }
+    });
+  for (auto& t : pool) t.join();
+}
+
 // The cost columns alone (--cost-only): each configuration (and the reference) runs `quakes`
 // quakes of seed 1, `threads` runs at a time, longest first; wall s per period (the collapse
 // period counted as one, as in the full table) and µs of wall per simulated second.
@@ -240,24 +264,10 @@ int costTable(const SceneDef& base, const std::vector<Config>& configs, const Co
     stepOf[c] = findBackend(s.backend)->timeStep(s);
   }
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return stepOf[a] < stepOf[b]; });
-  std::mutex mu;
-  std::size_t next = 0;
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (;;) {
-        std::size_t c;
-        {
-          std::lock_guard<std::mutex> lock(mu);
-          if (next == order.size()) return;
-          c = order[next++];
-        }
-        PsiRun r = psiAfter(configured(base, all[c]), 1, quakes);
-        std::lock_guard<std::mutex> lock(mu);
-        runs[c] = r;
-      }
-    });
-  for (auto& t : pool) t.join();
+  runQueue(
+      order.size(), threads,
+      [&](std::size_t k) { return psiAfter(configured(base, all[order[k]]), 1, quakes); },
+      [&](std::size_t k, const PsiRun& r) { runs[order[k]] = r; });
   const double paper = runs[2].wall / (quakes + 1);
   std::printf("| configuration | cost: wall s / quake | speed-up vs paper dt | µs / simulated s |\n"
               "|---|---|---|---|\n");
@@ -348,29 +358,20 @@ int main(int argc, char** argv) {
   }
   std::sort(tasks.begin(), tasks.end(),  // longest (smallest step) first
             [&](auto a, auto b) { return stepOf[a.first] < stepOf[b.first]; });
-  std::mutex mu;
-  std::size_t next = 0;
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (;;) {
-        std::size_t k;
-        {
-          std::lock_guard<std::mutex> lock(mu);
-          if (next == tasks.size()) return;
-          k = next++;
-        }
+  runQueue(
+      tasks.size(), threads,
+      [&](std::size_t k) {
         const auto [c, s] = tasks[k];
-        PsiRun r = psiAfter(configured(*base, all[c]), seeds[s], quakes);
-        std::lock_guard<std::mutex> lock(mu);
+        return psiAfter(configured(*base, all[c]), seeds[s], quakes);
+      },
+      [&](std::size_t k, const PsiRun& r) {
+        const auto [c, s] = tasks[k];
         psi[c][s] = r;
         std::printf("  %-26s seed %llu: Psi(%d) = %.4f, %.1f s wall%s\n", all[c].name.c_str(),
                     static_cast<unsigned long long>(seeds[s]), quakes, r.psi, r.wall,
                     r.failed ? (" FAILED: " + r.failure).c_str() : "");
         std::fflush(stdout);
-      }
-    });
-  for (auto& t : pool) t.join();
+      });
 
   const std::vector<PsiRun>& refPsi = psi.back();
   double refMean = 0.0, refSpread = 0.0;
@@ -426,29 +427,19 @@ int main(int argc, char** argv) {
        {"rest.detect=true", "soft.track_sliding=false"}},
   };
   std::vector<std::vector<PsiRun>> switchPsi(switches.size(), std::vector<PsiRun>(seeds.size()));
-  {
-    std::vector<std::thread> workers;
-    std::size_t nextSwitch = 0;
-    for (unsigned t = 0; t < threads; ++t)
-      workers.emplace_back([&] {
-        for (;;) {
-          std::size_t k;
-          {
-            std::lock_guard<std::mutex> lock(mu);
-            if (nextSwitch == switches.size() * seeds.size()) return;
-            k = nextSwitch++;
-          }
-          const std::size_t c = k / seeds.size(), sd = k % seeds.size();
-          PsiRun r = psiAfter(configured(*rot, switches[c]), seeds[sd], quakes);
-          std::lock_guard<std::mutex> lock(mu);
-          switchPsi[c][sd] = r;
-          std::printf("  %-34s seed %llu: Psi(%d) = %.4f, %.1f s wall\n", switches[c].name.c_str(),
-                      static_cast<unsigned long long>(seeds[sd]), quakes, r.psi, r.wall);
-          std::fflush(stdout);
-        }
+  runQueue(
+      switches.size() * seeds.size(), threads,
+      [&](std::size_t k) {
+        return psiAfter(configured(*rot, switches[k / seeds.size()]), seeds[k % seeds.size()],
+                        quakes);
+      },
+      [&](std::size_t k, const PsiRun& r) {
+        const std::size_t c = k / seeds.size(), sd = k % seeds.size();
+        switchPsi[c][sd] = r;
+        std::printf("  %-34s seed %llu: Psi(%d) = %.4f, %.1f s wall\n", switches[c].name.c_str(),
+                    static_cast<unsigned long long>(seeds[sd]), quakes, r.psi, r.wall);
+        std::fflush(stdout);
       });
-    for (auto& t : workers) t.join();
-  }
 
   double refWall = 0.0;
   for (const PsiRun& p : refPsi) refWall += p.wall;
