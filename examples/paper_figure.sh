@@ -6,6 +6,8 @@
 #   fig6_7      Figs. 6-7: τ against 1/d̄, Ψ∞ against d̄_l − d̄_s (T_S = 1.75 s, 1000 q) -> rubble report
 #   fig9_10     Figs. 9-10: Ψ∞, τ against J* at μ = 0.5                          -> rubble report
 #   jstar_scan  the flywheel scan: μ = 0.8, J* = 10², 10³, 10⁵                   -> rubble report
+#   fig9_10_torque_damping  Figs. 9-10's grid with the torque damping departure  -> rubble report
+#   lobe_search Fig. 12: lobes over g and grain counts (J* = ∞, 1000 q)          -> rubble report
 #
 # Full version: the sweep file as committed (its header says how long it takes; the campaign's
 # results are in docs/results/NAME), e.g.
@@ -15,7 +17,7 @@
 # A run that was interrupted continues where it stopped when started again with the same
 # QUAKES and SEEDS (rubble sweep --resume).
 set -euo pipefail
-name=${1:?usage: examples/paper_figure.sh fig3|fig4|fig5_8|fig6_7|fig9_10|jstar_scan}
+name=${1:?usage: examples/paper_figure.sh fig3|fig4|fig5_8|fig6_7|fig9_10|jstar_scan|fig9_10_torque_damping|lobe_search}
 rubble=${RUBBLE:-build/rubble}
 spec=examples/sweeps/$name.toml
 [ -f "$spec" ] || { echo "paper_figure.sh: no sweep file $spec" >&2; exit 2; }
@@ -54,7 +56,8 @@ case "$name" in
   fig4) want=$out/fig4_strength.png ;;
   fig5_8) want=$out/fig5_mobility_vs_mu.png ;;
   fig6_7) want=$out/points.md ;;  # Figs. 6-7 need a fit or a τ bound: none at the short version's 1 quake
-  fig9_10 | jstar_scan) want=$out/fig9_10_inertia.png ;;
+  fig9_10 | jstar_scan | fig9_10_torque_damping) want=$out/fig9_10_inertia.png ;;
+  lobe_search) want=$out/report.md ;;  # the table's lobe column; a lobe picture needs lobes
 esac
 [ -s "$want" ] || { echo "paper_figure.sh: $want was not written" >&2; exit 1; }
 echo "paper_figure.sh: $name -> $want"

@@ -10,7 +10,8 @@ set -euo pipefail
 root=${1:?usage: scripts/paper_reports.sh CAMPAIGN_ROOT}
 rubble=${RUBBLE:-build/rubble}
 cd "$(dirname "$0")/.."
-for name in fig3 fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan jstar_scan_long fig3_torque_damping; do
+for name in fig3 fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan jstar_scan_long fig3_torque_damping \
+  fig9_10_torque_damping lobe_search; do
   [ -f "$root/$name/jobs.csv" ] || continue
   scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
   # results.csv again with this build's fit rule (the campaign binary wrote it with its own)
@@ -25,7 +26,8 @@ finished() {  # run directories of DIR/runs whose summary says completed
 have() { [ -n "$(finished "docs/results/$1")" ]; }
 # A report skips a figure it has no values for, so the report folders start empty: a figure the
 # current fit rule cannot draw must not survive from an earlier report.
-for name in fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan jstar_scan_long friction; do rm -rf "docs/results/$name/report"; done
+for name in fig4 fig4_long fig5_8 fig6_7 fig9_10 fig9_10_torque_damping jstar_scan jstar_scan_long \
+  friction; do rm -rf "docs/results/$name/report"; done
 have fig4 && "$rubble" report docs/results/fig4 --out docs/results/fig4/report > /dev/null
 # fig4_long alone: beside fig4's 150-quake runs its points would mix two run lengths
 have fig4_long && "$rubble" report docs/results/fig4_long --out docs/results/fig4_long/report > /dev/null
@@ -38,19 +40,22 @@ have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
 have fig6_7 && "$rubble" report docs/results/fig6_7 $(finished docs/results/fig4_long | grep duration1.5-) \
   $(finished docs/results/fig3) --out docs/results/fig6_7/report > /dev/null
 have fig9_10 && "$rubble" report docs/results/fig9_10 --out docs/results/fig9_10/report > /dev/null
+# the damped grid alone: its points have the same J* as fig9_10's and another law
+have fig9_10_torque_damping && "$rubble" report docs/results/fig9_10_torque_damping \
+  --out docs/results/fig9_10_torque_damping/report > /dev/null
 "$rubble" sweep status docs/results/friction > /dev/null
 "$rubble" report docs/results/friction --out docs/results/friction/report > /dev/null
 # Fig. 12: the lobe measure over every run collected (docs/results/lobe_map.md)
 {
   echo "# The lobe search: every run of the campaign (bench/lobe_map.py)"
   echo
-  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig6_7,fig9_10,friction,jstar_scan,jstar_scan_long}\`;"
+  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig6_7,fig9_10,fig9_10_torque_damping,friction,jstar_scan,jstar_scan_long,lobe_search}\`;"
   echo "per run the largest lobe significance over its rows (quake, lobes there), then per"
   echo "parameter point; lobes count above significance 3 (docs/OBSERVABLES.md). Partial series of"
   echo "unfinished jobs are included: they are what was searched."
   echo
   python3 bench/lobe_map.py $(for n in fig3 fig3_torque_damping fig4 fig4_long fig5_8 fig6_7 fig9_10 \
-    friction jstar_scan jstar_scan_long; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done)
+    fig9_10_torque_damping friction jstar_scan jstar_scan_long lobe_search; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done)
 } > docs/results/lobe_map.md
 # the J* scan beside Fig. 3's finished J* = 1e4 and inf runs (the rise panel at the scan's length)
 have jstar_scan && "$rubble" report docs/results/jstar_scan $(finished docs/results/fig3) \

@@ -88,7 +88,7 @@ template <class KeyFn, class XFn>
 void addTauLowerBounds(Panel& p, const std::vector<const sim::RunRecord*>& unresolved, KeyFn key,
                        XFn x) {
   auto low = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).tauLow; };
-  for (Series s : grouped(unresolved, "τ ≳ (not resolved), μ", key, x, low, Marker::Triangle)) {
+  for (Series s : grouped(unresolved, "lower bound on τ (not resolved), μ", key, x, low, Marker::Triangle)) {
     s.line = false;
     p.series.push_back(s);
   }

@@ -245,11 +245,16 @@ void drawPanel(const Panel& p) {
     std::vector<double> zerosF(texts.size(), 0.0);
     std::vector<int> ink(texts.size(), 1);
     PLFLT w, h;
+    // The sample column: a line needs its length; symbols alone need only their own width (the
+    // line's would stand as a blank between the symbol and its text).
+    bool anyLine = false;
+    for (int o : optArray) anyLine = anyLine || (o & PL_LEGEND_LINE);
+    const double sampleWidth = anyLine ? 0.08 : 0.02;
     plscol0a(13, 255, 255, 255, 0.85);
     pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
              PL_POSITION_INSIDE | PL_POSITION_TOP |
                  (p.legendTopLeft ? PL_POSITION_LEFT : PL_POSITION_RIGHT),
-             0.02, 0.02, 0.08, 13, 1, 1, 0, 0, n, optArray.data(), 0.8, 0.8 * p.textScale, 1.6, 0.0,
+             0.02, 0.02, sampleWidth, 13, 1, 1, 0, 0, n, optArray.data(), 0.8, 0.8 * p.textScale, 1.6, 0.0,
              ink.data(), textPtrs.data(), nullptr, nullptr, nullptr, nullptr, lineColours.data(),
              lineStyles.data(), lineWidths.data(), symbolColours.data(), symbolScales.data(),
              symbolNumbers.data(), symbolPtrs.data());

@@ -50,15 +50,24 @@ double profileSsr(const Eigen::VectorXd& n, const Eigen::VectorXd& y, double tau
 // reached within 10⁴ of the best τ (or, above, where the straight line of τ → ∞ is inside) is
 // open: 0 below, +inf above.
 void profileInterval(const Eigen::VectorXd& n, const Eigen::VectorXd& y, bool offset,
-                     ExponentialFit& fit, double ssrMin) {
+                     ExponentialFit& fit, double ssrMin, double span) {
   // The likelihood ratio with the residuals' effective number of independent points (eq. F2 of
   // docs/OBSERVABLES.md): correlated residuals carry less information than N independent ones.
   const double limit = ssrMin * std::exp(3.84 / fit.effectivePoints) + 1e-300;
   auto inside = [&](double tau) { return profileSsr(n, y, tau, offset) <= limit; };
+  // A straight-line rise puts the best τ far past the data (10⁹ quakes and more), where the
+  // profile is flat; the lower end is then searched from the first decade above 10× the span
+  // that is inside, so that the grid below reaches it.
+  double from = fit.tau;
+  for (double t = 10.0 * span; t < fit.tau; t *= 10.0)
+    if (inside(t)) {
+      from = t;
+      break;
+    }
   auto bound = [&](double direction) {
-    double in = fit.tau;
+    double in = direction < 0 ? from : fit.tau;
     for (int k = 1; k <= 80; ++k) {
-      double out = fit.tau * std::pow(10.0, direction * k / 20.0);
+      double out = (direction < 0 ? from : fit.tau) * std::pow(10.0, direction * k / 20.0);
       if (!inside(out)) {
         for (int b = 0; b < 40; ++b) {  // bisection in log τ
           const double mid = std::sqrt(in * out);
@@ -191,24 +200,40 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn,
   fit.tauError = std::sqrt(std::max(0.0, cov(1, 1)));
   if (withOffset) fit.psi0Error = std::sqrt(std::max(0.0, cov(2, 2)));
   fit.correlation = cov(0, 1) / std::sqrt(std::max(1e-300, cov(0, 0) * cov(1, 1)));
+  // Is there a rise at all? The model against a constant (the mean), as a likelihood ratio with
+  // N_eff points (eq. F3, docs/OBSERVABLES.md): N_eff ln(SSR_const/SSR) above χ²_k at 95 %, k the
+  // parameters the model adds (1 for the paper's form, 2 with a free Ψ0). This judges the data, not
+  // Ψ∞'s standard error: on a rise that is still straight Ψ∞ and τ are degenerate (only their
+  // ratio is fixed), so Ψ∞'s error is huge while the rise itself is plain.
+  fit.riseRatio = sst > 0.0 && ssr > 0.0 ? fit.effectivePoints * std::log(sst / ssr)
+                                         : (sst > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
+  const double chi2 = withOffset ? 5.99 : 3.84;
+  const bool riseSeen = fit.riseRatio > chi2;
+  const bool straight = fit.tau > 10.0 * span;  // the data do not bend: no saturation seen
   // Data without a rise drive τ to a boundary (0: a constant; ∞: a straight line), where LM
-  // creeps without converging: that is a verdict on the data, not a failure of the fit.
-  const bool atBoundary = fit.tau <= 1.0001 * tauFloor || fit.tau > 10.0 * span;
-  if (!converged && atBoundary && std::isfinite(fit.tau)) {
+  // creeps without converging: that is a verdict on the data, not a failure of the fit. A
+  // straight line that rises is a rise without its end (unresolved, below).
+  const bool atBoundary = fit.tau <= 1.0001 * tauFloor || straight;
+  if (!converged && atBoundary && std::isfinite(fit.tau) && !(straight && riseSeen)) {
     fit.status = "no-trend";
-    fit.reason = fit.tau > 10.0 * span ? "tau runs to infinity: no saturation seen"
-                                       : "tau runs to 0: the data are a constant";
+    fit.reason = straight ? "tau runs to infinity and the data do not rise (eq. F3)"
+                          : "tau runs to 0: the data are a constant";
     return fit;
   }
-  if (!converged || !std::isfinite(fit.psiInf) || !std::isfinite(fit.tau) ||
-      !std::isfinite(fit.psiInfError) || !std::isfinite(fit.tauError)) {
+  if (!(straight && riseSeen) &&
+      (!converged || !std::isfinite(fit.psiInf) || !std::isfinite(fit.tau) ||
+       !std::isfinite(fit.psiInfError) || !std::isfinite(fit.tauError))) {
     fit.status = "not-converged";
     fit.reason = "Levenberg-Marquardt did not converge in 300 iterations";
     return fit;
   }
-  if (std::abs(fit.psiInf - fit.psi0) < 2.0 * std::hypot(fit.psiInfError, fit.psi0Error)) {
+  if (!riseSeen) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "no rise: N_eff ln(SSR_const/SSR) = %.2g is under %.2f (eq. F3; N_eff = %.3g)",
+                  fit.riseRatio, chi2, fit.effectivePoints);
     fit.status = "no-trend";
-    fit.reason = "the rise Psi_inf - Psi_0 is within 2 standard errors of 0";
+    fit.reason = why;
   } else if (fit.tau < 3.0 * fit.sampling) {
     // Two observations fix a step; a third inside the first e-fold is what tests the curve.
     char why[160];
@@ -218,18 +243,26 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn,
                   fit.tau, fit.sampling);
     fit.status = "step";
     fit.reason = why;
-  } else if (fit.tau > 10.0 * span) {
-    fit.status = "no-trend";
-    fit.reason = "tau > 10x the span of the data: no saturation seen";
-  } else if (fit.tauError > fit.tau) {
-    fit.status = "no-trend";
-    fit.reason = "tau undetermined (standard error > 100 %)";
+  } else if (straight || !(fit.tauError <= fit.tau)) {
+    // A rise, but no bend in it (τ past 10× the span) or a τ its own standard error exceeds: the
+    // end is not seen; the profile gives the lower bound the data do support.
+    fit.span = span;
+    profileInterval(n, y, withOffset, fit, ssr, span);
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  straight ? "the rise is still straight (tau > 10x the %.0f quakes spanned): its "
+                             "end is not seen"
+                           : "tau's standard error exceeds tau over the %.0f quakes spanned: the "
+                             "rise's end is not seen",
+                  span);
+    fit.status = "unresolved";
+    fit.reason = why;
   } else {
     // A rise is there; is its end? Only a series that has seen the plateau determines Ψ∞ (and
     // with it τ): 3 τ is 95 % of the rise. Standard errors at the best fit do not say this,
     // since they assume the model holds out to n → ∞.
     fit.span = span;
-    profileInterval(n, y, withOffset, fit, ssr);
+    profileInterval(n, y, withOffset, fit, ssr, span);
     // Every τ the data allow must have its plateau in them: 3 τ_high, not 3 τ. An early plateau
     // of a short run fits a τ near span/3 whose interval reaches past it.
     char why[200];
@@ -247,9 +280,14 @@ ExponentialFit fitSaturatingExponential(const std::vector<double>& nIn,
                     "the data do not tell the rise from a step",
                     fit.tauLow, fit.sampling);
       step = true;
-    } else if (fit.psiInf < fit.psi0 || fit.psiInf > 1.0) {
-      std::snprintf(why, sizeof why, "Psi_inf = %.3g lies outside [Psi_0, 1] = [%.3g, 1]",
-                    fit.psiInf, fit.psi0);
+    } else if (fit.psiInf < fit.psi0 - 2.0 * std::hypot(fit.psiInfError, fit.psi0Error) ||
+               fit.psiInf > 1.0 + 2.0 * fit.psiInfError) {
+      // Ψ ≤ 1 (ψ = ψ_max, eq. 4) and a rise ends above its start; a plateau within 2 standard
+      // errors of either bound is the bound seen through the noise, not a violation of it.
+      std::snprintf(why, sizeof why,
+                    "Psi_inf = %.3g +- %.2g lies outside [Psi_0, 1] = [%.3g, 1] by more than 2 "
+                    "standard errors",
+                    fit.psiInf, fit.psiInfError, fit.psi0);
     } else {
       why[0] = '\0';
     }

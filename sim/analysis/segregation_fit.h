@@ -31,6 +31,7 @@ struct ExponentialFit {
   double tauHigh = 0.0;                   ///< upper bound [quakes]; +inf when none
   double residualCorrelation = 0.0;       ///< lag-1 autocorrelation ρ of the residuals
   double effectivePoints = 0.0;           ///< N_eff = N (1 - ρ)/(1 + ρ) in [p + 1, N] (eq. F1)
+  double riseRatio = 0.0;                 ///< N_eff ln(SSR_const/SSR): the rise against a constant (eq. F3)
   double sampling = 0.0;                  ///< Δn: median spacing of the observations [quakes]
   bool ok() const { return status == "ok"; }
   /// A rise whose τ the series does not resolve ("τ ≳ tauLow, Ψ∞ not determined").
@@ -43,12 +44,13 @@ struct ExponentialFit {
 /// piles whose initial mixture is not exactly Ψ = 0) to (n, psi). Standard errors from
 /// s² (N/N_eff) (JᵀJ)⁻¹ with s² = SSR/(N - p) and N_eff the residuals' effective number of
 /// independent points (eq. F1), and the 95 % profile-likelihood interval of τ with N_eff
-/// (eq. F2; docs/OBSERVABLES.md). Reports "no-trend" when the data do not determine a rise:
-/// |Ψ∞ - Ψ0| < 2σ, τ longer than 10× the span (a straight line), or a relative error on τ above
-/// 100 %; "step" when the rise happens between observations: τ under 3 sampling intervals Δn,
-/// or its interval reaching below one; "unresolved" when they show a rise but not its end: the
-/// τ interval has no upper end, the series spans less than 3 τ_high (95 % of the rise for every
-/// τ the data allow), or Ψ∞ lies outside [Ψ0, 1] (Ψ = 1 is full segregation, paper eq. 4).
+/// (eq. F2; docs/OBSERVABLES.md). Reports "no-trend" when the data show no rise: the model fits
+/// no better than a constant, N_eff ln(SSR_const/SSR) under χ²_k at 95 % (eq. F3); "step" when
+/// the rise happens between observations: τ under 3 sampling intervals Δn, or its interval
+/// reaching below one; "unresolved" when they show a rise but not its end: still straight (τ past
+/// 10× the span), σ_τ > τ, no upper end to the τ interval, a span under 3 τ_high (95 % of the
+/// rise for every τ the data allow), or Ψ∞ outside [Ψ0, 1] by more than 2σ (Ψ = 1 is full
+/// segregation, paper eq. 4).
 ExponentialFit fitSaturatingExponential(const std::vector<double>& n,
                                         const std::vector<double>& psi, bool withOffset = false);
 

@@ -22,6 +22,7 @@ Json fitJson(const ExponentialFit& f) {
     // How much the residuals weigh (docs/OBSERVABLES.md eq. F1).
     j["residual_correlation"] = f.residualCorrelation;
     j["effective_points"] = f.effectivePoints;
+    j["rise_ratio"] = finiteOrNull(f.riseRatio);  // eq. F3
   }
   if (f.ok() || f.unresolved()) {
     // The 95 % profile-likelihood interval of τ; null for an open upper end.

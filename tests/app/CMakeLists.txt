@@ -56,13 +56,22 @@ foreach(example psi_fit friction_sweep inertia_sweep strength_sweep)
 endforeach()
 # examples/paper_figure.sh: every committed figure sweep (examples/sweeps/NAME.toml), its whole
 # grid at 1 quake and 1 seed, through rubble sweep and rubble report (plot for fig3).
-foreach(figure fig3 fig4 fig5_8 fig6_7 fig9_10 jstar_scan)
+foreach(figure fig3 fig4 fig5_8 fig6_7 fig9_10 jstar_scan fig9_10_torque_damping lobe_search)
   add_test(NAME examples.paper_figure_${figure}
     COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble QUAKES=1 SEEDS=1
             RUN=${smoke}/paper_${figure} OUT=${smoke}/paper_${figure}.out
             bash -c "rm -rf '${smoke}/paper_${figure}' && bash examples/paper_figure.sh ${figure}"
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(examples.paper_figure_${figure} PROPERTIES LABELS examples TIMEOUT 900)
+endforeach()
+# Every committed sweep file (the campaign's and the examples') parses and expands into jobs whose
+# scenes are valid: a typo in a key or a value out of range fails here, not hours into a campaign.
+file(GLOB sweep_files ${CMAKE_SOURCE_DIR}/examples/sweeps/*.toml)
+foreach(sweep_file ${sweep_files})
+  get_filename_component(sweep ${sweep_file} NAME_WE)
+  add_test(NAME examples.sweep_file_${sweep}
+    COMMAND bash -c "rm -rf '${smoke}/dry_${sweep}' && '${CMAKE_BINARY_DIR}/rubble' sweep '${sweep_file}' --out '${smoke}/dry_${sweep}' --dry-run")
+  set_tests_properties(examples.sweep_file_${sweep} PROPERTIES LABELS examples)
 endforeach()
 if(TARGET rubble_render)
   get_property(have_box2d GLOBAL PROPERTY RUBBLE_HAVE_BOX2D)

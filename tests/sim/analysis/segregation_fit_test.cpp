@@ -203,6 +203,55 @@ TEST(SegregationFit, AFlatSeriesWithWanderingNoiseIsNotARise) {
   EXPECT_EQ(determined, 0);
 }
 
+TEST(SegregationFit, AStraightRiseIsUnresolvedWithALowerBoundNotNoTrend) {
+  // Ψ rising by 0.6 in a straight line over 600 quakes under wandering noise (ρ = 0.9): a plain
+  // rise whose end is not seen. Ψ∞ and τ are degenerate there (only Ψ∞/τ is fixed), so Ψ∞'s
+  // standard error is huge; the rise itself must still count (eq. F3): unresolved, with a τ
+  // lower bound of the order of the span (a shorter τ would have bent the data), never no-trend.
+  const auto n = quakes(600);
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    Rng rng(700 + seed);
+    const auto e = correlatedNoise(rng, n.size(), 0.01, 0.9);
+    std::vector<double> y;
+    for (std::size_t i = 0; i < n.size(); ++i) y.push_back(0.001 * n[i] + e[i]);
+    for (bool offset : {false, true}) {
+      const ExponentialFit f = fitSaturatingExponential(n, y, offset);
+      EXPECT_EQ(f.status, "unresolved") << "seed " << seed << " offset " << offset << ": "
+                                        << f.reason;
+      EXPECT_GT(f.riseRatio, 5.99);
+      // The truth is τ = ∞, so any finite lower bound holds it; it must not be tiny (found).
+      EXPECT_GT(f.tauLow, 200.0) << describeFit(f);
+      EXPECT_GT(f.tauHigh, 3.0 * 600.0) << f.tauHigh;
+    }
+  }
+}
+
+TEST(SegregationFit, APlateauAtFullSegregationWithinItsErrorsIsDetermined) {
+  // Ψ∞ = 1 exactly (full segregation), τ = 100 over 1000 quakes: about half the fits put Ψ∞ a
+  // little above 1. Within 2 standard errors of 1 that is the bound seen through the noise, and
+  // the fit stands (a 2σ test refuses ~2.5 % of true plateaus at 1); a plateau at 1.1 lies past
+  // it by many errors and is unresolved.
+  const auto n = quakes(1000);
+  int above = 0, ok = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Rng rng(900 + seed);
+    std::vector<double> y, high;
+    for (double q : n) {
+      const double noise = 0.02 * gauss(rng);
+      y.push_back(1.0 - std::exp(-q / 100.0) + noise);
+      high.push_back(1.1 * (1.0 - std::exp(-q / 100.0)) + noise);
+    }
+    const ExponentialFit f = fitSaturatingExponential(n, y);
+    ok += f.ok();
+    above += f.ok() && f.psiInf > 1.0;
+    const ExponentialFit g = fitSaturatingExponential(n, high);
+    EXPECT_EQ(g.status, "unresolved") << "seed " << seed << ": " << describeFit(g);
+    EXPECT_NE(g.reason.find("outside [Psi_0, 1]"), std::string::npos) << g.reason;
+  }
+  EXPECT_GE(ok, 18);
+  EXPECT_GE(above, 4);  // the clause was exercised: these failed under the rule without errors
+}
+
 TEST(SegregationFit, AOneQuakeJumpIsAStepNotARise) {
   // Ψ jumps by 0.05 between quake 0 and quake 1 and stays (small white noise): whatever the
   // form, no τ is resolved — neither a determined fit nor a lower bound on τ.
