@@ -11,6 +11,7 @@ target_link_libraries(rubble_steer PUBLIC rubble_io)
 add_library(rubble_app STATIC
   check_command.cpp
   columns_command.cpp
+  refit_command.cpp
   command.cpp
   compare_command.cpp
   export_command.cpp

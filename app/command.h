@@ -48,6 +48,7 @@ Action defineKeys(CLI::App& app);
 Action defineColumns(CLI::App& app);
 Action definePlot(CLI::App& app);
 Action defineReport(CLI::App& app);
+Action defineRefit(CLI::App& app);
 Action defineSnap(CLI::App& app);
 Action defineMovie(CLI::App& app);
 Action defineExport(CLI::App& app);

@@ -18,6 +18,7 @@ const CommandDef kCommands[] = {
     {"check", "time-step limits of a scene and the margin of its dt", &defineCheck},
     {"plot", "plot Psi against quakes with its fit (paper Fig. 3)", &definePlot},
     {"report", "the paper's cross-run figures (Figs. 4-10) and a table", &defineReport},
+    {"refit", "recompute runs' summary.json analysis with this build's fit rule", &defineRefit},
     {"export", "frames as extended XYZ, LAMMPS dump or VTK (ASE, OVITO, ParaView)", &defineExport},
     {"export-lammps", "a scene as a LAMMPS deck running rubble's model (lmp, mpirun)",
      &defineExportLammps},

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Collects the paper-figure campaign (the sweeps of examples/sweeps/ run under CAMPAIGN_ROOT/NAME)
 # into docs/results/NAME with the checkpoints of unfinished jobs (scripts/collect_sweep.sh), and
-# remakes each figure from the copy: `rubble report` for Figs. 4, 5-8, 9-10 and the J* scan,
+# refits every run's summary.json with this build (rubble refit), and remakes each figure from the copy: `rubble report` for Figs. 4, 5-8, 9-10 and the J* scan,
 # `rubble plot` for Fig. 3 and its damped variant; the friction sweep's own report (its runs are
 # done) is remade too, since the fit rule it shows may have changed. A sweep not started yet is skipped. Reports use
 # done jobs only (a sweep directory stands for its done jobs); the plots list finished runs.
@@ -14,8 +14,12 @@ for name in fig3 fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan jstar_scan_long
   fig9_10_torque_damping lobe_search; do
   [ -f "$root/$name/jobs.csv" ] || continue
   scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
-  # results.csv again with this build's fit rule (the campaign binary wrote it with its own)
+  # results.csv and each run's summary.json analysis again with this build's fit rule (the
+  # campaign binary wrote them with its own)
   "$rubble" sweep status "docs/results/$name" > /dev/null
+  runs=()
+  for r in "docs/results/$name"/runs/*/; do [ -s "$r/series.csv" ] && runs+=("${r%/}"); done
+  [ ${#runs[@]} -gt 0 ] && "$rubble" refit "${runs[@]}" > /dev/null
 done
 finished() {  # run directories of DIR/runs whose summary says completed
   local r

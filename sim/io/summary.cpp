@@ -4,6 +4,9 @@
 #include <cmath>
 
 #include "sim/analysis/run_analysis.h"
+#include "sim/io/atomic_file.h"
+#include "sim/io/run_directory.h"
+#include "sim/io/series_csv.h"
 #include "sim/observables.h"
 #include "sim/world.h"
 
@@ -143,6 +146,24 @@ Result<RunSummary> readSummary(const std::string& path) {
     s.timing.steps = static_cast<std::int64_t>(number((*j)["timing"], "steps"));
   }
   return s;
+}
+
+Status refitSummary(const std::string& runDir) {
+  const RunFiles dir{runDir};
+  auto j = readJsonFile(dir.summary());
+  if (!j) return j.error();
+  if (!j->is_object() || !j->contains("format") || (*j)["format"] != "rubble-summary")
+    return Error{dir.summary() + ": not a rubble summary"};
+  auto text = readFile(dir.series());
+  if (!text) return text.error();
+  auto series = parseSeriesCsv(*text, dir.series());
+  if (!series) return series.error();
+  if (series->empty()) return Error{dir.series() + ": no rows to analyse"};
+  (*j)["analysis"] = analysisJson(analyzeSeries(*series));
+  (*j)["analysis_by"] = {{"rubble_version", RUBBLE_VERSION},
+                         {"note", "analysis recomputed from series.csv by rubble refit; the other "
+                                  "keys are the run's own"}};
+  return writeFileAtomic(dir.summary(), dumpJson(*j));
 }
 
 }  // namespace rubble::sim

@@ -35,4 +35,10 @@ struct RunSummary {
 /// Reads DIR/summary.json.
 Result<RunSummary> readSummary(const std::string& path);
 
+/// Rewrites RUN/summary.json's "analysis" (fits, mobility, α_S, lobes) from RUN/series.csv with
+/// this build's analysis, keeping every other key as the run wrote it, and records the rewrite
+/// ("analysis_by"): for runs made by an older binary whose fit rule has since changed. The file is
+/// replaced atomically; a missing or damaged summary or series is an error and nothing is written.
+Status refitSummary(const std::string& runDir);
+
 }  // namespace rubble::sim

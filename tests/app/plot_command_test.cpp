@@ -111,4 +111,54 @@ TEST_F(PlotCommands, ReportChoosesFiguresFromWhatVaries) {
   EXPECT_NE(s.str().find("| mu0.8 | 0.8 |"), std::string::npos);
 }
 
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST_F(PlotCommands, RefitRewritesTheAnalysisFromTheSeriesAndNothingElse) {
+  // A summary whose analysis an "older rule" wrote (here: its fit verdicts replaced by a marker):
+  // refit puts back what this build's analysis of series.csv says, the rest of the file as it was.
+  const fs::path run = dir / "refit";
+  fs::remove_all(run);
+  fs::copy(dir / "mu0.8", run);
+  const std::string original = slurp(run / "summary.json");
+  std::string stale = original;
+  for (std::size_t at = stale.find("\"analysis\"");
+       (at = stale.find("\"status\": \"", at)) != std::string::npos; ++at)
+    stale.replace(at + 11, stale.find('"', at + 11) - (at + 11), "old-rule");
+  ASSERT_NE(stale, original);
+  std::ofstream(run / "summary.json") << stale;
+  std::string out;
+  ASSERT_EQ(rubble("refit " + run.string(), &out), 0) << out;
+  EXPECT_NE(out.find(run.string() + ": "), std::string::npos) << out;
+  const std::string refitted = slurp(run / "summary.json");
+  EXPECT_EQ(refitted.find("old-rule"), std::string::npos) << refitted;
+  EXPECT_NE(refitted.find("\"analysis_by\""), std::string::npos);
+  // Everything but the added record equals what the run itself wrote with this build.
+  const std::size_t by = refitted.find(",\n  \"analysis_by\"");
+  ASSERT_NE(by, std::string::npos);
+  const std::size_t byEnd = refitted.find("\n  }", by) + 4;
+  EXPECT_EQ(refitted.substr(0, by) + refitted.substr(byEnd), original);
+}
+
+TEST_F(PlotCommands, RefitRefusesWhatIsNotARunAndKeepsTheFile) {
+  const fs::path run = dir / "refit_bad";
+  fs::remove_all(run);
+  fs::copy(dir / "mu0.3", run);
+  const std::string summary = slurp(run / "summary.json");
+  std::ofstream(run / "series.csv") << "quake,t,Psi\n1,oops\n";  // damaged series
+  std::string out;
+  EXPECT_EQ(rubble("refit " + run.string(), &out), 2) << out;
+  EXPECT_NE(out.find("series.csv"), std::string::npos) << out;
+  EXPECT_EQ(slurp(run / "summary.json"), summary);  // nothing written
+  EXPECT_EQ(rubble("refit " + (dir / "nowhere").string(), &out), 2) << out;
+  EXPECT_NE(out.find("nowhere/summary.json"), std::string::npos) << out;
+  std::ofstream(run / "summary.json") << "{\"format\": \"something else\"}\n";
+  EXPECT_EQ(rubble("refit " + run.string(), &out), 2) << out;
+  EXPECT_NE(out.find("not a rubble summary"), std::string::npos) << out;
+}
+
 }  // namespace
