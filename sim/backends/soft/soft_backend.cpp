@@ -32,7 +32,10 @@ PairArrays SoftBackend::pairs() {
 }
 
 GrainArrays SoftBackend::grains(const GrainModel& model, GrainState& s) const {
-  return {s.x.data(),  s.y.data(),          ux_.data(),  uy_.data(),  uwr_.data(),    vpx_.data(),
+  // The half-step velocities: the state's own during a step on one part (openPart), else ux_, uy_.
+  const double* ux = inPlace() ? s.vx.data() : ux_.data();
+  const double* uy = inPlace() ? s.vy.data() : uy_.data();
+  return {s.x.data(),  s.y.data(),          ux,          uy,          uwr_.data(),    vpx_.data(),
           vpy_.data(), model.radius.data(), s.fx.data(), s.fy.data(), s.torque.data()};
 }
 
@@ -61,9 +64,8 @@ void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
       std::any_of(model.invInertia.begin(), model.invInertia.end(), [](double v) { return v > 0; });
   kernel_ = contactKernel(attractive_, rotation_, trackSliding_, isa_);
   // At attach the pair loop reads the velocities as they are: half-step = predicted = v.
-  vpx_ = ux_ = state.vx;
-  vpy_ = uy_ = state.vy;
-  uw_ = state.omega;
+  vpx_ = state.vx;
+  vpy_ = state.vy;
   uwr_.resize(n);
   if (torqueDamping_ > 0.0) dtq_.resize(n);
   for (std::size_t i = 0; i < n; ++i) uwr_[i] = state.omega[i] * model.radius[i];
@@ -73,6 +75,11 @@ void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   list_.build(model, state, margins(state.vx.data(), state.vy.data(), n));
   pairConstants(model);
   useThreads(threadsWanted_);
+  if (!inPlace()) {  // the pair loop's half-step velocities at attach: v itself
+    ux_ = state.vx;
+    uy_ = state.vy;
+    uw_ = state.omega;
+  }
 }
 
 // The margins of a build (sim/neighbor_list.h): each grain's wide enough that at its speed now it
@@ -108,6 +115,14 @@ void SoftBackend::useThreads(int threads) {
   const int parts = threads > 0 ? threads : resolveThreads(0, useful);
   if (parts != this->threads()) pool_ = parts > 1 ? std::make_unique<WorkerPool>(parts) : nullptr;
   parts_.resize(static_cast<std::size_t>(parts));
+  // Separate half-step velocities only for several parts (openPart); at attach they hold v.
+  if (inPlace()) {
+    for (auto* u : {&ux_, &uy_, &uw_}) std::vector<double>().swap(*u);
+  } else if (ux_.size() != invRadius_.size()) {
+    ux_.assign(invRadius_.size(), 0.0);
+    uy_.assign(invRadius_.size(), 0.0);
+    uw_.assign(invRadius_.size(), 0.0);
+  }
   if (!invRadius_.empty()) partition();
 }
 
@@ -204,13 +219,14 @@ namespace {
 struct Sweep {  // the arrays of kickDriftField, offset to one part's grains
   std::size_t n;
   double dt, c;
-  const double *lim2, *im, *ij, *mass, *xb, *yb, *rad, *vx, *vy, *w;
-  double *x, *y, *th, *ux, *uy, *uw, *uwr, *fx, *fy, *tq, *vpx, *vpy;
+  const double *lim2, *im, *ij, *mass, *xb, *yb, *rad;
+  double *vx, *vy, *w, *x, *y, *th, *ux, *uy, *uw, *uwr, *fx, *fy, *tq, *vpx, *vpy;
 };
+template <bool kInPlace>
 [[gnu::always_inline]] inline int openSweep(const Sweep& a) {
-  return kickDriftField(a.n, a.dt, a.c, a.lim2, a.im, a.ij, a.mass, a.xb, a.yb, a.rad, a.vx,
-                        a.vy, a.w, a.x, a.y, a.th, a.ux, a.uy, a.uw, a.uwr, a.fx, a.fy, a.tq,
-                        a.vpx, a.vpy);
+  return kickDriftField<kInPlace>(a.n, a.dt, a.c, a.lim2, a.im, a.ij, a.mass, a.xb, a.yb, a.rad,
+                                  a.vx, a.vy, a.w, a.x, a.y, a.th, a.ux, a.uy, a.uw, a.uwr, a.fx,
+                                  a.fy, a.tq, a.vpx, a.vpy);
 }
 struct Kick {  // the arrays of closingKick, likewise
   std::size_t n;
@@ -218,15 +234,50 @@ struct Kick {  // the arrays of closingKick, likewise
   const double *im, *ij, *fx, *fy, *tq, *ux, *uy, *uw;
   double *vx, *vy, *w;
 };
+template <bool kInPlace>
 [[gnu::always_inline]] inline void closeSweep(const Kick& a) {
-  closingKick(a.n, a.h, a.im, a.ij, a.fx, a.fy, a.tq, a.ux, a.uy, a.uw, a.vx, a.vy, a.w);
+  closingKick<kInPlace>(a.n, a.h, a.im, a.ij, a.fx, a.fy, a.tq, a.ux, a.uy, a.uw, a.vx, a.vy,
+                        a.w);
 }
-int openSweepSse2(const Sweep& a) { return openSweep(a); }
-[[gnu::target("avx2")]] int openSweepAvx2(const Sweep& a) { return openSweep(a); }
-[[gnu::target("avx512f")]] int openSweepAvx512(const Sweep& a) { return openSweep(a); }
-void closeSweepSse2(const Kick& a) { closeSweep(a); }
-[[gnu::target("avx2")]] void closeSweepAvx2(const Kick& a) { closeSweep(a); }
-[[gnu::target("avx512f")]] void closeSweepAvx512(const Kick& a) { closeSweep(a); }
+template <bool kInPlace>
+int openSweepSse2(const Sweep& a) {
+  return openSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx2")]] int openSweepAvx2(const Sweep& a) {
+  return openSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx512f")]] int openSweepAvx512(const Sweep& a) {
+  return openSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+void closeSweepSse2(const Kick& a) {
+  closeSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx2")]] void closeSweepAvx2(const Kick& a) {
+  closeSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx512f")]] void closeSweepAvx512(const Kick& a) {
+  closeSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+int openSweepFor(Isa isa, const Sweep& a) {
+  return isa == Isa::kAvx512 ? openSweepAvx512<kInPlace>(a)
+         : isa == Isa::kAvx2 ? openSweepAvx2<kInPlace>(a)
+                             : openSweepSse2<kInPlace>(a);
+}
+template <bool kInPlace>
+void closeSweepFor(Isa isa, const Kick& a) {
+  if (isa == Isa::kAvx512)
+    closeSweepAvx512<kInPlace>(a);
+  else if (isa == Isa::kAvx2)
+    closeSweepAvx2<kInPlace>(a);
+  else
+    closeSweepSse2<kInPlace>(a);
+}
 }  // namespace
 
 // Stage (1) of part p: opening kick, drift, the field force at the new positions; and the copy of
@@ -244,14 +295,20 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
   if (torqueDamping_ > 0.0)  // eq. D2 on τ(t) with ω(t), in place: the kick zeroes τ after use
     dampTorques(end - begin, torqueDamping_, s.omega.data() + begin, s.torque.data() + begin,
                 s.torque.data() + begin);
+  // One part: the half-step velocities go into the state's (in place); several: into ux_, uy_,
+  // uw_, so that v(t) -> v(t + dt) in one part's closing kick cannot meet another part's reads.
+  const bool inPlace = this->inPlace();
+  double* ux = inPlace ? nullptr : ux_.data() + begin;
+  double* uy = inPlace ? nullptr : uy_.data() + begin;
+  double* uw = inPlace ? nullptr : uw_.data() + begin;
   if (in.drag > 0.0) {
-    part.stale = kickDriftFieldDrag(
-        end - begin, in.dt, in.fieldEnd, in.drag, lim2, im, ij, mass,
-        model.inertia.data() + begin, xb, yb, rad, s.vx.data() + begin, s.vy.data() + begin,
-        s.omega.data() + begin, s.x.data() + begin, s.y.data() + begin, s.angle.data() + begin,
-        ux_.data() + begin, uy_.data() + begin, uw_.data() + begin, uwr_.data() + begin,
-        s.fx.data() + begin, s.fy.data() + begin, s.torque.data() + begin, vpx_.data() + begin,
-        vpy_.data() + begin);
+    auto* sweep = inPlace ? &kickDriftFieldDrag<true> : &kickDriftFieldDrag<false>;
+    part.stale = sweep(end - begin, in.dt, in.fieldEnd, in.drag, lim2, im, ij, mass,
+                       model.inertia.data() + begin, xb, yb, rad, s.vx.data() + begin,
+                       s.vy.data() + begin, s.omega.data() + begin, s.x.data() + begin,
+                       s.y.data() + begin, s.angle.data() + begin, ux, uy, uw,
+                       uwr_.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
+                       s.torque.data() + begin, vpx_.data() + begin, vpy_.data() + begin);
   } else {
     const Sweep a{end - begin,         in.dt,
                   in.fieldEnd,         lim2,
@@ -261,14 +318,12 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
                   s.vx.data() + begin, s.vy.data() + begin,
                   s.omega.data() + begin, s.x.data() + begin,
                   s.y.data() + begin,  s.angle.data() + begin,
-                  ux_.data() + begin,  uy_.data() + begin,
-                  uw_.data() + begin,  uwr_.data() + begin,
+                  ux,                  uy,
+                  uw,                  uwr_.data() + begin,
                   s.fx.data() + begin, s.fy.data() + begin,
                   s.torque.data() + begin, vpx_.data() + begin,
                   vpy_.data() + begin};
-    part.stale = isa_ == Isa::kAvx512 ? openSweepAvx512(a)
-                 : isa_ == Isa::kAvx2 ? openSweepAvx2(a)
-                                      : openSweepSse2(a);
+    part.stale = inPlace ? openSweepFor<true>(isa_, a) : openSweepFor<false>(isa_, a);
   }
   snapshotIncoming(part);
 }
@@ -285,8 +340,10 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
   // eq. D2 on τ(t + dt) with the half-step ω, into a copy: s.torque keeps the contacts' torque
   // (the next opening kick damps it with ω(t + dt); the energy ledger and contacts() read it)
   const double* torque = s.torque.data() + begin;
+  const bool inPlace = this->inPlace();
   if (torqueDamping_ > 0.0) {
-    dampTorques(end - begin, torqueDamping_, uw_.data() + begin, torque, dtq_.data() + begin);
+    const double* half = (inPlace ? s.omega.data() : uw_.data()) + begin;  // ω(t + dt/2)
+    dampTorques(end - begin, torqueDamping_, half, torque, dtq_.data() + begin);
     torque = dtq_.data() + begin;
   }
   const Kick a{end - begin,
@@ -296,18 +353,16 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
                s.fx.data() + begin,
                s.fy.data() + begin,
                torque,
-               ux_.data() + begin,
-               uy_.data() + begin,
-               uw_.data() + begin,
+               inPlace ? nullptr : ux_.data() + begin,
+               inPlace ? nullptr : uy_.data() + begin,
+               inPlace ? nullptr : uw_.data() + begin,
                s.vx.data() + begin,
                s.vy.data() + begin,
                s.omega.data() + begin};
-  if (isa_ == Isa::kAvx512)
-    closeSweepAvx512(a);
-  else if (isa_ == Isa::kAvx2)
-    closeSweepAvx2(a);
+  if (inPlace)
+    closeSweepFor<true>(isa_, a);
   else
-    closeSweepSse2(a);
+    closeSweepFor<false>(isa_, a);
   if (profile_) {
     part.contactSeconds = std::chrono::duration<double>(t1 - t0).count();
     part.kickSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -334,7 +389,9 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
   if (stale) {  // (2) rebuild the pairs once a grain has moved skin/2 since the last build
     StageTimer t(profile_ ? &profile_->neighborSeconds : nullptr);
     dt_ = in.dt;
-    list_.build(model, s, margins(ux_.data(), uy_.data(), model.size()));
+    const double* ux = inPlace() ? s.vx.data() : ux_.data();  // v(t + dt/2)
+    const double* uy = inPlace() ? s.vy.data() : uy_.data();
+    list_.build(model, s, margins(ux, uy, model.size()));
     pairConstants(model);
     partition();
     for (Part& part : parts_) snapshotIncoming(part);

@@ -80,6 +80,9 @@ class SoftBackend final : public Backend {
   void closePart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
   /// Adds the parts' statistics to totals_, in part order.
   void combineTotals();
+  /// One part: a step keeps the half-step velocities in the state's own arrays (vx, vy, ω hold
+  /// v(t + dt/2) from the opening sweep to the closing kick), not in ux_, uy_, uw_.
+  bool inPlace() const { return parts_.size() == 1; }
 
   ContactParams params_;
   bool attractive_ = false;
@@ -99,6 +102,7 @@ class SoftBackend final : public Backend {
   std::vector<double> invRadius_;     // 1/R_i [1/m]; length n
   std::vector<double> vpx_, vpy_;     // predicted v(t+dt) for the dashpot [m/s]; length n
   std::vector<double> ux_, uy_, uw_;  // half-step velocities v(t+dt/2) [m/s], ω [rad/s]; n
+                                      // (several parts only; empty on one: inPlace())
   std::vector<double> uwr_;           // half-step ω R [m/s]; length n
   std::vector<double> dtq_;           // damped torques of the closing kick (α > 0 only); n
   std::vector<double> margin_;        // the margins of the next build [m]; n

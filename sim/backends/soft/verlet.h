@@ -27,20 +27,24 @@ namespace rubble::sim::soft {
 
 /// Opening kick by dt/2, drift by dt, the predicted velocity v + a dt for the dashpot, and the
 /// field force c m r at the new positions, which starts the new force sum (torque zeroed).
-/// The half-step velocities go to ux, uy, uw (and ω R to uwr, the contact-point speed of the
-/// spin, for the pair loop), not to the state's velocities: those hold v(t)
-/// until the closing kick, so that the pair loop's threads can read every grain's half-step
+/// With several threads the half-step velocities go to ux, uy, uw (and ω R to uwr, the
+/// contact-point speed of the spin, for the pair loop), not to the state's velocities: those hold
+/// v(t) until the closing kick, so that the pair loop's threads can read every grain's half-step
 /// velocity while another thread's closing kick writes v(t + dt).
+/// kInPlace (one thread): the half-step velocities overwrite vx, vy, w instead (ux, uy, uw are
+/// not touched and may be null), three arrays fewer to write here and to read back in the
+/// closing kick; the same operations on the same values, so the same bits.
 /// Returns nonzero if a grain i is now more than √lim2[i] [m] (its margin) from its position at the
 /// last list build (xb, yb): then the neighbour list is stale. An OR reduction vectorises; a max
 /// would not.
+template <bool kInPlace = false>
 [[gnu::always_inline]] inline int kickDriftField(std::size_t n, double dt, double c,
                           const double* __restrict lim2,
                           const double* __restrict im, const double* __restrict ij,
                           const double* __restrict mass, const double* __restrict xb,
                           const double* __restrict yb, const double* __restrict rad,
-                          const double* __restrict vx, const double* __restrict vy,
-                          const double* __restrict w, double* __restrict x, double* __restrict y,
+                          double* __restrict vx, double* __restrict vy,
+                          double* __restrict w, double* __restrict x, double* __restrict y,
                           double* __restrict th, double* __restrict ux, double* __restrict uy,
                           double* __restrict uw, double* __restrict uwr, double* __restrict fx,
                           double* __restrict fy, double* __restrict tq, double* __restrict vpx,
@@ -53,9 +57,15 @@ namespace rubble::sim::soft {
     vpx[i] = vx[i] + dt * ax;
     vpy[i] = vy[i] + dt * ay;
     const double hx = vx[i] + h * ax, hy = vy[i] + h * ay, hw = w[i] + h * al;
-    ux[i] = hx;
-    uy[i] = hy;
-    uw[i] = hw;
+    if constexpr (kInPlace) {
+      vx[i] = hx;
+      vy[i] = hy;
+      w[i] = hw;
+    } else {
+      ux[i] = hx;
+      uy[i] = hy;
+      uw[i] = hw;
+    }
     uwr[i] = hw * rad[i];
     const double nx = x[i] + dt * hx, ny = y[i] + dt * hy;
     x[i] = nx;
@@ -74,21 +84,23 @@ namespace rubble::sim::soft {
 /// new torque (β = drag [1/s]; v(t + dt) the predicted velocity, as for the dashpot; ω the
 /// half-step one, as for the slip): the damped initial collapse (SceneDef::init.collapseDamping).
 /// A separate sweep, so that β = 0 runs the undamped one.
+template <bool kInPlace = false>
 inline int kickDriftFieldDrag(
     std::size_t n, double dt, double c, double drag, const double* __restrict lim2,
     const double* __restrict im,
     const double* __restrict ij, const double* __restrict mass, const double* __restrict inertia,
     const double* __restrict xb, const double* __restrict yb, const double* __restrict rad,
-    const double* __restrict vx, const double* __restrict vy, const double* __restrict w,
+    double* __restrict vx, double* __restrict vy, double* __restrict w,
     double* __restrict x, double* __restrict y, double* __restrict th, double* __restrict ux,
     double* __restrict uy, double* __restrict uw, double* __restrict uwr, double* __restrict fx,
     double* __restrict fy, double* __restrict tq, double* __restrict vpx, double* __restrict vpy) {
-  const int stale = kickDriftField(n, dt, c, lim2, im, ij, mass, xb, yb, rad, vx, vy, w, x, y, th,
-                                   ux, uy, uw, uwr, fx, fy, tq, vpx, vpy);
+  const int stale = kickDriftField<kInPlace>(n, dt, c, lim2, im, ij, mass, xb, yb, rad, vx, vy, w,
+                                             x, y, th, ux, uy, uw, uwr, fx, fy, tq, vpx, vpy);
+  const double* __restrict half = kInPlace ? w : uw;  // ω(t + dt/2)
   for (std::size_t i = 0; i < n; ++i) {
     fx[i] -= drag * mass[i] * vpx[i];
     fy[i] -= drag * mass[i] * vpy[i];
-    if (ij[i] > 0.0) tq[i] -= drag * inertia[i] * uw[i];  // frozen grains (J = ∞) do not turn
+    if (ij[i] > 0.0) tq[i] -= drag * inertia[i] * half[i];  // frozen grains (J = ∞) do not turn
   }
   return stale;
 }
@@ -106,7 +118,8 @@ inline void dampTorques(std::size_t n, double alpha, const double* __restrict w,
 }
 
 /// Closing kick by h = dt/2 with the forces and torques at t + dt: v(t + dt) from the half-step
-/// velocities u.
+/// velocities u (kInPlace: from vx, vy, w, which hold them; ux, uy, uw unused).
+template <bool kInPlace = false>
 [[gnu::always_inline]] inline void closingKick(std::size_t n, double h, const double* __restrict im,
                         const double* __restrict ij, const double* __restrict fx,
                         const double* __restrict fy, const double* __restrict tq,
@@ -115,9 +128,15 @@ inline void dampTorques(std::size_t n, double alpha, const double* __restrict w,
                         double* __restrict w) {
 #pragma omp simd
   for (std::size_t i = 0; i < n; ++i) {
-    vx[i] = ux[i] + h * fx[i] * im[i];
-    vy[i] = uy[i] + h * fy[i] * im[i];
-    w[i] = uw[i] + h * tq[i] * ij[i];
+    if constexpr (kInPlace) {
+      vx[i] += h * fx[i] * im[i];
+      vy[i] += h * fy[i] * im[i];
+      w[i] += h * tq[i] * ij[i];
+    } else {
+      vx[i] = ux[i] + h * fx[i] * im[i];
+      vy[i] = uy[i] + h * fy[i] * im[i];
+      w[i] = uw[i] + h * tq[i] * ij[i];
+    }
   }
 }
 
