@@ -332,10 +332,12 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
 // its grains (their forces are complete: no other part adds to them).
 void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model, GrainState& s) {
   Part& part = parts_[static_cast<std::size_t>(p)];
-  const auto t0 = std::chrono::steady_clock::now();
+  // The clock only when profiling (3 reads a step were 0.7 % of a run's samples, perf).
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = profile_ ? Clock::now() : Clock::time_point{};
   part.totals = totals_;
   kernel_(params_, pairs(), part.view, grains(model, s), in.dt, part.totals, part.scratch);
-  const auto t1 = std::chrono::steady_clock::now();
+  const Clock::time_point t1 = profile_ ? Clock::now() : Clock::time_point{};
   const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
   // eq. D2 on τ(t + dt) with the half-step ω, into a copy: s.torque keeps the contacts' torque
   // (the next opening kick damps it with ω(t + dt); the energy ledger and contacts() read it)
@@ -365,7 +367,7 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
     closeSweepFor<false>(isa_, a);
   if (profile_) {
     part.contactSeconds = std::chrono::duration<double>(t1 - t0).count();
-    part.kickSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    part.kickSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
   }
 }
 
@@ -398,7 +400,8 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
     if (profile_) ++profile_->neighborBuilds;
   }
   {  // (3) contact forces, (4) closing kick
-    const auto t0 = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point t0 = profile_ ? Clock::now() : Clock::time_point{};
     forEachPart([&](int p) { closePart(p, in, model, s); });
     if (profile_) {
       const double wall =
