@@ -22,10 +22,13 @@ std::string fmt(double v, const char* f = "%.3g") { return sim::formatNumber(v, 
 
 // Groups runs by a key (e.g. μ) into one series per group, ordered by x. The seeds of one
 // parameter point (sim/io/point_table.h) become one point: the means of x and y, with error bars
-// of ± the standard error of y over the seeds that have a value.
+// of ± the standard error of y over the seeds that have a value. Colours follow the groups in
+// order, or, given a palette (every key value of the figure, sorted), the key value's place in
+// it, so that one μ has one colour in every series of a panel (determined points and bounds).
 template <class KeyFn, class XFn, class YFn>
 std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
-                            const std::string& keyName, KeyFn key, XFn x, YFn y, Marker marker) {
+                            const std::string& keyName, KeyFn key, XFn x, YFn y, Marker marker,
+                            const std::vector<double>& palette = {}) {
   std::map<double, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>>
       groups;
   for (const sim::RunRecord* r : runs) {
@@ -53,7 +56,10 @@ std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
     Series s;
     s.label = keyName.empty() ? "" : keyName + " = " + fmt(k);
     s.marker = marker;
-    s.colour = colour++;
+    s.colour = palette.empty() ? colour
+                               : static_cast<int>(std::lower_bound(palette.begin(), palette.end(), k) -
+                                                  palette.begin());
+    ++colour;
     for (const Point& p : pts) {
       s.x.push_back(p.x);
       s.y.push_back(p.y);
@@ -82,13 +88,22 @@ std::size_t distinct(const std::vector<sim::RunRecord>& runs,
   return v.size();
 }
 
+// Every value the key takes over the runs, sorted: a panel's colour per value (grouped).
+template <class KeyFn>
+std::vector<double> keyPalette(const std::vector<const sim::RunRecord*>& runs, KeyFn key) {
+  std::set<double> v;
+  for (const sim::RunRecord* r : runs) v.insert(key(*r));
+  return {v.begin(), v.end()};
+}
+
 // Runs whose series shows a rise without its end are drawn in τ panels at their lower bound
 // (open triangles, "τ ≳"), and nowhere at a τ or Ψ∞ the data do not support.
 template <class KeyFn, class XFn>
 void addTauLowerBounds(Panel& p, const std::vector<const sim::RunRecord*>& unresolved, KeyFn key,
-                       XFn x) {
+                       XFn x, const std::vector<double>& palette) {
   auto low = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).tauLow; };
-  for (Series s : grouped(unresolved, "lower bound on τ (not resolved), μ", key, x, low, Marker::Triangle)) {
+  for (Series s : grouped(unresolved, "lower bound on τ (not resolved), μ", key, x, low,
+                          Marker::Triangle, palette)) {
     s.line = false;
     p.series.push_back(s);
   }
@@ -197,6 +212,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
   auto js = [](const sim::RunRecord& r) { return r.scene.grains.inertiaScale; };
   auto psiInf = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).psiInf; };
   auto tau = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).tau; };
+  const std::vector<double> muColours = keyPalette(all, mu);
   const auto& m = [](const sim::RunRecord& r) -> const sim::Mobility& {
     return r.analysis.mobility;
   };
@@ -211,11 +227,11 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
   if (strengthVaries) {  // Fig. 4
     Figure f;
     Panel a = panel("Fig. 4: segregation quality", "T#dS#u √g [m#u1/2#d]", "Ψ∞");
-    a.series = grouped(fitted, "μ", mu, strength, psiInf, Marker::Circle);
+    a.series = grouped(fitted, "μ", mu, strength, psiInf, Marker::Circle, muColours);
     Panel b = panel("segregation time", "T#dS#u √g [m#u1/2#d]", "τ [quakes]");
     b.yLog = true;
-    b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle);
-    addTauLowerBounds(b, unresolved, mu, strength);
+    b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle, muColours);
+    addTauLowerBounds(b, unresolved, mu, strength, muColours);
     Panel c = risePanel(all, commonLastQuake(all), "μ", mu, strength, "T#dS#u √g [m#u1/2#d]");
     roomForLegend(c);
     markUndetermined(a, all, strength);
@@ -297,16 +313,17 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     p6.yLog = true;
     p6.series = grouped(
         fitted, "μ", mu, [&](const sim::RunRecord& r) { return 1.0 / m(r).dAll; }, tau,
-        Marker::Circle);
+        Marker::Circle, muColours);
     for (auto& s : p6.series) s.line = false;
-    addTauLowerBounds(p6, unresolved, mu, [&](const sim::RunRecord& r) { return 1.0 / m(r).dAll; });
+    addTauLowerBounds(
+        p6, unresolved, mu, [&](const sim::RunRecord& r) { return 1.0 / m(r).dAll; }, muColours);
     f6.panels = {p6};
     figures.emplace_back("fig6_tau_vs_inverse_mobility.png", f6);
     Figure f7;
     Panel p7 = panel("Fig. 7: quality against mobility difference", "d̄#dl#u − d̄#ds#u [m]", "Ψ∞");
     p7.series = grouped(
         fitted, "μ", mu, [&](const sim::RunRecord& r) { return m(r).dLarge - m(r).dSmall; }, psiInf,
-        Marker::Circle);
+        Marker::Circle, muColours);
     for (auto& s : p7.series) s.line = false;
     f7.panels = {p7};
     figures.emplace_back("fig7_quality_vs_mobility_difference.png", f7);
@@ -317,14 +334,14 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     Figure f;
     Panel a = panel("Figs. 9-10: rotational inertia", "J*", "Ψ∞");
     a.xLog = true;
-    a.series = grouped(finite, "μ", mu, js, psiInf, Marker::Circle);
+    a.series = grouped(finite, "μ", mu, js, psiInf, Marker::Circle, muColours);
     Panel b = panel("", "J*", "τ [quakes]");
     b.xLog = true;
-    b.series = grouped(finite, "μ", mu, js, tau, Marker::Circle);
+    b.series = grouped(finite, "μ", mu, js, tau, Marker::Circle, muColours);
     std::vector<const sim::RunRecord*> finiteUnresolved;
     for (const sim::RunRecord* r : unresolved)
       if (!std::isinf(js(*r))) finiteUnresolved.push_back(r);
-    addTauLowerBounds(b, finiteUnresolved, mu, js);
+    addTauLowerBounds(b, finiteUnresolved, mu, js, muColours);
     for (const sim::RunRecord* r : frozen) {
       a.references.push_back({psiInf(*r), "J* = ∞ (rotation frozen), μ = " + fmt(mu(*r)), 6});
       b.references.push_back({tau(*r), "J* = ∞, μ = " + fmt(mu(*r)), 6});
