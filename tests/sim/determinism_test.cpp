@@ -87,6 +87,30 @@ TEST(Determinism, EveryInstructionSetGivesThePinnedBits) {
   }
 }
 
+// Likewise through a quake that flings grains out and on 2 threads: sparse rows (the AVX-512 pair
+// loop fetches the first grains of 8 pairs by a permute when they span < 16 grains, else by a
+// gather: both happen here), list rebuilds, pairs that change parts, and the separate half-step
+// arrays of several parts against the in-place ones of one.
+TEST(Determinism, EveryInstructionSetGivesTheBitsOfSse2WhenAQuakeFlingsGrainsOut) {
+  const SceneDef quake = scenes::quakePileScene(200);
+  auto hashFor = [&](soft::Isa isa, int threads) {
+    SceneDef scene = quake;
+    scene.soft.threads = threads;
+    auto w = testing::makeWorld(scene);
+    if (!w) return std::uint64_t{0};
+    dynamic_cast<soft::SoftBackend&>(w->backend()).useIsa(isa);
+    for (int k = 0; k < 10400; ++k) w->step();  // to t = 5.2 s: quake 1
+    return stateHash(w->state());
+  };
+  const std::uint64_t sse2 = hashFor(soft::Isa::kSse2, 1);
+  ASSERT_NE(sse2, 0u);
+  for (soft::Isa isa : {soft::Isa::kAvx2, soft::Isa::kAvx512}) {
+    if (!soft::isaSupported(isa)) continue;
+    EXPECT_EQ(hashFor(isa, 1), sse2) << soft::isaName(isa) << ", 1 thread";
+    EXPECT_EQ(hashFor(isa, 2), sse2) << soft::isaName(isa) << ", 2 threads";
+  }
+}
+
 // One pinned hash per shared scene (tests/scenes) and backend, after a fixed number of steps
 // that covers what the scene is for (a collision, a collapse, a quake). Obtained by running the
 // code, as MatchesPinnedHash's. The soft backend computes in double with explicit operations

@@ -242,14 +242,48 @@ template <class Normal, bool kRotation, bool kIncoming>
                       _mm512_castsi512_si256(_mm512_maskz_compress_epi32(
                           static_cast<__mmask16>(keep), _mm512_castsi256_si512(v))));
 }
-// v_i - v_j for the live lanes (0 in the others).
-[[gnu::target("avx512f"), gnu::always_inline]] inline __m512d gatherDiff(__mmask8 live, __m256i vi,
+// v[idx] for 8 indices in ascending order (lanes outside `live` are 0). The first grains of a
+// part's rows come in order and a few pairs per row, so 8 of them usually span fewer than 16
+// grains: then two masked loads of v[lo .. lo + 15] and a permute fetch them, fewer loads than
+// a gather (a gather was the largest share of the pair loop's samples). The same values either
+// way, so the same bits.
+struct SortedIndices {
+  __mmask8 live;
+  bool near;  // hi - lo < 16
+  __m256i idx;
+  __m512i rel;  // idx - lo, as 64-bit lanes (used when near)
+  std::uint32_t lo;
+  __mmask8 low, high;  // the lanes of v[lo ..] and v[lo + 8 ..] to load
+};
+[[gnu::target("avx512f"), gnu::always_inline]] inline SortedIndices sortedIndices(
+    __mmask8 live, __m256i idx, std::uint32_t lo, std::uint32_t hi) {
+  SortedIndices s{live, hi - lo < 16, idx, _mm512_setzero_si512(), lo, 0, 0};
+  if (s.near) {
+    const unsigned span = hi - lo + 1;  // 1 .. 16 grains
+    s.rel = _mm512_cvtepu32_epi64(_mm256_sub_epi32(idx, _mm256_set1_epi32(static_cast<int>(lo))));
+    s.low = static_cast<__mmask8>(span >= 8 ? 0xff : (1u << span) - 1);
+    s.high = static_cast<__mmask8>(span > 8 ? (1u << (span - 8)) - 1 : 0);
+  }
+  return s;
+}
+[[gnu::target("avx512f"), gnu::always_inline]] inline __m512d fetch(const SortedIndices& s,
+                                                                   const double* v) {
+  if (s.near) {
+    const __m512d a = _mm512_maskz_loadu_pd(s.low, v + s.lo);
+    const __m512d b = _mm512_maskz_loadu_pd(s.high, v + s.lo + 8);
+    return _mm512_maskz_permutex2var_pd(s.live, a, s.rel, b);
+  }
+  return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), s.live, s.idx, v, 8);
+}
+
+// v_i - v_j for the live lanes (0 in the others); the i in ascending order.
+[[gnu::target("avx512f"), gnu::always_inline]] inline __m512d gatherDiff(const SortedIndices& si,
                                                                         __m256i vj,
                                                                         const double* v) {
-  const __m512d zero = _mm512_setzero_pd();
-  return _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, live, vi, v, 8),
-                       _mm512_mask_i32gather_pd(zero, live, vj, v, 8));
+  return _mm512_sub_pd(fetch(si, v),
+                       _mm512_mask_i32gather_pd(_mm512_setzero_pd(), si.live, vj, v, 8));
 }
+
 template <bool kRotation>
 [[gnu::target("avx512f")]] std::size_t fillOwnAvx512(std::size_t& cursor, std::size_t end,
                                                      const PairArrays& pairs, const GrainArrays& g,
@@ -268,10 +302,11 @@ template <bool kRotation>
   for (; s + 8 <= end && m <= kBlock - 8; s += 8) {
     const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(first + s));
     const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(second + s));
-    const __m512d dx = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, x, 8),
-                                     _mm512_mask_i32gather_pd(zero, 0xff, vi, x, 8));
-    const __m512d dy = _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, y, 8),
-                                     _mm512_mask_i32gather_pd(zero, 0xff, vi, y, 8));
+    const SortedIndices si = sortedIndices(0xff, vi, first[s], first[s + 7]);
+    const __m512d dx =
+        _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, x, 8), fetch(si, x));
+    const __m512d dy =
+        _mm512_sub_pd(_mm512_mask_i32gather_pd(zero, 0xff, vj, y, 8), fetch(si, y));
     const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
     const __m512d r = _mm512_loadu_pd(rsum + s);
     const __mmask8 apart = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(r, r), _CMP_GE_OQ);
@@ -309,16 +344,18 @@ template <bool kRotation>
   // The velocities of the block's pairs, 8 at a time (the last lanes masked).
   for (std::size_t l = 0; l < m; l += 8) {
     // Lanes past m hold indices of an earlier block (or 0): masked off, never dereferenced.
-    const __mmask8 live = static_cast<__mmask8>(m - l >= 8 ? 0xff : (1u << (m - l)) - 1);
+    const std::size_t count = std::min<std::size_t>(8, m - l);
+    const __mmask8 live = static_cast<__mmask8>(count == 8 ? 0xff : (1u << count) - 1);
     const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.i + l));
     const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.j + l));
-    _mm512_storeu_pd(b.dvx + l, gatherDiff(live, vi, vj, g.vx));
-    _mm512_storeu_pd(b.dvy + l, gatherDiff(live, vi, vj, g.vy));
-    _mm512_storeu_pd(b.dvpx + l, gatherDiff(live, vi, vj, g.vpx));
-    _mm512_storeu_pd(b.dvpy + l, gatherDiff(live, vi, vj, g.vpy));
+    const SortedIndices si = sortedIndices(live, vi, b.i[l], b.i[l + count - 1]);
+    _mm512_storeu_pd(b.dvx + l, gatherDiff(si, vj, g.vx));
+    _mm512_storeu_pd(b.dvy + l, gatherDiff(si, vj, g.vy));
+    _mm512_storeu_pd(b.dvpx + l, gatherDiff(si, vj, g.vpx));
+    _mm512_storeu_pd(b.dvpy + l, gatherDiff(si, vj, g.vpy));
     if constexpr (kRotation)
       _mm512_storeu_pd(b.wr + l,
-                       _mm512_add_pd(_mm512_mask_i32gather_pd(zero, live, vi, g.omegaR, 8),
+                       _mm512_add_pd(fetch(si, g.omegaR),
                                      _mm512_mask_i32gather_pd(zero, live, vj, g.omegaR, 8)));
   }
   return m;
