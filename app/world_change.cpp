@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "sim/io/scene_io.h"
+#include "sim/placement.h"
 
 namespace rubble::app {
 namespace {
@@ -20,7 +21,7 @@ bool grainsDiffer(const sim::SceneDef& a, const sim::SceneDef& b) {
 sim::GrainModel rescaled(const sim::GrainModel& m, const sim::SceneDef& scene) {
   sim::GrainModel out;
   for (std::size_t i = 0; i < m.size(); ++i)
-    out.add(m.radius[i], m.large[i] != 0, scene.grains.massScale, scene.grains.inertiaScale);
+    sim::addGrain(out, scene, m.radius[i], m.large[i] != 0);
   return out;
 }
 

@@ -19,6 +19,7 @@ add_library(rubble_sim STATIC
   worker_pool.cpp
   world.cpp
   backends/soft/contact_forces.cpp
+  backends/soft/departure_law.cpp
   backends/soft/isa.cpp
   backends/soft/soft_backend.cpp
 )

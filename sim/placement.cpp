@@ -10,6 +10,16 @@
 
 namespace rubble::sim {
 
+void addGrain(GrainModel& model, const SceneDef& scene, double r, bool isLarge) {
+  const GrainsDef& g = scene.grains;
+  model.add(r, isLarge, g.massScale, g.inertiaScale);
+  if (scene.departure.inertiaRule == "reference" && !std::isinf(g.inertiaScale)) {
+    const double j = g.inertiaScale * g.massScale / 2.0;  // J_i = J* m* R*^2 / 2, R* = 1 (eq. D8)
+    model.inertia.back() = j;
+    model.invInertia.back() = 1.0 / j;
+  }
+}
+
 GrainModel drawGrains(const SceneDef& scene) {
   const GrainsDef& g = scene.grains;
   Rng rng(scene.init.seed);
@@ -19,7 +29,7 @@ GrainModel drawGrains(const SceneDef& scene) {
   for (int i = 0; i < g.nSmall; ++i) drawn.emplace_back(rng.uniform(g.smallMin, g.smallMax), false);
   for (std::size_t i = drawn.size(); i > 1; --i) std::swap(drawn[i - 1], drawn[rng.below(i)]);
   GrainModel model;
-  for (const auto& [r, isLarge] : drawn) model.add(r, isLarge, g.massScale, g.inertiaScale);
+  for (const auto& [r, isLarge] : drawn) addGrain(model, scene, r, isLarge);
   return model;
 }
 

@@ -7,6 +7,10 @@
 
 namespace rubble::sim {
 
+/// Appends a grain of radius r with the scene's m* and J* (GrainModel::add), its inertia by the
+/// scene's departure.inertia_rule: "grain" (the paper, J_i = J* m_i R_i²/2) or "reference"
+/// (J_i = J* m* R*²/2 with R* = 1 m, the same for every grain; docs/FLYWHEELS.md eq. D8).
+void addGrain(GrainModel& model, const SceneDef& scene, double r, bool isLarge);
 /// Draws the radii of the scene's two populations (seeded) and shuffles them into ring order.
 GrainModel drawGrains(const SceneDef& scene);
 /// Places model's grains on rings (in index order, ring 0 = the centre), at rest, centre of

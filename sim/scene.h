@@ -98,6 +98,27 @@ struct DepartureDef {
                                ///< non-viscous damping on rotation only), each half kick of
                                ///< velocity Verlet uses τ_i − α |τ_i| sign ω_i instead of τ_i
                                ///< (docs/FLYWHEELS.md eq. D2); 0 = the paper's law. Soft only.
+  // The contact-law departures (D3-D5) run the portable pair loop of
+  // sim/backends/soft/departure_law.h instead of the paper's vectorised kernels.
+  double tangentialDamping = 0.0;  ///< x ≥ 0: a tangential dashpot γ_t = x γ, F_t = −k_t ξ − γ_t v_t
+                                   ///< capped at μ f_n (docs/FLYWHEELS.md eq. D3); 0 = the paper's
+  double rollingFriction = 0.0;    ///< μ_r ≥ 0: a rolling torque μ_r R_eff f_n against ω_i − ω_j
+                                   ///< (eq. D4); 0 = the paper's law
+  double rollingOmega = 1e-3;      ///< ω_c [rad/s]: below |ω_i − ω_j| = ω_c the rolling torque
+                                   ///< falls linearly to 0 (eq. D4), so a stopped pair stays still
+  bool slideReset = false;         ///< the tangential history ξ set to 0 whenever the contact
+                                   ///< slides, instead of Cundall's |ξ| = μ f_n / k_t (eq. D5)
+  // Departures of the integration (D6, D7) and of the grains (D8).
+  bool spinReset = false;          ///< every ω_i set to 0 at each quake's start, t = N T (eq. D6)
+  double forceDamping = 0.0;       ///< α in [0, 1): local damping of the forces, each half kick
+                                   ///< uses F_i − α |F_i| sign v_i per component (eq. D7; with
+                                   ///< torqueDamping = α: Cundall's local damping of PFC codes)
+  std::string inertiaRule = "grain";  ///< which inertia J* scales (eq. D8): "grain", the paper's
+                                      ///< J_i = J* m_i R_i²/2; "reference", J_i = J* m* R*²/2
+                                      ///< (R* = 1 m) for every grain, J* in the units m* R*²
+
+  /// Some departure of the contact law (D3-D5) is on: the portable pair loop runs.
+  bool contactLaw() const { return tangentialDamping > 0.0 || rollingFriction > 0.0 || slideReset; }
 };
 
 /// Everything a run needs. One scene file = one SceneDef.

@@ -53,6 +53,22 @@ Result<std::unique_ptr<World>> World::build(const SceneDef& scene, GrainModel mo
   if (scene.departure.torqueDamping > 0.0 && scene.backend != "soft")
     return Error{"departure.torque_damping is implemented for the soft backend only (backend '" +
                  scene.backend + "' integrates its own spins)"};
+  {  // the other departures (docs/FLYWHEELS.md D3-D8) live in the soft backend and World too
+    const DepartureDef& d = scene.departure;
+    const char* on = d.tangentialDamping > 0.0 ? "departure.tangential_damping"
+                     : d.rollingFriction > 0.0 ? "departure.rolling_friction"
+                     : d.slideReset            ? "departure.slide_reset"
+                     : d.spinReset             ? "departure.spin_reset"
+                     : d.forceDamping > 0.0    ? "departure.force_damping"
+                     : d.inertiaRule != "grain" ? "departure.inertia_rule"
+                                                : nullptr;
+    if (on && scene.backend != "soft")
+      return Error{std::string(on) + " is implemented for the soft backend only (backend '" +
+                   scene.backend + "' has its own contact law and integrator)"};
+    if (d.inertiaRule != "grain" && d.inertiaRule != "reference")
+      return Error{"departure.inertia_rule must be \"grain\" or \"reference\", not \"" +
+                   d.inertiaRule + "\""};
+  }
   if (!backend) {
     auto made = createBackend(scene);
     if (!made) return made.error();
@@ -226,6 +242,8 @@ StepOutcome World::step() {
     backend_->resetCounters();
     backend_->beginPeriod(model_, state_);
     energyCheckArmed_ = false;
+    if (scene_.departure.spinReset && scene_.quake.duration > 0.0)  // a quake starts: eq. D6
+      std::fill(state_.omega.begin(), state_.omega.end(), 0.0);
   }
   const double t = time();
   if (scene_.rest.detect && stepInPeriod_ % kRestEvery == 0 && atRest()) {  // (2) rest skip

@@ -4,6 +4,7 @@
 
 #include "sim/io/binary_codec.h"
 #include "sim/io/scene_io.h"
+#include "sim/placement.h"
 #include "sim/state_hash.h"
 
 namespace rubble::sim {
@@ -97,7 +98,7 @@ Result<Checkpoint> decodeCheckpoint(const std::string& bytes, const std::string&
   if (!r.getArray(radius, n) || !r.getArray(large, n)) return bad("is truncated");
   GrainModel model;
   for (std::size_t i = 0; i < n; ++i)
-    model.add(radius[i], large[i] != 0, scene->grains.massScale, scene->grains.inertiaScale);
+    addGrain(model, *scene, radius[i], large[i] != 0);
   for (auto* v : stateArrays(state.grains))
     if (!r.getArray(*v, n)) return bad("is truncated");
   std::uint64_t contacts = 0;

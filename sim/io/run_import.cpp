@@ -12,6 +12,7 @@
 #include "sim/io/series_csv.h"
 #include "sim/io/trajectory.h"
 #include "sim/observables.h"
+#include "sim/placement.h"
 #include "sim/world.h"
 
 namespace rubble::sim {
@@ -70,8 +71,7 @@ Status importRun(const SceneDef& scene, const ImportSource& src, const std::stri
                  std::to_string((*world)->model().size()) + " (wrong --scene?)"};
   GrainModel model;
   for (std::size_t i = 0; i < n; ++i)
-    model.add(src.frames.front().radius[i], src.frames.front().large[i] != 0,
-              scene.grains.massScale, scene.grains.inertiaScale);
+    addGrain(model, scene, src.frames.front().radius[i], src.frames.front().large[i] != 0);
   const std::int64_t S = (*world)->stepsPerPeriod();
   const double dt = (*world)->dt();
 

@@ -91,6 +91,32 @@ const Param kParams[] = {
      "local torque damping alpha, J dw/dt = tau - alpha abs(tau) sign(w); a departure from the paper "
      "(docs/FLYWHEELS.md)",
      RUBBLE_REF(departure.torqueDamping)},
+    {"departure.tangential_damping", ParamKind::Double, 0, 1e3, "",
+     "tangential dashpot gamma_t = x gamma, F_t = -k_t xi - gamma_t v_t capped at mu f_n; a "
+     "departure from the paper (docs/FLYWHEELS.md D3)",
+     RUBBLE_REF(departure.tangentialDamping)},
+    {"departure.rolling_friction", ParamKind::Double, 0, 10, "",
+     "rolling resistance mu_r, a torque mu_r R_eff f_n against w_i - w_j; a departure from the "
+     "paper (docs/FLYWHEELS.md D4)",
+     RUBBLE_REF(departure.rollingFriction)},
+    {"departure.rolling_omega", ParamKind::Double, 1e-9, 1e3, "rad/s",
+     "below this relative spin the rolling torque falls linearly to 0 (D4)",
+     RUBBLE_REF(departure.rollingOmega)},
+    {"departure.slide_reset", ParamKind::Bool, 0, 1, "",
+     "tangential history xi set to 0 whenever a contact slides, not Cundall's mu f_n / k_t; a "
+     "departure from the paper (docs/FLYWHEELS.md D5)",
+     RUBBLE_REF(departure.slideReset)},
+    {"departure.spin_reset", ParamKind::Bool, 0, 1, "",
+     "every spin set to 0 at each quake's start; a departure from the paper (docs/FLYWHEELS.md D6)",
+     RUBBLE_REF(departure.spinReset)},
+    {"departure.force_damping", ParamKind::Double, 0, 0.99, "",
+     "local force damping alpha, m dv/dt = F - alpha abs(F) sign(v) per component; a departure "
+     "from the paper (docs/FLYWHEELS.md D7)",
+     RUBBLE_REF(departure.forceDamping)},
+    {"departure.inertia_rule", ParamKind::String, 0, 0, "",
+     "what J* scales: grain = J* m_i R_i^2 / 2 (paper), reference = J* m* / 2 for every grain; "
+     "reference is a departure (docs/FLYWHEELS.md D8)",
+     RUBBLE_REF(departure.inertiaRule), "grain|reference"},
 
     {"box2d.dt", ParamKind::Double, 1e-6, 0.1, "s", "Box2D time step; rigid contacts",
      RUBBLE_REF(box2d.dt)},

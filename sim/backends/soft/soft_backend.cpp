@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "sim/backends/soft/departure_law.h"
 #include "sim/backends/soft/verlet.h"
 #include "sim/central_field.h"
 #include "sim/step_profile.h"
@@ -22,6 +23,9 @@ SoftBackend::SoftBackend(const SceneDef& scene) {
   dt_ = scene.dt;
   threadsWanted_ = scene.soft.threads;
   torqueDamping_ = scene.departure.torqueDamping;
+  forceDamping_ = scene.departure.forceDamping;
+  departureLaw_ = std::make_unique<DepartureLaw>(departureLaw(scene));
+  portableLaw_ = scene.departure.contactLaw();
 }
 
 SoftBackend::~SoftBackend() = default;
@@ -48,7 +52,7 @@ void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
   const GrainArrays g = grains(model, state);
   for (Part& part : parts_) {
     part.totals = totals_;
-    kernel_(params_, view, part.view, g, 0.0, part.totals, part.scratch);
+    pairLoop(part, view, g, 0.0);
   }
   combineTotals();
 }
@@ -66,6 +70,10 @@ void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   uw_ = state.omega;
   uwr_.resize(n);
   if (torqueDamping_ > 0.0) dtq_.resize(n);
+  if (forceDamping_ > 0.0) {
+    dfx_.resize(n);
+    dfy_.resize(n);
+  }
   for (std::size_t i = 0; i < n; ++i) uwr_[i] = state.omega[i] * model.radius[i];
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
@@ -96,6 +104,20 @@ const double* SoftBackend::margins(const double* vx, const double* vy, std::size
 void SoftBackend::useIsa(Isa isa) {
   isa_ = isaSupported(isa) ? isa : Isa::kSse2;
   kernel_ = contactKernel(attractive_, rotation_, trackSliding_, isa_);
+}
+
+void SoftBackend::usePortableLaw(bool on) {
+  portableLaw_ = on || departureLaw_->gammaT > 0.0 || departureLaw_->muR > 0.0 ||
+                 departureLaw_->slideReset;
+}
+
+// The one dispatch between the paper's kernels and the departures' portable pair loop.
+void SoftBackend::pairLoop(Part& part, const PairArrays& view, const GrainArrays& g, double dt) {
+  if (portableLaw_)
+    departureForces(params_, *departureLaw_, attractive_, rotation_, view, part.view, g, dt,
+                    part.totals);
+  else
+    kernel_(params_, view, part.view, g, dt, part.totals, part.scratch);
 }
 
 void SoftBackend::useThreads(int threads) {
@@ -244,6 +266,12 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
   if (torqueDamping_ > 0.0)  // eq. D2 on τ(t) with ω(t), in place: the kick zeroes τ after use
     dampTorques(end - begin, torqueDamping_, s.omega.data() + begin, s.torque.data() + begin,
                 s.torque.data() + begin);
+  if (forceDamping_ > 0.0) {  // eq. D7 on F(t) with v(t), in place: the sweep replaces F after use
+    dampForces(end - begin, forceDamping_, s.vx.data() + begin, s.fx.data() + begin,
+               s.fx.data() + begin);
+    dampForces(end - begin, forceDamping_, s.vy.data() + begin, s.fy.data() + begin,
+               s.fy.data() + begin);
+  }
   if (in.drag > 0.0) {
     part.stale = kickDriftFieldDrag(
         end - begin, in.dt, in.fieldEnd, in.drag, lim2, im, ij, mass,
@@ -279,7 +307,7 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
   Part& part = parts_[static_cast<std::size_t>(p)];
   const auto t0 = std::chrono::steady_clock::now();
   part.totals = totals_;
-  kernel_(params_, pairs(), part.view, grains(model, s), in.dt, part.totals, part.scratch);
+  pairLoop(part, pairs(), grains(model, s), in.dt);
   const auto t1 = std::chrono::steady_clock::now();
   const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
   // eq. D2 on τ(t + dt) with the half-step ω, into a copy: s.torque keeps the contacts' torque
@@ -289,12 +317,20 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
     dampTorques(end - begin, torqueDamping_, uw_.data() + begin, torque, dtq_.data() + begin);
     torque = dtq_.data() + begin;
   }
+  const double* forceX = s.fx.data() + begin;  // eq. D7 likewise, with the half-step velocity
+  const double* forceY = s.fy.data() + begin;
+  if (forceDamping_ > 0.0) {
+    dampForces(end - begin, forceDamping_, ux_.data() + begin, forceX, dfx_.data() + begin);
+    dampForces(end - begin, forceDamping_, uy_.data() + begin, forceY, dfy_.data() + begin);
+    forceX = dfx_.data() + begin;
+    forceY = dfy_.data() + begin;
+  }
   const Kick a{end - begin,
                0.5 * in.dt,
                model.invMass.data() + begin,
                model.invInertia.data() + begin,
-               s.fx.data() + begin,
-               s.fy.data() + begin,
+               forceX,
+               forceY,
                torque,
                ux_.data() + begin,
                uy_.data() + begin,

@@ -15,6 +15,8 @@
 
 namespace rubble::sim::soft {
 
+struct DepartureLaw;
+
 class SoftBackend final : public Backend {
  public:
   explicit SoftBackend(const SceneDef& scene);
@@ -37,6 +39,10 @@ class SoftBackend final : public Backend {
   /// default is the widest the CPU has; every choice gives the same bits (tests, benchmarks).
   void useIsa(Isa isa);
   Isa isa() const { return isa_; }
+  /// Runs the portable pair loop of departure_law.h even when no contact-law departure is on
+  /// (tests: with every departure at 0 it gives the paper's kernels' bits). A scene with a
+  /// contact-law departure always runs it.
+  void usePortableLaw(bool on);
   /// Steps in `threads` parts (0 = automatic, resolveThreads); the same bits for any number.
   void useThreads(int threads);
   /// Parts the steps run in.
@@ -78,6 +84,8 @@ class SoftBackend final : public Backend {
   void openPart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
   /// Stages (3) and (4) of a step for part p.
   void closePart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
+  /// The pair loop of part p: the paper's kernel_, or departureForces (departure_law.h).
+  void pairLoop(Part& part, const PairArrays& view, const GrainArrays& g, double dt);
   /// Adds the parts' statistics to totals_, in part order.
   void combineTotals();
 
@@ -92,6 +100,9 @@ class SoftBackend final : public Backend {
   Isa isa_ = bestIsa();
   int threadsWanted_ = 1;  // soft.threads (0 = automatic)
   double torqueDamping_ = 0.0;  // departure.torque_damping α (0: the paper's law, never read)
+  double forceDamping_ = 0.0;   // departure.force_damping α (likewise)
+  std::unique_ptr<DepartureLaw> departureLaw_;  // departure.tangential_damping, rolling_*, ...
+  bool portableLaw_ = false;  // run departureForces instead of kernel_ (a contact-law departure)
   ContactKernel kernel_ = nullptr;
   NeighborList list_;
   ContactTotals totals_;
@@ -101,6 +112,7 @@ class SoftBackend final : public Backend {
   std::vector<double> ux_, uy_, uw_;  // half-step velocities v(t+dt/2) [m/s], ω [rad/s]; n
   std::vector<double> uwr_;           // half-step ω R [m/s]; length n
   std::vector<double> dtq_;           // damped torques of the closing kick (α > 0 only); n
+  std::vector<double> dfx_, dfy_;     // damped forces of the closing kick (force damping); n
   std::vector<double> margin_;        // the margins of the next build [m]; n
   std::vector<double> radiusSum_, invRadiusMax_;  // pair constants; length: listed pairs
   std::vector<Part> parts_;                       // one per thread
