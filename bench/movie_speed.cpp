@@ -2,19 +2,21 @@
 // side in one run (docs/PERFORMANCE.md, "Movies"):
 //   1. planning (one view fitted over every frame: record heads only), decoding the trajectory
 //      frames, rendering them at 1080p (figure + OSMesa), RGBA → YUV 4:2:0 by libswscale and by
-//      render/yuv.h, each stage alone over STORED frames held in memory;
+//      render/yuv.h (its SSE2 and, where the CPU has it, AVX2 kernel), each stage alone over
+//      STORED frames held in memory;
 //   2. encoding alone those STORED frames for each setting: wall, all threads' CPU, bytes per
-//      frame, and the pictures' fidelity (PSNR over R, G, B of the decoded movie against the
-//      rendered frames, and against the first setting's decoded movie);
+//      frame, and the pictures' fidelity: PSNR over R, G, B of the decoded movie against the
+//      rendered frames (mean and worst frame) and against the first setting's decoded movie,
+//      and SSIM against the rendered frames (mean over R, G, B and frames, and worst frame);
 //   3. `rubble movie` end to end (render::writeMovie, what the command calls) over FRAMES frames
 //      for each setting: frames/s of output.
 //
 //   build/bench/movie_speed RUN FRAMES [STORED] [SETTING,SETTING,...]
 // RUN: a run directory with one frame per quake (e.g. of the reference scene); FRAMES: frames of
 // the end-to-end movie (quakes from the first recorded); STORED (default 60): frames held for
-// stages 1-2 (8.3 MB each at 1080p). SETTING: PRESET[/THREADS][/sws][/crfN][/K=V:K=V] (x264
-// preset, encoder threads, 0 = x264's choice; "sws" converts with libswscale; CRF, default 20;
-// x264-params), default
+// stages 1-2 (8.3 MB each at 1080p). SETTING: PRESET[/THREADS][/sws][/crfN][/tune=T][/K=V:K=V]
+// (x264 preset, encoder threads, 0 = x264's choice; "sws" converts with libswscale; CRF, default
+// 20; x264 tune; x264-params), default
 // veryfast/0/sws,veryfast,superfast,ultrafast.
 // With MOVIE_SPEED_PNG=DIR set, the middle held frame is written there as rendered
 // (source.png) and as each setting's movie shows it (setting name with '/' as '_').
@@ -65,10 +67,12 @@ struct Setting {
   int threads = 0;
   bool swscale = false;
   int crf = 20;
+  std::string tune;
   std::string params;
   std::string name() const {
     return preset + "/" + std::to_string(threads) + (swscale ? "/sws" : "") +
-           (crf != 20 ? "/crf" + std::to_string(crf) : "") + (params.empty() ? "" : "/" + params);
+           (crf != 20 ? "/crf" + std::to_string(crf) : "") + (tune.empty() ? "" : "/tune=" + tune) +
+           (params.empty() ? "" : "/" + params);
   }
 };
 
@@ -85,6 +89,7 @@ std::vector<Setting> parseSettings(const std::string& text) {
       if (k == 0) s.preset = part;
       else if (part == "sws") s.swscale = true;
       else if (part.rfind("crf", 0) == 0) s.crf = std::atoi(part.c_str() + 3);
+      else if (part.rfind("tune=", 0) == 0) s.tune = part.substr(5);
       else if (part.find('=') != std::string::npos) s.params = part;
       else s.threads = std::atoi(part.c_str());
       ++k;
@@ -103,6 +108,58 @@ double mse(const render::Image& a, const render::Image& b) {
       sum += d * d;
     }
   return sum / (3.0 * static_cast<double>(a.rgba.size() / 4));
+}
+
+// Structural similarity (Wang, Bovik, Sheikh & Simoncelli 2004, IEEE Trans. Image Process. 13,
+// 600, eq. 13, with C1 = (0.01 L)^2, C2 = (0.03 L)^2, L = 255) of each of R, G, B over 8 x 8
+// windows on a 4-pixel grid (as x264's and libavfilter's ssim: plain window means in place of
+// the paper's Gaussian weights, variances over the 64 pixels), averaged over windows and the
+// three channels.
+double ssim(const render::Image& a, const render::Image& b) {
+  const int bw = a.width / 4, bh = a.height / 4;  // 4 x 4 blocks
+  struct Sums {
+    double sa, sb, ss, sab;
+  };
+  std::vector<Sums> blocks(static_cast<std::size_t>(bw) * bh);
+  const double c1 = (0.01 * 255) * (0.01 * 255), c2 = (0.03 * 255) * (0.03 * 255);
+  double total = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    for (int by = 0; by < bh; ++by)
+      for (int bx = 0; bx < bw; ++bx) {
+        long sa = 0, sb = 0, ss = 0, sab = 0;
+        for (int y = 4 * by; y < 4 * by + 4; ++y)
+          for (int x = 4 * bx; x < 4 * bx + 4; ++x) {
+            const std::size_t i = (static_cast<std::size_t>(y) * a.width + x) * 4 + c;
+            const long va = a.rgba[i], vb = b.rgba[i];
+            sa += va;
+            sb += vb;
+            ss += va * va + vb * vb;
+            sab += va * vb;
+          }
+        blocks[static_cast<std::size_t>(by) * bw + bx] = {double(sa), double(sb), double(ss),
+                                                          double(sab)};
+      }
+    double sum = 0.0;
+    for (int by = 0; by + 1 < bh; ++by)
+      for (int bx = 0; bx + 1 < bw; ++bx) {
+        Sums w{0, 0, 0, 0};
+        for (int dy = 0; dy < 2; ++dy)
+          for (int dx = 0; dx < 2; ++dx) {
+            const Sums& q = blocks[static_cast<std::size_t>(by + dy) * bw + bx + dx];
+            w.sa += q.sa;
+            w.sb += q.sb;
+            w.ss += q.ss;
+            w.sab += q.sab;
+          }
+        // means, and variances and covariance over the window's 64 pixels (N - 1, as eqs. 14-16)
+        const double n = 64.0, ma = w.sa / n, mb = w.sb / n;
+        const double vars = (w.ss - n * (ma * ma + mb * mb)) / (n - 1.0);
+        const double cov = (w.sab - n * ma * mb) / (n - 1.0);
+        sum += (2.0 * ma * mb + c1) * (2.0 * cov + c2) / ((ma * ma + mb * mb + c1) * (vars + c2));
+      }
+    total += sum / (static_cast<double>(bw - 1) * (bh - 1));
+  }
+  return total / 3.0;
 }
 
 double psnr(double meanSquare) {
@@ -194,16 +251,23 @@ int main(int argc, char** argv) {
   std::printf("%-34s %10.3f %10.3f\n", "RGBA->YUV libswscale (bilinear)", 1e3 * swsTimer.wall() / n,
               1e3 * swsTimer.cpu() / n);
   sws_freeContext(sws);
-  Timer yuvTimer;
-  for (const render::Image& im : images)
-    render::rgbaToYuv420(im, {planes[0], planes[1], planes[2], strides[0], strides[1], strides[2]});
-  std::printf("%-34s %10.3f %10.3f\n", "RGBA->YUV render/yuv.h", 1e3 * yuvTimer.wall() / n,
-              1e3 * yuvTimer.cpu() / n);
+  for (render::YuvKernel kernel : {render::YuvKernel::sse2, render::YuvKernel::avx2}) {
+    if (!render::yuvKernelAvailable(kernel)) continue;
+    Timer yuvTimer;
+    for (const render::Image& im : images)
+      render::rgbaToYuv420(im, {planes[0], planes[1], planes[2], strides[0], strides[1], strides[2]},
+                           kernel);
+    std::printf("%-34s %10.3f %10.3f%s\n",
+                kernel == render::YuvKernel::sse2 ? "RGBA->YUV render/yuv.h SSE2"
+                                                  : "RGBA->YUV render/yuv.h AVX2",
+                1e3 * yuvTimer.wall() / n, 1e3 * yuvTimer.cpu() / n,
+                kernel == render::yuvKernelChosen() ? "  (the movie's)" : "");
+  }
 
   // 2. Encoding alone, and fidelity.
   std::printf("\nencode %zu held frames (conversion included)\n", stored);
-  std::printf("%-24s %9s %9s %8s %9s %11s %11s %11s\n", "setting", "wall ms", "CPU ms", "fps",
-              "kB/frame", "PSNR src", "min PSNR", "PSNR vs 1st");
+  std::printf("%-24s %9s %9s %8s %9s %9s %9s %9s %8s %8s\n", "setting", "wall ms", "CPU ms",
+              "fps", "kB/frame", "PSNR src", "min PSNR", "vs 1st", "SSIM", "min SSIM");
   std::vector<render::Image> first;
   const char* pngDir = std::getenv("MOVIE_SPEED_PNG");
   const std::size_t shown = stored / 2;
@@ -222,6 +286,7 @@ int main(int argc, char** argv) {
     o.threads = st.threads;
     o.swscale = st.swscale;
     o.crf = st.crf;
+    o.tune = st.tune;
     o.params = st.params;
     Timer t;
     auto movie = render::MovieWriter::open(path, o);
@@ -230,12 +295,15 @@ int main(int argc, char** argv) {
       if (sim::Status s = (*movie)->addFrame(im); !s) return die(s.error().message);
     if (sim::Status s = (*movie)->finish(); !s) return die(s.error().message);
     const double wall = t.wall(), cpu = t.cpu();
-    double sumSrc = 0.0, minSrc = 1e9, sumFirst = 0.0;
+    double sumSrc = 0.0, minSrc = 1e9, sumFirst = 0.0, sumSsim = 0.0, minSsim = 1.0;
     auto info = render::readMovie(path, [&](std::int64_t k, const render::Image& im) {
       if (static_cast<std::size_t>(k) >= stored) return false;
       const double p = psnr(mse(im, images[static_cast<std::size_t>(k)]));
       sumSrc += p;
       minSrc = std::min(minSrc, p);
+      const double q = ssim(im, images[static_cast<std::size_t>(k)]);
+      sumSsim += q;
+      minSsim = std::min(minSsim, q);
       if (pngDir && static_cast<std::size_t>(k) == shown) render::writePng(pngName(st.name()), im);
       if (v == 0) first.push_back(im);
       else sumFirst += psnr(mse(im, first[static_cast<std::size_t>(k)]));
@@ -244,10 +312,11 @@ int main(int argc, char** argv) {
     if (!info) return die(info.error().message);
     if (static_cast<std::size_t>(info->frames) != stored)
       return die(path + ": " + std::to_string(info->frames) + " frames decoded");
-    std::printf("%-24s %9.2f %9.2f %8.1f %9.1f %11.2f %11.2f %11s\n", st.name().c_str(),
+    std::printf("%-24s %9.2f %9.2f %8.1f %9.1f %9.2f %9.2f %9s %8.5f %8.5f\n", st.name().c_str(),
                 1e3 * wall / n, 1e3 * cpu / n, n / wall,
                 static_cast<double>(info->bytes) / 1e3 / n, sumSrc / n, minSrc,
-                v == 0 ? "-" : std::to_string(sumFirst / n).substr(0, 6).c_str());
+                v == 0 ? "-" : std::to_string(sumFirst / n).substr(0, 6).c_str(), sumSsim / n,
+                minSsim);
     std::filesystem::remove(path);
   }
   images.clear();
@@ -265,6 +334,7 @@ int main(int argc, char** argv) {
     out.encoder.threads = st.threads;
     out.encoder.swscale = st.swscale;
     out.encoder.crf = st.crf;
+    out.encoder.tune = st.tune;
     out.encoder.params = st.params;
     Timer t;
     if (sim::Status s = render::writeMovie(*plan, out); !s) return die(s.error().message);

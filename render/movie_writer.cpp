@@ -125,6 +125,8 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
   if (av.format->oformat->flags & AVFMT_GLOBALHEADER)
     av.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   av_opt_set(av.codec->priv_data, "preset", o.preset.c_str(), 0);
+  if (!o.tune.empty() && av_opt_set(av.codec->priv_data, "tune", o.tune.c_str(), 0) < 0)
+    return sim::Error{"movie tune '" + o.tune + "': '" + o.encoder + "' takes no tune"};
   av_opt_set(av.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
   if (o.threads < 0)
     return sim::Error{"movie encoder threads " + std::to_string(o.threads) + ": 0 (auto) or more"};

@@ -33,6 +33,9 @@ struct MovieOptions {
   /// closest to the rendered frames (no psychovisual tuning), in files 2.6× veryfast's
   /// (docs/PERFORMANCE.md, "Movies").
   std::string preset = "ultrafast";
+  /// x264 tune (film, animation, grain, stillimage, psnr, ssim, fastdecode, zerolatency, or
+  /// several joined by ','); empty: none.
+  std::string tune;
   std::string encoder = "libx264";  ///< libavcodec encoder name
   int threads = 0;                  ///< encoder threads (0: the encoder's choice)
   /// Extra libx264 settings "key=value:…" (`rubble movie --x264-params`, bench/movie_speed).

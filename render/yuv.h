@@ -17,11 +17,22 @@ struct YuvPlanes {
   int yStride = 0, uStride = 0, vStride = 0;  ///< bytes per row of each plane
 };
 
-/// Converts `image` (even width and height; alpha ignored) into `out`.
+/// The instructions the conversion runs on. Every kernel gives the same bytes (the same integer
+/// arithmetic, wider registers; tests/render/yuv_test.cpp compares them); automatic takes AVX2
+/// when the CPU has it (asked once at run time), SSE2 (part of x86-64) otherwise.
+enum class YuvKernel { automatic, sse2, avx2 };
+/// Whether this CPU runs `kernel` (automatic and sse2 always).
+bool yuvKernelAvailable(YuvKernel kernel);
+/// The kernel automatic stands for on this CPU.
+YuvKernel yuvKernelChosen();
+
+/// Converts `image` (even width and height; alpha ignored) into `out` with `kernel`, which must
+/// be available.
 /// Y' = 16 + 219 (Kr R + (1 − Kr − Kb) G + Kb B), Cb = 128 + 224 (B − Y)/(2 (1 − Kb)),
 /// Cr = 128 + 224 (R − Y)/(2 (1 − Kr)) with Kr = 0.2126, Kb = 0.0722 (ITU-R BT.709-6, Table 3,
 /// items 3.2–3.3, and the 8-bit quantisation of item 3.4), R, G, B in [0, 1] of the stored
 /// (gamma-encoded) values; each chroma sample from the mean R, G, B of its 2 × 2 block.
-void rgbaToYuv420(const Image& image, const YuvPlanes& out);
+void rgbaToYuv420(const Image& image, const YuvPlanes& out,
+                  YuvKernel kernel = YuvKernel::automatic);
 
 }  // namespace rubble::render

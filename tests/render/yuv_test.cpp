@@ -86,5 +86,55 @@ TEST(Yuv, EveryPixelWithinOneCodeOfTheStandard) {
     }
 }
 
+// The AVX2 kernel against the SSE2 one, byte for byte: every even width from 2 to 132 (the
+// 32-pixel AVX2 blocks, the 16-pixel SSE2 step and the one-by-one tail in every combination,
+// chroma likewise with 16, 8 and 1), random pixels, planes with padded rows whose padding
+// must stay untouched, and one random 1080p frame.
+TEST(Yuv, Avx2GivesTheSse2Bytes) {
+  if (!yuvKernelAvailable(YuvKernel::avx2)) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 bits(11);
+  auto compare = [&](int w, int h) {
+    Image im;
+    im.resize(w, h);
+    for (std::uint8_t& b : im.rgba) b = static_cast<std::uint8_t>(bits());
+    const int pad = 7;  // odd padding: rows start unaligned
+    const int ys = w + pad, cs = w / 2 + pad;
+    std::vector<std::uint8_t> out[2][3];
+    for (int k = 0; k < 2; ++k) {
+      out[k][0].assign(static_cast<std::size_t>(ys) * h, 0xA5);
+      out[k][1].assign(static_cast<std::size_t>(cs) * (h / 2), 0xA5);
+      out[k][2].assign(static_cast<std::size_t>(cs) * (h / 2), 0xA5);
+      rgbaToYuv420(im, {out[k][0].data(), out[k][1].data(), out[k][2].data(), ys, cs, cs},
+                   k == 0 ? YuvKernel::sse2 : YuvKernel::avx2);
+    }
+    for (int plane = 0; plane < 3; ++plane) {
+      EXPECT_TRUE(out[0][plane] == out[1][plane]) << w << "x" << h << " plane " << plane;
+      const int stride = plane == 0 ? ys : cs, used = plane == 0 ? w : w / 2;
+      for (std::size_t i = 0; i < out[1][plane].size(); ++i)
+        if (static_cast<int>(i % static_cast<std::size_t>(stride)) >= used) {
+          ASSERT_EQ(out[1][plane][i], 0xA5) << w << "x" << h << " plane " << plane << " byte " << i;
+        }
+    }
+  };
+  for (int w = 2; w <= 132; w += 2) compare(w, 6);
+  compare(1920, 1080);
+}
+
+TEST(Yuv, AutomaticIsTheChosenKernel) {
+  const YuvKernel chosen = yuvKernelChosen();
+  EXPECT_NE(chosen, YuvKernel::automatic);
+  EXPECT_TRUE(yuvKernelAvailable(chosen));
+  EXPECT_EQ(chosen == YuvKernel::avx2, yuvKernelAvailable(YuvKernel::avx2));
+  // automatic gives the chosen kernel's bytes
+  Image im;
+  im.resize(64, 4);
+  std::mt19937 bits(3);
+  for (std::uint8_t& b : im.rgba) b = static_cast<std::uint8_t>(bits());
+  Planes a(64, 4), b(64, 4);
+  rgbaToYuv420(im, a.view());
+  rgbaToYuv420(im, b.view(), chosen);
+  EXPECT_TRUE(a.y == b.y && a.u == b.u && a.v == b.v);
+}
+
 }  // namespace
 }  // namespace rubble::render
