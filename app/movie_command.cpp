@@ -1,5 +1,6 @@
 // rubble movie RUN [RUN …] --out lobes.mp4 [--fps 30] [--from Q --to Q] [--every K]
-//              [--size 1920x1080] [--frames-dir DIR] [--x264-params K=V:…] [look options]
+//              [--size 1920x1080] [--frames-dir DIR] [--qp N | --crf N] [--preset P] [--tune T]
+//              [--x264-params K=V:…] [look options]
 // Every recorded frame of quakes FROM..TO, one movie frame each, as H.264 MP4 or a numbered PNG
 // sequence (render/pictures.h); several runs play side by side, frames matched by their clock.
 
@@ -18,10 +19,11 @@ struct MovieArgs {
   std::vector<std::string> runs;
   std::string out, framesDir, size;
   std::optional<int> fps;  // none: render::heldFrameRate of the frame count
-  int crf = 20, pngLevel = 1;
+  std::optional<int> crf, qp;  // none: the encoder's default (render::MovieOptions)
+  int pngLevel = 1;
   long long every = 1;
   std::optional<long long> from, to;
-  std::string preset = "ultrafast", encoder = "libx264", x264Params;
+  std::string preset = "ultrafast", encoder = "libx264", tune, x264Params;
   LookArgs look;
 };
 
@@ -34,6 +36,9 @@ bool parseSize(const std::string& text, int& w, int& h) {
 }
 
 int execute(const MovieArgs& a) {
+  if (a.crf && a.qp)
+    return fail("movie", "give --crf N or --qp N, not both (two kinds of rate control)",
+                kExitUsage);
   if (a.out.empty() == a.framesDir.empty())
     return fail("movie", "give --out FILE.mp4 or --frames-dir DIR (a PNG sequence), not both",
                 kExitUsage);
@@ -56,7 +61,13 @@ int execute(const MovieArgs& a) {
   output.framesDir = a.framesDir;
   const int fps = a.fps.value_or(render::heldFrameRate(plan->frameCount()));
   output.encoder.fps = fps;
-  output.encoder.crf = a.crf;
+  if (a.crf) {
+    output.encoder.crf = *a.crf;
+  } else if (a.qp) {
+    output.encoder.crf = -1;
+    output.encoder.qp = *a.qp;
+  }
+  output.encoder.tune = a.tune;
   output.encoder.preset = a.preset;
   output.encoder.encoder = a.encoder;
   output.encoder.params = a.x264Params;
@@ -100,11 +111,14 @@ Action defineMovie(CLI::App& app) {
   app.add_option("--every", a->every, "use every K-th frame (default 1)")
       ->check(wholeIn(1LL, 1000000LL));
   app.add_option("--size", a->size, "frame size WxH, even (default 1920x1080)");
-  app.add_option("--crf", a->crf, "x264 quality, 0 lossless .. 51 (default 20)")
+  app.add_option("--crf", a->crf, "x264 constant rate factor 0 (lossless) .. 51, instead of --qp")
+      ->check(wholeIn(0, 51));
+  app.add_option("--qp", a->qp, "x264 constant quantiser 0 (lossless) .. 51 (default 22)")
       ->check(wholeIn(0, 51));
   app.add_option("--preset", a->preset,
                  "x264 speed preset (default ultrafast: >= 60 frames/s at 1080p on 2 cores, "
                  "closest to the rendered frames; veryfast: files 2.6x smaller, 0.65x the speed)");
+  app.add_option("--tune", a->tune, "x264 tune, e.g. animation (default none)");
   app.add_option("--encoder", a->encoder, "libavcodec encoder (default libx264)");
   app.add_option("--x264-params", a->x264Params,
                  "extra libx264 settings key=value:key=value (e.g. keyint=60); a setting x264 "

@@ -14,9 +14,10 @@
 //   build/bench/movie_speed RUN FRAMES [STORED] [SETTING,SETTING,...]
 // RUN: a run directory with one frame per quake (e.g. of the reference scene); FRAMES: frames of
 // the end-to-end movie (quakes from the first recorded); STORED (default 60): frames held for
-// stages 1-2 (8.3 MB each at 1080p). SETTING: PRESET[/THREADS][/sws][/crfN][/tune=T][/K=V:K=V]
-// (x264 preset, encoder threads, 0 = x264's choice; "sws" converts with libswscale; CRF, default
-// 20; x264 tune; x264-params), default
+// stages 1-2 (8.3 MB each at 1080p). SETTING:
+// PRESET[/THREADS][/sws][/crfN|/qpN][/tune=T][/K=V:K=V] (x264 preset, encoder threads, 0 =
+// x264's choice; "sws" converts with libswscale; CRF N or constant quantiser N, default CRF 20;
+// x264 tune; x264-params), default
 // veryfast/0/sws,veryfast,superfast,ultrafast.
 // With MOVIE_SPEED_PNG=DIR set, the middle held frame is written there as rendered
 // (source.png) and as each setting's movie shows it (setting name with '/' as '_').
@@ -67,11 +68,13 @@ struct Setting {
   int threads = 0;
   bool swscale = false;
   int crf = 20;
+  int qp = -1;  // with crf -1: constant quantiser
   std::string tune;
   std::string params;
   std::string name() const {
     return preset + "/" + std::to_string(threads) + (swscale ? "/sws" : "") +
-           (crf != 20 ? "/crf" + std::to_string(crf) : "") + (tune.empty() ? "" : "/tune=" + tune) +
+           (crf >= 0 && crf != 20 ? "/crf" + std::to_string(crf) : "") +
+           (crf < 0 ? "/qp" + std::to_string(qp) : "") + (tune.empty() ? "" : "/tune=" + tune) +
            (params.empty() ? "" : "/" + params);
   }
 };
@@ -90,6 +93,10 @@ std::vector<Setting> parseSettings(const std::string& text) {
       else if (part == "sws") s.swscale = true;
       else if (part.rfind("crf", 0) == 0) s.crf = std::atoi(part.c_str() + 3);
       else if (part.rfind("tune=", 0) == 0) s.tune = part.substr(5);
+      else if (part.rfind("qp", 0) == 0 && part.find('=') == std::string::npos) {
+        s.qp = std::atoi(part.c_str() + 2);
+        s.crf = -1;
+      }
       else if (part.find('=') != std::string::npos) s.params = part;
       else s.threads = std::atoi(part.c_str());
       ++k;
@@ -286,6 +293,7 @@ int main(int argc, char** argv) {
     o.threads = st.threads;
     o.swscale = st.swscale;
     o.crf = st.crf;
+    o.qp = st.qp;
     o.tune = st.tune;
     o.params = st.params;
     Timer t;
@@ -334,6 +342,7 @@ int main(int argc, char** argv) {
     out.encoder.threads = st.threads;
     out.encoder.swscale = st.swscale;
     out.encoder.crf = st.crf;
+    out.encoder.qp = st.qp;
     out.encoder.tune = st.tune;
     out.encoder.params = st.params;
     Timer t;

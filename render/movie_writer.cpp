@@ -127,7 +127,13 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
   av_opt_set(av.codec->priv_data, "preset", o.preset.c_str(), 0);
   if (!o.tune.empty() && av_opt_set(av.codec->priv_data, "tune", o.tune.c_str(), 0) < 0)
     return sim::Error{"movie tune '" + o.tune + "': '" + o.encoder + "' takes no tune"};
-  av_opt_set(av.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
+  if (o.crf > 51 || o.qp > 51 || (o.crf < 0 && o.qp < 0))
+    return sim::Error{"movie quality crf " + std::to_string(o.crf) + ", qp " +
+                      std::to_string(o.qp) + ": give crf 0..51 or (crf < 0) qp 0..51"};
+  if (o.crf >= 0)
+    av_opt_set(av.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0);
+  else
+    av_opt_set(av.codec->priv_data, "qp", std::to_string(o.qp).c_str(), 0);
   if (o.threads < 0)
     return sim::Error{"movie encoder threads " + std::to_string(o.threads) + ": 0 (auto) or more"};
   av.codec->thread_count = o.threads;
@@ -143,6 +149,13 @@ sim::Result<std::unique_ptr<MovieWriter>> MovieWriter::open(const std::string& p
   tWarnings = &warnings;
   err = avcodec_open2(av.codec, encoder, nullptr);
   tWarnings = nullptr;
+  for (const std::string& w : warnings)
+    if (err < 0 && w.find("Error setting preset/tune") != std::string::npos)
+      return sim::Error{"x264 has no preset '" + o.preset + "'" +
+                        (o.tune.empty() ? "" : " or no tune '" + o.tune + "'") +
+                        " (presets ultrafast superfast veryfast faster fast medium slow slower "
+                        "veryslow placebo; tunes film animation grain stillimage psnr ssim "
+                        "fastdecode zerolatency)"};
   if (err < 0)
     return sim::Error{"cannot open encoder '" + o.encoder + "' for " + std::to_string(o.width) +
                       "x" + std::to_string(o.height) + " at " + std::to_string(o.fps) +

@@ -28,7 +28,10 @@ struct MovieOptions {
   int width = 1920;                 ///< frame width [px], even; 1920 for 1080p
   int height = 1080;                ///< frame height [px], even
   int fps = 30;                     ///< frames per second, 1..240
-  int crf = 20;                     ///< x264 constant rate factor: 0 lossless .. 51; 18–23 good
+  /// Rate control: x264's constant rate factor `crf` (0 lossless .. 51) when crf >= 0, else the
+  /// constant quantiser `qp` (0 lossless .. 51; I frames about 3 lower, x264's ipratio 1.4).
+  int crf = 20;
+  int qp = -1;
   /// x264 speed preset (ultrafast … veryslow). ultrafast: the fastest, and at CRF 20 the
   /// closest to the rendered frames (no psychovisual tuning), in files 2.6× veryfast's
   /// (docs/PERFORMANCE.md, "Movies").

@@ -179,5 +179,34 @@ TEST_F(PictureRun, ABadX264SettingIsAnErrorNamingItAndLosesNothing) {
   EXPECT_EQ(probe(out.string()).keyFrames, (kAllFrames + 1) / 2);
 }
 
+TEST_F(PictureRun, RateControlAndTuneReachTheEncoder) {
+  const auto size = [&](const std::string& name) {
+    return std::filesystem::file_size(dir / name);
+  };
+  const std::string common = " --size 320x240 --fps 10";
+  for (const char* q : {"--qp 4", "--qp 40", "--crf 4", "--crf 40", "--qp 40 --tune animation"}) {
+    std::string name = std::string(q) + ".mp4";
+    std::replace(name.begin(), name.end(), ' ', '_');
+    const auto r = rubble("movie " + run + " --out " + (dir / name).string() + common + " " + q);
+    ASSERT_EQ(r.code, 0) << q << ": " << r.output;
+    EXPECT_EQ(probe((dir / name).string()).frames, kAllFrames) << q;
+  }
+  // A finer quantiser (either kind) keeps more detail in more bytes.
+  EXPECT_GT(size("--qp_4.mp4"), 2 * size("--qp_40.mp4"));
+  EXPECT_GT(size("--crf_4.mp4"), 2 * size("--crf_40.mp4"));
+  // tune animation adds B frames to ultrafast: a different file of the same frames.
+  EXPECT_NE(size("--qp_40_--tune_animation.mp4"), size("--qp_40.mp4"));
+  const std::string out = (dir / "bad.mp4").string();
+  auto r = rubble("movie " + run + " --out " + out + common + " --qp 20 --crf 20");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--crf N or --qp N, not both"), std::string::npos) << r.output;
+  r = rubble("movie " + run + " --out " + out + common + " --tune no_such_tune");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("no tune 'no_such_tune'"), std::string::npos) << r.output;
+  r = rubble("movie " + run + " --out " + out + common + " --qp 52");
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace rubble::app
