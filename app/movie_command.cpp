@@ -113,7 +113,10 @@ Action defineMovie(CLI::App& app) {
   app.add_option("--size", a->size, "frame size WxH, even (default 1920x1080)");
   app.add_option("--crf", a->crf, "x264 constant rate factor 0 (lossless) .. 51, instead of --qp")
       ->check(wholeIn(0, 51));
-  app.add_option("--qp", a->qp, "x264 constant quantiser 0 (lossless) .. 51 (default 22)")
+  app.add_option("--qp", a->qp,
+                 "x264 constant quantiser 0 (lossless) .. 51 (default " +
+                     std::to_string(render::MovieOptions{}.qp) +
+                     ": CRF 20's bytes and fidelity for less CPU, docs/PERFORMANCE.md)")
       ->check(wholeIn(0, 51));
   app.add_option("--preset", a->preset,
                  "x264 speed preset (default ultrafast: >= 60 frames/s at 1080p on 2 cores, "

@@ -16,8 +16,8 @@
 // the end-to-end movie (quakes from the first recorded); STORED (default 60): frames held for
 // stages 1-2 (8.3 MB each at 1080p). SETTING:
 // PRESET[/THREADS][/sws][/crfN|/qpN][/tune=T][/K=V:K=V] (x264 preset, encoder threads, 0 =
-// x264's choice; "sws" converts with libswscale; CRF N or constant quantiser N, default CRF 20;
-// x264 tune; x264-params), default
+// x264's choice; "sws" converts with libswscale; CRF N or constant quantiser N, default the
+// movie's, qp 22; x264 tune; x264-params), default
 // veryfast/0/sws,veryfast,superfast,ultrafast.
 // With MOVIE_SPEED_PNG=DIR set, the middle held frame is written there as rendered
 // (source.png) and as each setting's movie shows it (setting name with '/' as '_').
@@ -67,14 +67,14 @@ struct Setting {
   std::string preset = "veryfast";
   int threads = 0;
   bool swscale = false;
-  int crf = 20;
-  int qp = -1;  // with crf -1: constant quantiser
+  int crf = render::MovieOptions{}.crf;  // >= 0: CRF, else the constant quantiser qp
+  int qp = render::MovieOptions{}.qp;
   std::string tune;
   std::string params;
   std::string name() const {
     return preset + "/" + std::to_string(threads) + (swscale ? "/sws" : "") +
-           (crf >= 0 && crf != 20 ? "/crf" + std::to_string(crf) : "") +
-           (crf < 0 ? "/qp" + std::to_string(qp) : "") + (tune.empty() ? "" : "/tune=" + tune) +
+           (crf >= 0 ? "/crf" + std::to_string(crf) : "/qp" + std::to_string(qp)) +
+           (tune.empty() ? "" : "/tune=" + tune) +
            (params.empty() ? "" : "/" + params);
   }
 };

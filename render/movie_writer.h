@@ -30,10 +30,13 @@ struct MovieOptions {
   int fps = 30;                     ///< frames per second, 1..240
   /// Rate control: x264's constant rate factor `crf` (0 lossless .. 51) when crf >= 0, else the
   /// constant quantiser `qp` (0 lossless .. 51; I frames about 3 lower, x264's ipratio 1.4).
-  int crf = 20;
-  int qp = -1;
-  /// x264 speed preset (ultrafast … veryslow). ultrafast: the fastest, and at CRF 20 the
-  /// closest to the rendered frames (no psychovisual tuning), in files 2.6× veryfast's
+  /// Default qp 22: at 1080p ultrafast the same bytes a frame as CRF 20, as close or closer to
+  /// the rendered frames in every frame (PSNR, SSIM), and 2.4 ms less CPU a frame: CRF needs
+  /// x264's half-size look-ahead analysis of every frame (docs/PERFORMANCE.md, "Movies").
+  int crf = -1;
+  int qp = 22;
+  /// x264 speed preset (ultrafast … veryslow). ultrafast: the fastest, and the closest to the
+  /// rendered frames at a given quantiser (no psychovisual tuning), in files 2.6× veryfast's
   /// (docs/PERFORMANCE.md, "Movies").
   std::string preset = "ultrafast";
   /// x264 tune (film, animation, grain, stillimage, psnr, ssim, fastdecode, zerolatency, or
