@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "sim/backends/soft/departure_law.h"
 #include "sim/backends/soft/verlet.h"
 #include "sim/central_field.h"
 #include "sim/step_profile.h"
@@ -22,6 +23,9 @@ SoftBackend::SoftBackend(const SceneDef& scene) {
   dt_ = scene.dt;
   threadsWanted_ = scene.soft.threads;
   torqueDamping_ = scene.departure.torqueDamping;
+  forceDamping_ = scene.departure.forceDamping;
+  departureLaw_ = std::make_unique<DepartureLaw>(departureLaw(scene));
+  portableLaw_ = scene.departure.contactLaw();
 }
 
 SoftBackend::~SoftBackend() = default;
@@ -51,7 +55,7 @@ void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
   const GrainArrays g = grains(model, state);
   for (Part& part : parts_) {
     part.totals = totals_;
-    kernel_(params_, view, part.view, g, 0.0, part.totals, part.scratch);
+    pairLoop(part, view, g, 0.0);
   }
   combineTotals();
 }
@@ -68,6 +72,10 @@ void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   vpy_ = state.vy;
   uwr_.resize(n);
   if (torqueDamping_ > 0.0) dtq_.resize(n);
+  if (forceDamping_ > 0.0) {
+    dfx_.resize(n);
+    dfy_.resize(n);
+  }
   for (std::size_t i = 0; i < n; ++i) uwr_[i] = state.omega[i] * model.radius[i];
   const double rMax = *std::max_element(model.radius.begin(), model.radius.end());
   list_.configure(skin_, rMax, n);
@@ -103,6 +111,20 @@ const double* SoftBackend::margins(const double* vx, const double* vy, std::size
 void SoftBackend::useIsa(Isa isa) {
   isa_ = isaSupported(isa) ? isa : Isa::kSse2;
   kernel_ = contactKernel(attractive_, rotation_, trackSliding_, isa_);
+}
+
+void SoftBackend::usePortableLaw(bool on) {
+  portableLaw_ = on || departureLaw_->gammaT > 0.0 || departureLaw_->muR > 0.0 ||
+                 departureLaw_->slideReset;
+}
+
+// The one dispatch between the paper's kernels and the departures' portable pair loop.
+void SoftBackend::pairLoop(Part& part, const PairArrays& view, const GrainArrays& g, double dt) {
+  if (portableLaw_)
+    departureForces(params_, *departureLaw_, attractive_, rotation_, view, part.view, g, dt,
+                    part.totals);
+  else
+    kernel_(params_, view, part.view, g, dt, part.totals, part.scratch);
 }
 
 void SoftBackend::useThreads(int threads) {
@@ -295,6 +317,12 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
   if (torqueDamping_ > 0.0)  // eq. D2 on τ(t) with ω(t), in place: the kick zeroes τ after use
     dampTorques(end - begin, torqueDamping_, s.omega.data() + begin, s.torque.data() + begin,
                 s.torque.data() + begin);
+  if (forceDamping_ > 0.0) {  // eq. D7 on F(t) with v(t), in place: the sweep replaces F after use
+    dampForces(end - begin, forceDamping_, s.vx.data() + begin, s.fx.data() + begin,
+               s.fx.data() + begin);
+    dampForces(end - begin, forceDamping_, s.vy.data() + begin, s.fy.data() + begin,
+               s.fy.data() + begin);
+  }
   // One part: the half-step velocities go into the state's (in place); several: into ux_, uy_,
   // uw_, so that v(t) -> v(t + dt) in one part's closing kick cannot meet another part's reads.
   const bool inPlace = this->inPlace();
@@ -336,7 +364,7 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = profile_ ? Clock::now() : Clock::time_point{};
   part.totals = totals_;
-  kernel_(params_, pairs(), part.view, grains(model, s), in.dt, part.totals, part.scratch);
+  pairLoop(part, pairs(), grains(model, s), in.dt);
   const Clock::time_point t1 = profile_ ? Clock::now() : Clock::time_point{};
   const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
   // eq. D2 on τ(t + dt) with the half-step ω, into a copy: s.torque keeps the contacts' torque
@@ -348,12 +376,22 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
     dampTorques(end - begin, torqueDamping_, half, torque, dtq_.data() + begin);
     torque = dtq_.data() + begin;
   }
+  const double* forceX = s.fx.data() + begin;  // eq. D7 likewise, with the half-step velocity
+  const double* forceY = s.fy.data() + begin;
+  if (forceDamping_ > 0.0) {
+    const double* hx = (inPlace ? s.vx.data() : ux_.data()) + begin;  // v(t + dt/2)
+    const double* hy = (inPlace ? s.vy.data() : uy_.data()) + begin;
+    dampForces(end - begin, forceDamping_, hx, forceX, dfx_.data() + begin);
+    dampForces(end - begin, forceDamping_, hy, forceY, dfy_.data() + begin);
+    forceX = dfx_.data() + begin;
+    forceY = dfy_.data() + begin;
+  }
   const Kick a{end - begin,
                0.5 * in.dt,
                model.invMass.data() + begin,
                model.invInertia.data() + begin,
-               s.fx.data() + begin,
-               s.fy.data() + begin,
+               forceX,
+               forceY,
                torque,
                inPlace ? nullptr : ux_.data() + begin,
                inPlace ? nullptr : uy_.data() + begin,
