@@ -16,8 +16,8 @@
 //   D4 rolling resistance: a torque −M on i and +M on j, M = μ_r R_eff max(f_n, 0)
 //      clamp((ω_i − ω_j)/ω_c, −1, 1), R_eff = R_i R_j/(R_i + R_j), ω the half-step spins;
 //   D5 history reset: ξ = 0 after any step in which the contact is at the Coulomb cap.
-// It is portable C++ (no instruction-set variants): a departure run costs more per step than
-// the paper's (docs/FLYWHEELS.md says how much).
+// It is portable C++ (no instruction-set variants): a departure run costs 1.9-2.3x the paper's
+// per step on the reference pile (docs/PERFORMANCE.md, session 6).
 
 #include <cstddef>
 
