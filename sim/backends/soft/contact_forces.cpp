@@ -164,6 +164,25 @@ template <class Normal, bool kRotation, bool kFresh>
   b.ratio[l] = delta * b.invRmax[l];
 }
 
+// (3) over a filled block: every pair as an established contact, without a branch (this loop
+// vectorises), then the few fresh ones again with their onset (at attach no contact is fresh).
+// The empty asm keeps the second loop scalar: vectorised, it would evaluate the onset for every
+// pair. Inlined into each instruction-set variant, so each compiles it for its own ISA.
+template <class Normal, bool kRotation>
+[[gnu::always_inline]] inline void lawOverBlock(const ContactParams& params, std::size_t m,
+                                                LawBlock& b, double dt) {
+  const ContactParams p = params;  // a local copy: the block's stores cannot alias it
+  const bool stepping = dt > 0.0;
+  const double invDt = stepping ? 1.0 / dt : 0.0;
+  for (std::size_t l = 0; l < m; ++l) law<Normal, kRotation, false>(p, b, l, dt, invDt);
+  if (stepping)
+    for (std::size_t l = 0; l < m; ++l)
+      if (b.old[l] == 0) {
+        asm volatile("");
+        law<Normal, kRotation, true>(p, b, l, dt, invDt);
+      }
+}
+
 // (2) and (3): gather the block's inputs, then the law over it. kIncoming: the block lists
 // incoming pairs by their place in part.incoming (state from the part's snapshot), else by
 // their place in the list.
@@ -190,19 +209,7 @@ template <class Normal, bool kRotation, bool kIncoming>
     b.hist[l] = kIncoming ? part.incomingHistory[s] : pairs.history[k];
     b.old[l] = kIncoming ? part.incomingTouching[s] : pairs.touching[k];
   }
-  const ContactParams p = params;  // a local copy: the block's stores cannot alias it
-  const bool stepping = dt > 0.0;
-  const double invDt = stepping ? 1.0 / dt : 0.0;
-  // Every pair as an established contact, without a branch (this loop vectorises)...
-  for (std::size_t l = 0; l < m; ++l) law<Normal, kRotation, false>(p, b, l, dt, invDt);
-  // ...then the few fresh ones again with their onset (at attach no contact is fresh). The empty
-  // asm keeps this loop scalar: vectorised, it would evaluate the onset for every pair.
-  if (stepping)
-    for (std::size_t l = 0; l < m; ++l)
-      if (b.old[l] == 0) {
-        asm volatile("");
-        law<Normal, kRotation, true>(p, b, l, dt, invDt);
-      }
+  lawOverBlock<Normal, kRotation>(params, m, b, dt);
 }
 
 template <class Normal, bool kRotation, bool kIncoming>
@@ -366,16 +373,7 @@ template <bool kRotation>
 template <class Normal, bool kRotation>
 [[gnu::target("avx512f")]] void lawAvx512(const ContactParams& params, std::size_t m, LawBlock& b,
                                           double dt) {
-  const ContactParams p = params;
-  const bool stepping = dt > 0.0;
-  const double invDt = stepping ? 1.0 / dt : 0.0;
-  for (std::size_t l = 0; l < m; ++l) law<Normal, kRotation, false>(p, b, l, dt, invDt);
-  if (stepping)
-    for (std::size_t l = 0; l < m; ++l)
-      if (b.old[l] == 0) {
-        asm volatile("");
-        law<Normal, kRotation, true>(p, b, l, dt, invDt);
-      }
+  lawOverBlock<Normal, kRotation>(params, m, b, dt);
 }
 
 // The rest of the dashpot's pull of a pair that has just parted (attractive law): the force
