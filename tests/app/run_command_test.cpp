@@ -154,28 +154,29 @@ namespace {
 
 // Ctrl-C (SIGINT) stops the run before its next step, keeping the last period end's checkpoint,
 // and exits 130; --resume then ends with exactly the series of an uninterrupted run. The signal
-// is sent once series.csv is first written (after 1 s of wall time): a SIGINT that comes before
-// the handler is installed is lost (sh starts background jobs with SIGINT ignored), and on a
-// loaded machine the start can take longer than any fixed wait.
+// is sent 0.2 s after series.csv is first written: a SIGINT that comes before the handler is
+// installed is lost (sh starts background jobs with SIGINT ignored), and on a loaded machine the
+// start can take longer than any fixed wait. 1000 quakes: 300 of this small scene once ended
+// within 0.5 s of the first row on an idle machine with the faster solver, so no signal came.
 TEST_F(RunCommand, InterruptedRunResumesToTheSameSeries) {
   const std::string a = (dir / "straight").string(), b = (dir / "interrupted").string();
-  ASSERT_EQ(rubble("run " + scene + " --quakes 300 --no-frames --out " + a).code, 0);
+  ASSERT_EQ(rubble("run " + scene + " --quakes 1000 --no-frames --out " + a).code, 0);
   const std::string cmd = "sh -c '" + std::string(RUBBLE_BINARY_DIR) + "/rubble run " + scene +
-                          " --quakes 300 --no-frames --checkpoint-seconds 1 --out " + b +
+                          " --quakes 1000 --no-frames --checkpoint-seconds 1 --out " + b +
                           " > /dev/null 2>&1 & pid=$!; while [ ! -s " + b +
-                          "/series.csv ]; do sleep 0.05; done; sleep 0.5; kill -INT $pid; "
+                          "/series.csv ]; do sleep 0.05; done; sleep 0.2; kill -INT $pid; "
                           "wait $pid; echo exit=$?'";
   FILE* p = popen(cmd.c_str(), "r");
   char buf[64] = {};
   ASSERT_NE(std::fgets(buf, sizeof buf, p), nullptr);
   pclose(p);
-  ASSERT_EQ(std::string(buf), "exit=130\n") << "the run must still be going 0.5 s after quake 0";
+  ASSERT_EQ(std::string(buf), "exit=130\n") << "the run must still be going 0.2 s after quake 0";
   const std::string partial = slurp(fs::path(b) / "series.csv");
   const long rows = std::count(partial.begin(), partial.end(), '\n') - 1;
   EXPECT_GT(rows, 0);
-  EXPECT_LT(rows, 301);
+  EXPECT_LT(rows, 1001);
   EXPECT_NE(slurp(fs::path(b) / "log.txt").find("interrupted"), std::string::npos);
-  Ran resumed = rubble("run --resume --out " + b + " --quakes 300");
+  Ran resumed = rubble("run --resume --out " + b + " --quakes 1000");
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_EQ(slurp(fs::path(b) / "series.csv"), slurp(fs::path(a) / "series.csv"));
 }
