@@ -44,8 +44,11 @@ have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
 have fig6_7 && "$rubble" report docs/results/fig6_7 $(finished docs/results/fig4_long | grep duration1.5-) \
   $(finished docs/results/fig3) --out docs/results/fig6_7/report > /dev/null
 have fig9_10 && "$rubble" report docs/results/fig9_10 --out docs/results/fig9_10/report > /dev/null
-# the damped grid alone: its points have the same J* as fig9_10's and another law
+# the damped grid with fig9_10's J* = inf runs as its frozen limit (the damping acts on spin,
+# so it changes nothing there); its points have the same J* as fig9_10's and another law, so
+# the report stays apart from fig9_10's, and its figures name the departure
 have fig9_10_torque_damping && "$rubble" report docs/results/fig9_10_torque_damping \
+  $(finished docs/results/fig9_10 | grep inertia_scaleinf) \
   --out docs/results/fig9_10_torque_damping/report > /dev/null
 "$rubble" sweep status docs/results/friction > /dev/null
 "$rubble" report docs/results/friction --out docs/results/friction/report > /dev/null

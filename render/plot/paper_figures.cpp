@@ -10,6 +10,7 @@
 #include "sim/analysis/segregation_fit.h"
 #include "sim/io/number_format.h"
 #include "sim/io/point_table.h"
+#include "sim/io/scene_io.h"
 
 namespace rubble::render::plot {
 namespace {
@@ -25,10 +26,13 @@ std::string fmt(double v, const char* f = "%.3g") { return sim::formatNumber(v, 
 // of ± the standard error of y over the seeds that have a value. Colours follow the groups in
 // order, or, given a palette (every key value of the figure, sorted), the key value's place in
 // it, so that one μ has one colour in every series of a panel (determined points and bounds).
+// Given pointNames (point key -> its label, sim::groupByPoint), each point is named beside it:
+// for pooled grids whose points differ in more than the legend's key (Figs. 6-7).
 template <class KeyFn, class XFn, class YFn>
 std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
                             const std::string& keyName, KeyFn key, XFn x, YFn y, Marker marker,
-                            const std::vector<double>& palette = {}) {
+                            const std::vector<double>& palette = {},
+                            const std::map<std::string, std::string>* pointNames = nullptr) {
   std::map<double, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>>
       groups;
   for (const sim::RunRecord* r : runs) {
@@ -44,12 +48,16 @@ std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
     struct Point {
       double x, y, se;
       int n;
+      std::string name;
     };
     std::vector<Point> pts;
     bool seeds = false;
     for (auto& [pk, xy] : points) {
       const sim::SeedStats sx = sim::seedStats(xy.first), sy = sim::seedStats(xy.second);
-      pts.push_back({sx.mean, sy.mean, sy.standardError(), sy.n});
+      std::string name;
+      if (pointNames)
+        if (auto it = pointNames->find(pk); it != pointNames->end()) name = it->second;
+      pts.push_back({sx.mean, sy.mean, sy.standardError(), sy.n, name});
       seeds = seeds || sy.n > 1;
     }
     std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
@@ -63,6 +71,7 @@ std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
     for (const Point& p : pts) {
       s.x.push_back(p.x);
       s.y.push_back(p.y);
+      if (pointNames) s.pointLabels.push_back(p.name);
       if (seeds) {
         s.yLow.push_back(p.y - p.se);
         s.yHigh.push_back(p.y + p.se);
@@ -187,6 +196,24 @@ void roomForLegend(Panel& p) {
   }
 }
 
+// What the figure's runs depart from the paper's model (docs/FLYWHEELS.md): "departs from the
+// paper: departure.torque_damping = 0.7" when every run does, "(in 12 of 15 runs)" after a
+// departure some runs lack; empty when every run has the paper's law.
+std::string departureNote(const std::vector<sim::RunRecord>& runs) {
+  std::map<std::string, int> count;
+  std::vector<std::string> order;
+  for (const sim::RunRecord& r : runs)
+    for (const std::string& d : sim::sceneDepartures(r.scene))
+      if (count[d]++ == 0) order.push_back(d);
+  std::string note;
+  for (const std::string& d : order) {
+    note += (note.empty() ? "departs from the paper: " : "; ") + d;
+    if (count[d] < static_cast<int>(runs.size()))
+      note += " (in " + std::to_string(count[d]) + " of " + std::to_string(runs.size()) + " runs)";
+  }
+  return note;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::RunRecord>& runs) {
@@ -308,12 +335,22 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     figures.emplace_back("fig8_sliding_vs_mu.png", g);
   }
   if (runs.size() > 1) {  // Figs. 6 and 7
+    // Pooled long runs (docs/results/fig6_7 with Fig. 3's and Fig. 4's) differ in more than μ:
+    // each determined point is named by the keys that vary between the figure's points.
+    // (μ is left out of the names: the legend and the colour give it.)
+    std::map<std::string, std::string> names;
+    for (const sim::PointStats& p : sim::groupByPoint(runs)) {
+      std::string name, rest = p.label + ", ";
+      for (std::size_t at; (at = rest.find(", ")) != std::string::npos; rest.erase(0, at + 2))
+        if (rest.rfind("mu = ", 0) != 0) name += (name.empty() ? "" : ", ") + rest.substr(0, at);
+      names[sim::pointKey(p.scene)] = name;
+    }
     Figure f6;
     Panel p6 = panel("Fig. 6: segregation time against mobility", "1/d̄ [1/m]", "τ [quakes]");
     p6.yLog = true;
     p6.series = grouped(
         fitted, "μ", mu, [&](const sim::RunRecord& r) { return 1.0 / m(r).dAll; }, tau,
-        Marker::Circle, muColours);
+        Marker::Circle, muColours, &names);
     for (auto& s : p6.series) s.line = false;
     addTauLowerBounds(
         p6, unresolved, mu, [&](const sim::RunRecord& r) { return 1.0 / m(r).dAll; }, muColours);
@@ -323,7 +360,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     Panel p7 = panel("Fig. 7: quality against mobility difference", "d̄#dl#u − d̄#ds#u [m]", "Ψ∞");
     p7.series = grouped(
         fitted, "μ", mu, [&](const sim::RunRecord& r) { return m(r).dLarge - m(r).dSmall; }, psiInf,
-        Marker::Circle, muColours);
+        Marker::Circle, muColours, &names);
     for (auto& s : p7.series) s.line = false;
     f7.panels = {p7};
     figures.emplace_back("fig7_quality_vs_mobility_difference.png", f7);
@@ -375,6 +412,9 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     gridLayout(f, 3, 1);
     figures.emplace_back("fig9_10_inertia.png", f);
   }
+  // A departure's runs must never pass for the paper's model: every figure says so on top.
+  const std::string note = departureNote(runs);
+  for (auto& [name, fig] : figures) fig.note = note;
 
   return figures;
 }

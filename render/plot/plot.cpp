@@ -195,9 +195,11 @@ void drawPanel(const Panel& p) {
     }
     if (s.pointLabels.size() == x.size()) {
       plschr(0.0, 0.55 * p.textScale);
-      for (int i = 0; i < n; ++i)
-        plptex(x[static_cast<std::size_t>(i)], y[static_cast<std::size_t>(i)], 1.0, 0.0, -0.08,
-               s.pointLabels[static_cast<std::size_t>(i)].c_str());
+      for (int i = 0; i < n; ++i) {  // right of the point; left of it in the axes' right third
+        const std::size_t k = static_cast<std::size_t>(i);
+        const bool left = (x[k] - x0) > 0.65 * (x1 - x0);
+        plptex(x[k], y[k], 1.0, 0.0, left ? 1.08 : -0.08, s.pointLabels[k].c_str());
+      }
       plschr(0.0, 1.0 * p.textScale);
     }
     if (!s.label.empty()) {
@@ -302,7 +304,21 @@ sim::Status savePlot(const Figure& fig, const std::string& path) {
   plinit();
   pladv(0);
   plfontld(1);
-  for (const Panel& p : fig.panels) drawPanel(p);
+  if (fig.note.empty()) {
+    for (const Panel& p : fig.panels) drawPanel(p);
+  } else {  // a strip of ~56 px on top for the note; every panel's box scaled into the rest
+    const double keep = 1.0 - std::min(0.2, 56.0 / fig.height);
+    for (Panel p : fig.panels) {
+      p.bottom *= keep;
+      p.top *= keep;
+      drawPanel(p);
+    }
+    plvpor(0.0, 1.0, keep, 1.0);
+    plwind(0.0, 1.0, 0.0, 1.0);
+    plschr(0.0, 0.9);
+    plcol0(1);
+    plmtex("t", -1.4, 0.5, 0.5, fig.note.c_str());
+  }
   plend1();
   std::error_code ec;
   if (std::filesystem::file_size(tmp, ec) == 0 || ec)

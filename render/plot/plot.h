@@ -52,6 +52,8 @@ struct Panel {
 struct Figure {
   int width = 1200, height = 800;  ///< pixels (PNG) or points (SVG, PDF)
   std::vector<Panel> panels;       ///< drawn in order (an inset comes after its host)
+  std::string note;  ///< optional line across the top of the page (e.g. a departure from the
+                     ///< paper's model); the panels move down to make room for it
 };
 
 /// Lays out rows × cols panels on the page (row 0 on top), leaving room for labels.

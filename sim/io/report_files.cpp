@@ -4,6 +4,7 @@
 
 #include "sim/io/json.h"
 #include "sim/io/number_format.h"
+#include "sim/io/scene_io.h"
 
 namespace rubble::sim {
 namespace {
@@ -12,13 +13,23 @@ double strength(const RunRecord& r) { return r.scene.quake.duration * std::sqrt(
 
 std::string fmt(double v, const char* f = "%.3g") { return formatNumber(v, f); }
 
+// The departures a run's scene turns on, "—" for the paper's law (its "departure." prefix left
+// out: the column says it).
+std::string departureCell(const SceneDef& scene) {
+  std::string cell;
+  for (const std::string& d : sceneDepartures(scene))
+    cell += (cell.empty() ? "" : ", ") + d.substr(std::string("departure.").size());
+  return cell.empty() ? "—" : cell;
+}
+
 }  // namespace
 
 std::string reportMarkdown(const std::vector<RunRecord>& runs,
                            const std::vector<std::string>& figures) {
   std::string md =
       "# rubble report\n\n| run | μ | T_S [s] | g | T_S√g | J* | quakes | fit | Ψ∞ | τ | d̄ | d̄_s | "
-      "d̄_l | α_S | lobes (last) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "d̄_l | α_S | lobes (last) | departure |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RunRecord& r : runs) {
     const ExponentialFit& f = shownFit(r.analysis);
     const Mobility& m = r.analysis.mobility;
@@ -36,7 +47,8 @@ std::string reportMarkdown(const std::vector<RunRecord>& runs,
            : f.unresolved() ? "≳ " + fmt(f.tauLow, "%.0f")
                             : "—") +
           " | " + fmt(m.dAll) + " | " + fmt(m.dSmall) + " | " + fmt(m.dLarge) + " | " +
-          fmt(r.analysis.alphaS) + " | " + std::to_string(r.analysis.finalLobes) + " |\n";
+          fmt(r.analysis.alphaS) + " | " + std::to_string(r.analysis.finalLobes) + " | " +
+          departureCell(r.scene) + " |\n";
   }
   md +=
       "\nFits: the paper's Ψ∞ (1 − e^{−n/τ}); \"ok (Ψ0 free)\" where the form with a free "
@@ -44,7 +56,8 @@ std::string reportMarkdown(const std::vector<RunRecord>& runs,
       "series shows a rise but not its end (it spans less than 3 τ, or τ has no upper bound, "
       "or Ψ∞ lies outside [Ψ0, 1]), so only a lower bound on τ (95 % profile likelihood) is "
       "given and Ψ∞ is not determined (docs/OBSERVABLES.md). Mobility d̄ over the first τ quakes "
-      "(all quakes if the run is shorter). Figures:";
+      "(all quakes if the run is shorter). Departure: the departures from the paper's model the "
+      "run's scene turns on (docs/FLYWHEELS.md), \"—\" for the paper's law. Figures:";
   for (const std::string& name : figures) md += " [" + name + "](" + name + ")";
   return md + "\n";
 }
@@ -77,6 +90,7 @@ std::string reportJson(const std::vector<RunRecord>& runs) {
     j["d_large"] = m.dLarge;
     j["alpha_s"] = r.analysis.alphaS;
     j["final_lobes"] = r.analysis.finalLobes;
+    j["departures"] = sceneDepartures(r.scene);
     list.push_back(j);
   }
   Json doc = {{"format", "rubble-report"}, {"format_version", 1}, {"runs", list}};

@@ -343,6 +343,13 @@ std::vector<SceneDifference> sceneDifferences(const SceneDef& a, const SceneDef&
   return out;
 }
 
+std::vector<std::string> sceneDepartures(const SceneDef& scene) {
+  std::vector<std::string> out;
+  for (const SceneDifference& d : sceneDifferences(SceneDef{}, scene))
+    if (d.key.rfind("departure.", 0) == 0) out.push_back(d.key + " = " + d.second);
+  return out;
+}
+
 std::string describeDifferences(const std::vector<SceneDifference>& d, const std::string& a,
                                 const std::string& b) {
   constexpr std::size_t kShown = 4;

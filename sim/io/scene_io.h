@@ -36,6 +36,11 @@ std::vector<SceneDifference> sceneDifferences(const SceneDef& a, const SceneDef&
 /// "contact.mu = 0.8 in A, 0.5 in B; …": the first few differences in a sentence.
 std::string describeDifferences(const std::vector<SceneDifference>& d, const std::string& a,
                                 const std::string& b);
+/// The departures from the paper's model a scene turns on (docs/FLYWHEELS.md, "Departures"):
+/// "departure.torque_damping = 0.7", one per departure.* key away from its default, in file
+/// order; empty for the paper's law. Reports and figures name them so that a departure's runs
+/// are never read as the paper's model.
+std::vector<std::string> sceneDepartures(const SceneDef& scene);
 /// Every key a scene file may hold, in file order ("section.key").
 std::vector<std::string> sceneKeys();
 /// The key table as markdown (key, default, unit, range, meaning): docs/SCENE.md.

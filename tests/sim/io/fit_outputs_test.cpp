@@ -13,6 +13,7 @@
 #include "sim/analysis/compare_table.h"
 #include "sim/io/report_files.h"
 #include "sim/io/run_directory.h"
+#include "sim/io/scene_io.h"
 #include "sim/io/summary.h"
 
 namespace rubble::sim {
@@ -107,6 +108,33 @@ TEST(FitOutputs, TheReportSaysNotDetermined) {
   EXPECT_EQ(j["runs"][0]["fit_status"], "unresolved");
   EXPECT_FALSE(j["runs"][0].contains("psi_inf"));
   EXPECT_TRUE(j["runs"][0]["tau_lower_bound"].is_number());
+}
+
+TEST(FitOutputs, TheReportNamesEveryDepartureAndThePapersLawHasNone) {
+  // A departure's run must never be read as the paper's model: its row and its JSON name the
+  // departure.* keys away from their defaults; the paper's law has "—" and an empty list.
+  RunRecord paper;
+  paper.dir = "runs/paper";
+  paper.label = "paper";
+  paper.series = demoSeries();
+  paper.analysis = analyzeSeries(paper.series);
+  RunRecord damped = paper;
+  damped.dir = "runs/damped";
+  damped.label = "damped";
+  damped.scene.departure.torqueDamping = 0.7;
+  damped.scene.departure.slideReset = true;
+  EXPECT_TRUE(sceneDepartures(paper.scene).empty());
+  const std::vector<std::string> d = sceneDepartures(damped.scene);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0], "departure.torque_damping = 0.7");
+  EXPECT_EQ(d[1], "departure.slide_reset = true");
+  const std::string md = reportMarkdown({paper, damped}, {});
+  EXPECT_NE(md.find("| departure |"), std::string::npos) << md;
+  EXPECT_NE(md.find(" | — |\n| damped"), std::string::npos) << md;
+  EXPECT_NE(md.find("| torque_damping = 0.7, slide_reset = true |"), std::string::npos) << md;
+  const Json j = parseJson(reportJson({paper, damped}), "report.json").value();
+  EXPECT_TRUE(j["runs"][0]["departures"].empty());
+  EXPECT_EQ(j["runs"][1]["departures"][0], "departure.torque_damping = 0.7");
 }
 
 TEST(FitOutputs, TheComparisonHasNoPsiInfButALowerBound) {
