@@ -117,5 +117,21 @@ TEST(PaperFigures, StrengthFigureHasTheRisePanel) {
   EXPECT_NEAR(s.y[1], 0.030, 1e-12);
 }
 
+// A departure's runs never pass for the paper's model: every figure of them carries the note,
+// with the count when only some runs depart; the paper's law has none.
+TEST(PaperFigures, EveryFigureOfRunsThatDepartNamesTheDeparture) {
+  std::vector<sim::RunRecord> runs = {linearRun(1.0, 1.25, 20, 0.0, 0.001),
+                                      linearRun(100.0, 1.25, 20, 0.0, 0.002),
+                                      linearRun(INFINITY, 1.25, 20, 0.0, 0.004)};
+  for (const auto& [name, fig] : paperFigures(runs)) EXPECT_TRUE(fig.note.empty()) << name;
+  runs[0].scene.departure.torqueDamping = 0.7;
+  runs[1].scene.departure.torqueDamping = 0.7;
+  const auto figures = paperFigures(runs);
+  ASSERT_FALSE(figures.empty());
+  for (const auto& [name, fig] : figures)
+    EXPECT_EQ(fig.note, "departs from the paper: departure.torque_damping = 0.7 (in 2 of 3 runs)")
+        << name;
+}
+
 }  // namespace
 }  // namespace rubble::render::plot
