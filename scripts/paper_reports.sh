@@ -32,9 +32,16 @@ have() { [ -n "$(finished "docs/results/$1")" ]; }
 # current fit rule cannot draw must not survive from an earlier report.
 for name in fig4 fig4_long fig5_8 fig6_7 fig9_10 fig9_10_torque_damping jstar_scan jstar_scan_long \
   friction; do rm -rf "docs/results/$name/report"; done
+rm -rf docs/results/fig4_long/report_pooled
 have fig4 && "$rubble" report docs/results/fig4 --out docs/results/fig4/report > /dev/null
 # fig4_long alone: beside fig4's 150-quake runs its points would mix two run lengths
 have fig4_long && "$rubble" report docs/results/fig4_long --out docs/results/fig4_long/report > /dev/null
+# Fig. 4 from the long runs at mu = 0.8, J* = 1e4: T_S = 1.25 s (Fig. 3's 2000 quakes), 1.5 s
+# (fig4_long, continued to 2000 quakes) and 1.75 s (fig6_7's 1000-1300 quakes; not fig4_long's
+# 600-quake runs of that point: a point's Psi_inf needs every one of its runs determined)
+have fig4_long && have fig6_7 && "$rubble" report $(finished docs/results/fig4_long | grep duration1.5-) \
+  $(finished docs/results/fig6_7 | grep mu0.8-) $(finished docs/results/fig3 | grep inertia_scale10000-) \
+  --out docs/results/fig4_long/report_pooled > /dev/null
 have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
   --out docs/results/fig5_8/report > /dev/null
 # Figs. 6-7 at T_S = 1.75 s (mu = 0, 0.4, 0.8), pooled with the other long runs whose fits can
