@@ -10,8 +10,8 @@ set -euo pipefail
 root=${1:?usage: scripts/paper_reports.sh CAMPAIGN_ROOT}
 rubble=${RUBBLE:-build/rubble}
 cd "$(dirname "$0")/.."
-for name in fig3 fig4 fig4_long fig5_8 fig6_7 fig9_10 jstar_scan jstar_scan_long fig3_torque_damping \
-  fig9_10_torque_damping lobe_search; do
+for name in fig3 fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 jstar_scan jstar_scan_long \
+  fig3_torque_damping fig9_10_torque_damping lobe_search; do
   [ -f "$root/$name/jobs.csv" ] || continue
   scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
   # results.csv and each run's summary.json analysis again with this build's fit rule (the
@@ -47,8 +47,9 @@ have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
 # Figs. 6-7 at T_S = 1.75 s (mu = 0, 0.4, 0.8), pooled with the other long runs whose fits can
 # resolve: Fig. 4's 600-quake T_S = 1.5 s and Fig. 3's 2000-quake runs (not fig4_long's 1.75 s
 # runs: the same parameter point as fig6_7's mu = 0.8 at another length, and a point's Psi_inf
-# needs every one of its runs determined)
-have fig6_7 && "$rubble" report docs/results/fig6_7 $(finished docs/results/fig4_long | grep duration1.5-) \
+# needs every one of its runs determined); with fig5_long's mu = 0.2, 0.6 at T_S = 1.75 s
+have fig6_7 && "$rubble" report docs/results/fig6_7 $(finished docs/results/fig5_long) \
+  $(finished docs/results/fig4_long | grep duration1.5-) \
   $(finished docs/results/fig3) --out docs/results/fig6_7/report > /dev/null
 have fig9_10 && "$rubble" report docs/results/fig9_10 --out docs/results/fig9_10/report > /dev/null
 # the damped grid with fig9_10's J* = inf runs as its frozen limit (the damping acts on spin,
@@ -63,12 +64,12 @@ have fig9_10_torque_damping && "$rubble" report docs/results/fig9_10_torque_damp
 {
   echo "# The lobe search: every run of the campaign (bench/lobe_map.py)"
   echo
-  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig6_7,fig9_10,fig9_10_torque_damping,friction,jstar_scan,jstar_scan_long,lobe_search}\`;"
+  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig5_long,fig6_7,fig9_10,fig9_10_torque_damping,friction,jstar_scan,jstar_scan_long,lobe_search}\`;"
   echo "per run the largest lobe significance over its rows (quake, lobes there), then per"
   echo "parameter point; lobes count above significance 3 (docs/OBSERVABLES.md). Partial series of"
   echo "unfinished jobs are included: they are what was searched."
   echo
-  python3 bench/lobe_map.py $(for n in fig3 fig3_torque_damping fig4 fig4_long fig5_8 fig6_7 fig9_10 \
+  python3 bench/lobe_map.py $(for n in fig3 fig3_torque_damping fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 \
     fig9_10_torque_damping friction jstar_scan jstar_scan_long lobe_search; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done)
 } > docs/results/lobe_map.md
 # the J* scan beside Fig. 3's finished J* = 1e4 and inf runs (the rise panel at the scan's length)
