@@ -3,6 +3,7 @@
 #   fig3        Fig. 3: Ψ against quakes, J* = ∞ and 10⁴ (2000 quakes, 3 seeds)  -> rubble plot
 #   fig4        Fig. 4: Ψ∞, τ against T_S √g                                    -> rubble report
 #   fig5_8      Figs. 5-8: mobility, α_S against μ (with docs/results/friction's μ) -> rubble report
+#   fig5_long   Fig. 5 over 1000 quakes at T_S = 1.75 s: μ = 0.2, 0.6 (with docs/results/fig6_7's 0, 0.4, 0.8) -> rubble report
 #   fig6_7      Figs. 6-7: τ against 1/d̄, Ψ∞ against d̄_l − d̄_s (T_S = 1.75 s, 1000 q) -> rubble report
 #   fig9_10     Figs. 9-10: Ψ∞, τ against J* at μ = 0.5                          -> rubble report
 #   jstar_scan  the flywheel scan: μ = 0.8, J* = 10², 10³, 10⁵                   -> rubble report
@@ -17,7 +18,7 @@
 # A run that was interrupted continues where it stopped when started again with the same
 # QUAKES and SEEDS (rubble sweep --resume).
 set -euo pipefail
-name=${1:?usage: examples/paper_figure.sh fig3|fig4|fig5_8|fig6_7|fig9_10|jstar_scan|fig9_10_torque_damping|lobe_search}
+name=${1:?usage: examples/paper_figure.sh fig3|fig4|fig5_8|fig5_long|fig6_7|fig9_10|jstar_scan|fig9_10_torque_damping|lobe_search}
 rubble=${RUBBLE:-build/rubble}
 spec=examples/sweeps/$name.toml
 [ -f "$spec" ] || { echo "paper_figure.sh: no sweep file $spec" >&2; exit 2; }
@@ -47,6 +48,7 @@ if [ "$name" = fig3 ]; then
 else
   extra=()
   [ "$name" = fig5_8 ] && [ -z "${QUAKES:-}${SEEDS:-}" ] && extra=(docs/results/friction)
+  [ "$name" = fig5_long ] && [ -z "${QUAKES:-}${SEEDS:-}" ] && extra=(docs/results/fig6_7)
   "$rubble" report "$run" "${extra[@]}" --out "$out"
 fi
 
@@ -54,7 +56,7 @@ fi
 case "$name" in
   fig3) want=$out.png ;;
   fig4) want=$out/fig4_strength.png ;;
-  fig5_8) want=$out/fig5_mobility_vs_mu.png ;;
+  fig5_8 | fig5_long) want=$out/fig5_mobility_vs_mu.png ;;
   fig6_7) want=$out/points.md ;;  # Figs. 6-7 need a fit or a τ bound: none at the short version's 1 quake
   fig9_10 | jstar_scan | fig9_10_torque_damping) want=$out/fig9_10_inertia.png ;;
   lobe_search) want=$out/report.md ;;  # the table's lobe column; a lobe picture needs lobes

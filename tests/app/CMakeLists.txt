@@ -56,7 +56,7 @@ foreach(example psi_fit friction_sweep inertia_sweep strength_sweep)
 endforeach()
 # examples/paper_figure.sh: every committed figure sweep (examples/sweeps/NAME.toml), its whole
 # grid at 1 quake and 1 seed, through rubble sweep and rubble report (plot for fig3).
-foreach(figure fig3 fig4 fig5_8 fig6_7 fig9_10 jstar_scan fig9_10_torque_damping lobe_search)
+foreach(figure fig3 fig4 fig5_8 fig5_long fig6_7 fig9_10 jstar_scan fig9_10_torque_damping lobe_search)
   add_test(NAME examples.paper_figure_${figure}
     COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble QUAKES=1 SEEDS=1
             RUN=${smoke}/paper_${figure} OUT=${smoke}/paper_${figure}.out
