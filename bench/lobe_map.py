@@ -23,6 +23,12 @@ def runs_of(path):
     return []
 
 
+# The departure.* defaults (sim/scene.h, DepartureDef): a scene file written since session 7
+# spells out every key, so a departure is a value away from these, not any value that is set.
+PAPER_LAW = {"rolling_omega": 0.001, "slide_reset": False, "spin_reset": False,
+             "inertia_rule": "grain"}
+
+
 def fmt(v):
     return "∞" if math.isinf(v) else f"{v:g}"
 
@@ -37,7 +43,8 @@ for arg in sys.argv[1:]:
             scene = tomllib.load(f)
         g, c, q = scene["grains"], scene["contact"], scene["quake"]
         dep = scene.get("departure", {})
-        departures = ", ".join(f"{k} {v:g}" for k, v in dep.items() if v) or "–"
+        departures = ", ".join(f"{k} {v}" if isinstance(v, (str, bool)) else f"{k} {v:g}"
+                               for k, v in dep.items() if v != PAPER_LAW.get(k, 0)) or "–"
         point = (c["mu"], q["duration"], float(g["inertia_scale"]), scene["field"]["g"],
                  g["n_large"], g["n_small"], departures)
         best, best_q, best_k, counted, last = 0.0, 0, 0, 0, 0

@@ -16,7 +16,9 @@ for name in fig3 fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 jstar_scan jstar
   scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
   # results.csv and each run's summary.json analysis again with this build's fit rule (the
   # campaign binary wrote them with its own)
-  "$rubble" sweep status "docs/results/$name" > /dev/null
+  # (status exits 1 when some job failed: a failed job is a result, e.g. lobe_search's g = 2, and
+  # the collect goes on; its log is in the folder)
+  "$rubble" sweep status "docs/results/$name" > /dev/null || [ $? -eq 1 ]
   runs=()
   for r in "docs/results/$name"/runs/*/; do [ -s "$r/series.csv" ] && runs+=("${r%/}"); done
   [ ${#runs[@]} -gt 0 ] && "$rubble" refit "${runs[@]}" > /dev/null

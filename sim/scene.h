@@ -35,6 +35,12 @@ struct FieldDef {
   double g = 1.0;                 ///< surface gravity g [m/s^2]; paper 0.5…2
   double rAst = 0.0;              ///< R_ast [m]; 0 = auto: sqrt(Σ R_i^2 / φ) (docs/SCENE.md)
   double packingFraction = 0.82;  ///< φ used by the auto R_ast rule; 2D random packing ≈ 0.82
+  /// What the field pulls toward (docs/PHYSICS.md, "The centre-of-mass mode"): "origin", the
+  /// fixed point O (paper §II: "a central force directed towards O"); "com", the pile's centre of
+  /// mass (paper §II: "toward the overall center of mass"). In a linear field the two differ only
+  /// in the centre-of-mass mode, which "com" removes at each period start; with "origin" that mode
+  /// is parametrically unstable for some g, T, T_S (a quake's multiplier above 1: stabilityOfCom).
+  std::string centre = "origin";
 };
 
 /// The quake schedule: s = -1 on [N T, N T + T_S] for N ≥ 1, +1 otherwise (paper §II).

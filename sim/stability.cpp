@@ -82,6 +82,36 @@ StabilityReport velocityVerletLimits(const SceneDef& scene, const GrainModel& mo
   return r;
 }
 
+CentreOfMassMode centreOfMassMode(const SceneDef& scene, double rAst) {
+  CentreOfMassMode m;
+  m.removed = scene.field.centre == "com";
+  const double omega = std::sqrt(scene.field.g / rAst);
+  const double ts = std::min(scene.quake.duration, scene.quake.period);
+  m.x = std::cos(omega * (scene.quake.period - ts)) * std::cosh(omega * ts);
+  m.multiplier = std::abs(m.x) > 1.0 ? std::abs(m.x) + std::sqrt(m.x * m.x - 1.0) : 1.0;
+  return m;
+}
+
+std::string CentreOfMassMode::verdict() const {
+  char buf[512];
+  if (removed)
+    std::snprintf(buf, sizeof buf,
+                  "centre-of-mass mode: removed at every period start (field.centre = com; its "
+                  "growth toward O would be %.4g a quake)",
+                  multiplier);
+  else if (multiplier > 1.0)
+    std::snprintf(buf, sizeof buf,
+                  "centre-of-mass mode: unstable, it grows %.4g times a quake (cos(w (T - T_S)) "
+                  "cosh(w T_S) = %.4f, w = sqrt(g/R_ast)), so rounding errors of 1e-15 m reach 1 m "
+                  "by quake %.0f and the pile flies off O; set field.centre = com (the paper's "
+                  "field toward the centre of mass) or change g, T or T_S",
+                  multiplier, x, std::ceil(std::log(1e15) / std::log(multiplier)));
+  else
+    std::snprintf(buf, sizeof buf,
+                  "centre-of-mass mode: stable (cos(w (T - T_S)) cosh(w T_S) = %.4f, |.| <= 1)", x);
+  return buf;
+}
+
 std::string StabilityReport::verdict() const {
   if (modes.empty()) return "no stiffness limit for this backend";
   const StabilityMode& m = modes[limiting];

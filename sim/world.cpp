@@ -244,6 +244,7 @@ StepOutcome World::step() {
     energyCheckArmed_ = false;
     if (scene_.departure.spinReset && scene_.quake.duration > 0.0)  // a quake starts: eq. D6
       std::fill(state_.omega.begin(), state_.omega.end(), 0.0);
+    if (scene_.field.centre == "com") removeCentreOfMassMode();
   }
   const double t = time();
   if (scene_.rest.detect && stepInPeriod_ % kRestEvery == 0 && atRest()) {  // (2) rest skip
@@ -269,6 +270,29 @@ StepOutcome World::step() {
     if (!checkHealth()) return StepOutcome::Failed;
   }
   return stepInPeriod_ == stepsPerPeriod_ ? StepOutcome::PeriodEnd : StepOutcome::Advanced;
+}
+
+// field.centre = "com": a field toward the pile's centre of mass, m_i r̈_i = c m_i (r_i − r_cm)
+// + contacts, gives the relative motion q_i = r_i − r_cm the same equation as the field toward O
+// (r̈_cm = c r_cm there, and the contacts cancel in the sum), so the two differ only in the
+// centre-of-mass mode (docs/PHYSICS.md). That mode is removed here: the pile is moved so that its
+// centre of mass is at O and at rest, and the field part of each stored force, c m_i r_i, follows
+// the move (c = the field sample the forces were computed with). Positions, velocities and forces
+// change by the mode's size only (rounding, 1e-14 m), the contact history not at all.
+void World::removeCentreOfMassMode() {
+  WorldState s = save();
+  const CentreOfMass com = centreOfMass(model_, s.grains);
+  const double c = fieldSample(time());
+  GrainState& g = s.grains;
+  for (std::size_t i = 0; i < model_.size(); ++i) {
+    g.x[i] -= com.x;
+    g.y[i] -= com.y;
+    g.vx[i] -= com.vx;
+    g.vy[i] -= com.vy;
+    g.fx[i] -= c * model_.mass[i] * com.x;
+    g.fy[i] -= c * model_.mass[i] * com.y;
+  }
+  (void)restore(s);  // the same arrays, clock and history as save() gave: cannot fail
 }
 
 bool World::atRest() const {

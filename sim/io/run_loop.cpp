@@ -191,6 +191,9 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
     return Error{"refusing to run: " + stability.verdict()};
   if ((stability.pastLimit || stability.closeToLimit) && hooks.onWarning)
     hooks.onWarning(stability.verdict());
+  // ... and the centre-of-mass mode of its field (a warning: the run is the model as asked).
+  const CentreOfMassMode com = centreOfMassMode(world->scene(), world->rAst());
+  if (com.unstable() && hooks.onWarning) hooks.onWarning(com.verdict());
   if (!req.resume) {
     // A replaced run's checkpoint must not outlive it: a new run that fails before its first
     // period end would otherwise leave the old run's state beside its own series.
@@ -203,6 +206,7 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
 
   Log log(files.log());
   log.line("stability: " + stability.verdict());
+  log.line(com.verdict());
   const RelaxReport& relaxed = start->relaxed;
   if (relaxed.iterations > 0)
     log.line("relaxed initial overlaps from " + std::to_string(relaxed.initialOverlap) + " to " +

@@ -56,6 +56,10 @@ const Param kParams[] = {
     {"field.packing_fraction", ParamKind::Double, 0.1, 0.9069, "",
      "area fraction used by the auto R_ast rule; 2D random packing ~0.82",
      RUBBLE_REF(field.packingFraction)},
+    {"field.centre", ParamKind::String, 0, 0, "",
+     "what the field pulls toward: origin = the fixed point O, com = the pile's centre of mass "
+     "(its mode removed at each period start; docs/PHYSICS.md)",
+     RUBBLE_REF(field.centre), "origin|com"},
 
     {"quake.period", ParamKind::Double, 1e-3, 1e6, "s", "quake period T; paper 12.5",
      RUBBLE_REF(quake.period)},
