@@ -23,6 +23,9 @@ def runs_of(path):
     return []
 
 
+# A row whose centre of mass is this far from O [m] is off O (a grain radius is 0.4-1.2 m).
+COM_OFF_O = 0.1
+
 # The departure.* defaults (sim/scene.h, DepartureDef): a scene file written since session 7
 # spells out every key, so a departure is a value away from these, not any value that is set.
 PAPER_LAW = {"rolling_omega": 0.001, "slide_reset": False, "spin_reset": False,
@@ -47,32 +50,41 @@ for arg in sys.argv[1:]:
                                for k, v in dep.items() if v != PAPER_LAW.get(k, 0)) or "–"
         point = (c["mu"], q["duration"], float(g["inertia_scale"]), scene["field"]["g"],
                  g["n_large"], g["n_small"], departures)
-        best, best_q, best_k, counted, last = 0.0, 0, 0, 0, 0
+        best, best_q, best_k, counted, last, off, away = 0.0, 0, 0, 0, 0, 0.0, None
         with open(os.path.join(run, "series.csv")) as f:
             for r in csv.DictReader(f):
                 quake = int(float(r["quake"]))
                 if quake < 0:
                     continue
                 last = quake
+                # The lobe measure is taken about O: once the centre of mass has left O (the
+                # parametric runaway of docs/PHYSICS.md, "The centre-of-mass mode") its "lobes"
+                # are the pile's displacement, so such rows are not searched.
+                com = float(r.get("com_offset") or 0.0)
+                off = max(off, com) if math.isfinite(com) else math.inf
+                if not com < COM_OFF_O:
+                    away = quake if away is None else away
+                    continue
                 s = float(r["lobe_significance"])
                 lobes = int(float(r["lobes"]))
                 counted += lobes > 0
                 if s > best:
                     best, best_q, best_k = s, quake, lobes
-        rows.append((run, point, last, best, best_q, best_k, counted))
+        rows.append((run, point, last, best, best_q, best_k, counted, off, away))
         p = points.setdefault(point, [0.0, 0, 0, 0])
         p[0] = max(p[0], best)
         p[1] += 1
-        p[2] += last
+        p[2] += last if away is None else away  # the quakes searched
         p[3] += counted
 
-print("| run | μ | T_S [s] | J* | g | large/small | departures | quakes | max significance (quake, lobes) | rows with lobes |")
-print("|---|---|---|---|---|---|---|---|---|---|")
-for run, (mu, ts, js, gv, nl, ns, dep), last, best, bq, bk, counted in rows:
+print("| run | μ | T_S [s] | J* | g | large/small | departures | quakes | max significance (quake, lobes) | rows with lobes | max centre-of-mass offset [m] |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
+for run, (mu, ts, js, gv, nl, ns, dep), last, best, bq, bk, counted, off, away in rows:
+    left = "" if away is None else f" (off O from quake {away}: later rows not searched)"
     print(f"| {os.path.basename(run)} | {fmt(mu)} | {fmt(ts)} | {fmt(js)} | {fmt(gv)} | {nl}/{ns} | {dep} "
-          f"| {last} | {best:.2f} ({bq}, {bk}) | {counted} |")
+          f"| {last} | {best:.2f} ({bq}, {bk}) | {counted} | {off:.2g}{left} |")
 print()
-print("| point: μ, T_S, J*, g, large/small, departures | runs | quakes in all | max significance | rows with lobes |")
+print("| point: μ, T_S, J*, g, large/small, departures | runs | quakes searched in all | max significance | rows with lobes |")
 print("|---|---|---|---|---|")
 for (mu, ts, js, gv, nl, ns, dep), (best, n, quakes, counted) in sorted(points.items(), key=str):
     print(f"| {fmt(mu)}, {fmt(ts)}, {fmt(js)}, {fmt(gv)}, {nl}/{ns}, {dep} | {n} | {quakes} | {best:.2f} | {counted} |")
