@@ -87,6 +87,8 @@ void stepReferencePile(benchmark::State& st, Warm warm) {
   warm(*world);
   for (auto _ : st) world->step();
   st.counters["contacts"] = static_cast<double>(world->backend().totals().contacts);
+  if (auto* soft = dynamic_cast<rubble::sim::soft::SoftBackend*>(&world->backend()))
+    st.counters["listed_pairs"] = static_cast<double>(soft->listedPairs());
   if (!baseline) profileCounters(*world, 2000, st);
 }
 
@@ -119,7 +121,8 @@ BENCHMARK(BM_SoftStepAtRest)->Apply(baselineAndThreads);
 
 // Linear scaling of the neighbour search and the kernels: scenes::squeezedRings(n), the same
 // contact structure at every size, a static steady state (no implosion). Time per grain-step
-// should not grow with n; bytes_per_grain is the resident memory the world added, per grain.
+// should not grow with n; bytes_per_grain is the resident memory the world added, per grain;
+// listed_per_grain the neighbour list's pairs, and profile_*_us the stages of 20 more steps.
 void BM_SoftGrainStep(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   const double before = residentBytes();
@@ -134,10 +137,12 @@ void BM_SoftGrainStep(benchmark::State& st) {
       benchmark::Counter(static_cast<double>(st.iterations()) * n * 1e-9,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   st.counters["contacts_per_grain"] = static_cast<double>(world->backend().totals().contacts) / n;
+  st.counters["listed_per_grain"] = static_cast<double>(soft.listedPairs()) / n;
   st.counters["held_bytes_per_grain"] =
       static_cast<double>(rubble::sim::memoryBytes(world->model(), world->state()) +
                           soft.memoryBytes()) /
       n;
+  profileCounters(*world, 20, st);  // where the time goes at this size (µs per step)
 }
 void grainStepArgs(benchmark::internal::Benchmark* b) {
   b->ArgNames({"n", "threads"});
