@@ -122,7 +122,8 @@ BENCHMARK(BM_SoftStepAtRest)->Apply(baselineAndThreads);
 // Linear scaling of the neighbour search and the kernels: scenes::squeezedRings(n), the same
 // contact structure at every size, a static steady state (no implosion). Time per grain-step
 // should not grow with n; bytes_per_grain is the resident memory the world added, per grain;
-// listed_per_grain the neighbour list's pairs, and profile_*_us the stages of 20 more steps.
+// listed_per_grain the neighbour list's pairs, timed_builds its rebuilds in the timed steps, and
+// profile_*_us the stages of 20 more steps.
 void BM_SoftGrainStep(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   const double before = residentBytes();
@@ -132,7 +133,9 @@ void BM_SoftGrainStep(benchmark::State& st) {
   soft.useThreads(static_cast<int>(st.range(1)));
   world->step();
   st.counters["resident_bytes_per_grain"] = (residentBytes() - before) / n;
+  const std::int64_t builds = soft.listBuilds();
   for (auto _ : st) world->step();
+  st.counters["timed_builds"] = static_cast<double>(soft.listBuilds() - builds);
   st.counters["ns_per_grain_step"] =
       benchmark::Counter(static_cast<double>(st.iterations()) * n * 1e-9,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
