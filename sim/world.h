@@ -55,7 +55,8 @@ class World {
                                                   const WorldState& state);
 
   /// Advances by one step. Phases: (1) at a period boundary, open the next period (reset the
-  /// backend's counters, Backend::beginPeriod); (2) if rest detection is on and the pile is still,
+  /// backend's counters, Backend::beginPeriod; with field.centre = com, remove the centre-of-mass
+  /// mode, docs/PHYSICS.md); (2) if rest detection is on and the pile is still,
   /// jump to the period end; (3) choose the field coefficient for the step from the quake schedule;
   /// (4) one backend step (then, if the scene departs with departure.spin_drag, the spin drag);
   /// (5) advance the clock; (6) health checks. Never throws.
