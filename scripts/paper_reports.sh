@@ -32,8 +32,8 @@ finished() {  # run directories of DIR/runs whose summary says completed
 have() { [ -n "$(finished "docs/results/$1")" ]; }
 # A report skips a figure it has no values for, so the report folders start empty: a figure the
 # current fit rule cannot draw must not survive from an earlier report.
-for name in fig4 fig4_long fig5_8 fig6_7 fig9_10 fig9_10_torque_damping jstar_scan jstar_scan_long \
-  friction; do rm -rf "docs/results/$name/report"; done
+for name in fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 fig9_10_torque_damping jstar_scan \
+  jstar_scan_long friction; do rm -rf "docs/results/$name/report"; done
 rm -rf docs/results/fig4_long/report_pooled
 have fig4 && "$rubble" report docs/results/fig4 --out docs/results/fig4/report > /dev/null
 # fig4_long alone: beside fig4's 150-quake runs its points would mix two run lengths
@@ -44,6 +44,10 @@ have fig4_long && "$rubble" report docs/results/fig4_long --out docs/results/fig
 have fig4_long && have fig6_7 && "$rubble" report $(finished docs/results/fig4_long | grep duration1.5-) \
   $(finished docs/results/fig6_7 | grep mu0.8-) $(finished docs/results/fig3 | grep inertia_scale10000-) \
   --out docs/results/fig4_long/report_pooled > /dev/null
+# Figs. 5 and 8 from the long runs at one strength: T_S = 1.75 s, J* = 1e4, mu = 0 ... 0.8 over
+# 1000 quakes (fig5_long's 0.2, 0.6 beside fig6_7's 0, 0.4, 0.8)
+have fig5_long && have fig6_7 && "$rubble" report docs/results/fig5_long docs/results/fig6_7 \
+  --out docs/results/fig5_long/report > /dev/null
 have fig5_8 && "$rubble" report docs/results/fig5_8 docs/results/friction \
   --out docs/results/fig5_8/report > /dev/null
 # Figs. 6-7 at T_S = 1.75 s (mu = 0, 0.4, 0.8), pooled with the other long runs whose fits can
