@@ -195,10 +195,11 @@ void drawPanel(const Panel& p) {
     }
     if (s.pointLabels.size() == x.size()) {
       plschr(0.0, 0.55 * p.textScale);
-      for (int i = 0; i < n; ++i) {  // right of the point; left of it in the axes' right third
-        const std::size_t k = static_cast<std::size_t>(i);
+      for (int i = 0; i < n; ++i) {  // above right of the point; below left of it in the axes'
+        const std::size_t k = static_cast<std::size_t>(i);  // right third (labels meet less)
         const bool left = (x[k] - x0) > 0.65 * (x1 - x0);
-        plptex(x[k], y[k], 1.0, 0.0, left ? 1.08 : -0.08, s.pointLabels[k].c_str());
+        const double dy = (left ? -0.045 : 0.025) * (y1 - y0);
+        plptex(x[k], y[k] + dy, 1.0, 0.0, left ? 1.08 : -0.08, s.pointLabels[k].c_str());
       }
       plschr(0.0, 1.0 * p.textScale);
     }
