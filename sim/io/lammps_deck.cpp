@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "sim/io/scene_io.h"
 #include "sim/observables.h"
 #include "sim/world.h"
 
@@ -54,6 +55,14 @@ std::string dataFile(const SceneDef& scene, const World& world) {
 }  // namespace
 
 std::string lammpsRefusal(const SceneDef& scene) {
+  // The deck writes the paper's law in the field toward O; anything else would run silently as
+  // that law in LAMMPS, so it is refused by name.
+  if (const std::vector<std::string> d = sceneDepartures(scene); !d.empty())
+    return d.front() + " is a departure from the paper's model that the LAMMPS deck does not "
+           "write (it runs the paper's law only); set it back to its default to export";
+  if (scene.field.centre != "origin")
+    return "field.centre = " + scene.field.centre + " is not written by the LAMMPS deck (its field "
+           "pulls toward the fixed point O); export with field.centre = origin";
   const double j = scene.grains.inertiaScale;
   if (j == 1.0 || std::isinf(j)) return "";
   char buf[512];

@@ -49,4 +49,14 @@ grep -q 'cannot be expressed in stock LAMMPS' refused.txt || fail "refusal says:
 if "$rubble" export-lammps small.toml --set grains.inertia_scale=1 --out deck_1 2> again.txt; then
   fail "an existing deck was replaced without --force"
 fi
+# A departure from the paper's law, or the field toward the centre of mass, would run in LAMMPS as
+# the paper's law toward O: refused by name.
+for set in departure.torque_damping=0.7 departure.slide_reset=true field.centre=com; do
+  if "$rubble" export-lammps small.toml --set grains.inertia_scale=inf --set "$set" \
+      --out "refused_${set%%=*}" 2> refused.txt; then
+    fail "$set was exported"
+  fi
+  grep -q "${set%%=*}" refused.txt || fail "the refusal of $set says: $(cat refused.txt)"
+  [ ! -e "refused_${set%%=*}" ] || fail "the refused export of $set left a directory"
+done
 echo "lammps deck: J* = 1 and inf run and import; 2 ranks run; refusals hold"
