@@ -96,12 +96,18 @@ TEST(FitOutputs, SummaryJsonSaysNotDetermined) {
   EXPECT_TRUE(fit["tau_lower_bound"].is_number());
 }
 
-TEST(FitOutputs, TheReportSaysNotDetermined) {
+// A run record of the demo series, as loadRun would give it.
+RunRecord demoRecord(const std::string& label) {
   RunRecord r;
-  r.dir = "runs/demo";
-  r.label = "demo";
+  r.dir = "runs/" + label;
+  r.label = label;
   r.series = demoSeries();
   r.analysis = analyzeSeries(r.series);
+  return r;
+}
+
+TEST(FitOutputs, TheReportSaysNotDetermined) {
+  const RunRecord r = demoRecord("demo");
   const std::string md = reportMarkdown({r}, {});
   EXPECT_NE(md.find("| unresolved | not determined | ≳ "), std::string::npos) << md;
   const Json j = parseJson(reportJson({r}), "report.json").value();
@@ -113,14 +119,8 @@ TEST(FitOutputs, TheReportSaysNotDetermined) {
 TEST(FitOutputs, TheReportNamesEveryDepartureAndThePapersLawHasNone) {
   // A departure's run must never be read as the paper's model: its row and its JSON name the
   // departure.* keys away from their defaults; the paper's law has "—" and an empty list.
-  RunRecord paper;
-  paper.dir = "runs/paper";
-  paper.label = "paper";
-  paper.series = demoSeries();
-  paper.analysis = analyzeSeries(paper.series);
-  RunRecord damped = paper;
-  damped.dir = "runs/damped";
-  damped.label = "damped";
+  const RunRecord paper = demoRecord("paper");
+  RunRecord damped = demoRecord("damped");
   damped.scene.departure.torqueDamping = 0.7;
   damped.scene.departure.slideReset = true;
   EXPECT_TRUE(sceneDepartures(paper.scene).empty());
