@@ -52,8 +52,7 @@ int execute(const CheckArgs& a) {
                           : sim::autoAsteroidRadius(model, scene->field.packingFraction);
   const double dt = scene->quake.period / static_cast<double>(sim::stepsPerPeriodOf(*scene));
   const sim::StabilityReport r = sim::analyzeStability(*scene, model, rAst);
-  std::printf("dt = %g s\n\n%s\n%s\n%s\n", dt, r.table().c_str(), r.verdict().c_str(),
-              sim::centreOfMassMode(*scene, rAst).verdict().c_str());
+  std::printf("dt = %g s\n\n%s\n%s\n", dt, r.table().c_str(), r.verdict().c_str());
   if (r.pastLimit && !scene->allowUnstableDt) return kExitFailure;
   return why.empty() ? kExitOk : kExitFailure;
 }

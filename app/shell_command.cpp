@@ -183,8 +183,7 @@ bool dispatch(ShellSession& s, Attached& a, const std::string& cmd, const std::s
   if (cmd == "check") {
     if (!world()) return false;
     const auto r = sim::analyzeStability(s.world().scene(), s.world().model(), s.world().rAst());
-    std::printf("%s%s\n%s\n", r.table().c_str(), r.verdict().c_str(),
-                sim::centreOfMassMode(s.world().scene(), s.world().rAst()).verdict().c_str());
+    std::printf("%s%s\n", r.table().c_str(), r.verdict().c_str());
     return true;
   }
   if (cmd == "fit") return fit(s);

@@ -41,6 +41,8 @@ struct FieldDef {
   /// in the centre-of-mass mode, which "com" removes at each period start; with "origin" that mode
   /// is parametrically unstable for some g, T, T_S (a quake's multiplier above 1: stabilityOfCom).
   std::string centre = "origin";
+  /// centre == "com": the field pulls toward the pile's centre of mass.
+  bool towardCentreOfMass() const { return centre == "com"; }
 };
 
 /// The quake schedule: s = -1 on [N T, N T + T_S] for N ≥ 1, +1 otherwise (paper §II).

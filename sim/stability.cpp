@@ -17,10 +17,13 @@ double dampedCentralDifferenceLimit(double omega, double zeta) {
 
 StabilityReport analyzeStability(const SceneDef& scene, const GrainModel& model, double rAst) {
   const BackendInfo* backend = findBackend(scene.backend);
-  if (backend && backend->stability) return backend->stability(scene, model, rAst);
-  StabilityReport none;
-  none.dt = scene.dt;
-  return none;
+  StabilityReport r;
+  if (backend && backend->stability)
+    r = backend->stability(scene, model, rAst);
+  else
+    r.dt = scene.dt;
+  r.centreOfMass = centreOfMassMode(scene, rAst);
+  return r;
 }
 
 StabilityReport velocityVerletLimits(const SceneDef& scene, const GrainModel& model, double rAst) {
@@ -84,7 +87,7 @@ StabilityReport velocityVerletLimits(const SceneDef& scene, const GrainModel& mo
 
 CentreOfMassMode centreOfMassMode(const SceneDef& scene, double rAst) {
   CentreOfMassMode m;
-  m.removed = scene.field.centre == "com";
+  m.removed = scene.field.towardCentreOfMass();
   const double omega = std::sqrt(scene.field.g / rAst);
   const double ts = std::min(scene.quake.duration, scene.quake.period);
   m.x = std::cos(omega * (scene.quake.period - ts)) * std::cosh(omega * ts);
@@ -144,7 +147,7 @@ std::string StabilityReport::table() const {
   std::snprintf(buf, sizeof buf, "steps per contact (force duration of the stiffest pair): %.1f\n",
                 contactSteps);
   out += buf;
-  return out;
+  return out + centreOfMass.verdict() + "\n";
 }
 
 }  // namespace rubble::sim

@@ -21,6 +21,23 @@ struct StabilityMode {
   double dtLimit = 0.0;  ///< largest stable dt [s]
 };
 
+/// The centre-of-mass mode of the field toward O (docs/PHYSICS.md, "The centre-of-mass mode").
+/// Whatever the contacts do, the centre of mass obeys r̈ = −s (g/R_ast) r: over one period it is
+/// pushed out (s = −1, eq. 1 reversed) for T_S and pulled back for T − T_S, so one period maps
+/// (r, ṙ) by H(ω T_S) then R(ω (T − T_S)), ω = √(g/R_ast), H and R the hyperbolic and circular
+/// rotations; the product has determinant 1 and trace 2x, x = cos(ω (T − T_S)) cosh(ω T_S).
+/// For |x| > 1 the mode grows by |x| + √(x² − 1) a quake (a parametric resonance): rounding
+/// errors of 1e-15 m reach the pile's size in a hundred quakes or so.
+struct CentreOfMassMode {
+  double x = 1.0;           ///< half the trace of the one-period map
+  double multiplier = 1.0;  ///< growth of the mode per quake (1 when |x| ≤ 1: it only sloshes)
+  bool removed = false;     ///< field.centre = "com": the World removes the mode every period
+  bool unstable() const { return !removed && multiplier > 1.0; }
+  /// "centre-of-mass mode: ..." one sentence for check, run logs and warnings.
+  std::string verdict() const;
+};
+CentreOfMassMode centreOfMassMode(const SceneDef& scene, double rAst);
+
 struct StabilityReport {
   std::vector<StabilityMode> modes;
   double dt = 0.0;            ///< the scene's dt [s]
@@ -29,9 +46,10 @@ struct StabilityReport {
   double contactSteps = 0.0;  ///< steps per force duration of the stiffest pair
   bool pastLimit = false;     ///< dt > dtLimit of some mode: refuse unless allowed
   bool closeToLimit = false;  ///< dt > kWarnFraction × the limit
+  CentreOfMassMode centreOfMass;  ///< not a dt limit: the field's centre-of-mass mode (any backend)
   /// A one-paragraph verdict naming the mode and the largest stable dt.
   std::string verdict() const;
-  /// The table of modes as text lines.
+  /// The table of modes as text lines, the centre-of-mass mode's verdict last.
   std::string table() const;
 };
 
@@ -49,22 +67,6 @@ StabilityReport analyzeStability(const SceneDef& scene, const GrainModel& model,
 /// field. The soft backend's stability column.
 StabilityReport velocityVerletLimits(const SceneDef& scene, const GrainModel& model, double rAst);
 
-/// The centre-of-mass mode of the field toward O (docs/PHYSICS.md, "The centre-of-mass mode").
-/// Whatever the contacts do, the centre of mass obeys r̈ = −s (g/R_ast) r: over one period it is
-/// pushed out (s = −1, eq. 1 reversed) for T_S and pulled back for T − T_S, so one period maps
-/// (r, ṙ) by H(ω T_S) then R(ω (T − T_S)), ω = √(g/R_ast), H and R the hyperbolic and circular
-/// rotations; the product has determinant 1 and trace 2x, x = cos(ω (T − T_S)) cosh(ω T_S).
-/// For |x| > 1 the mode grows by |x| + √(x² − 1) a quake (a parametric resonance): rounding
-/// errors of 1e-15 m reach the pile's size in a hundred quakes or so.
-struct CentreOfMassMode {
-  double x = 1.0;           ///< half the trace of the one-period map
-  double multiplier = 1.0;  ///< growth of the mode per quake (1 when |x| ≤ 1: it only sloshes)
-  bool removed = false;     ///< field.centre = "com": the World removes the mode every period
-  bool unstable() const { return !removed && multiplier > 1.0; }
-  /// "centre-of-mass mode: ..." one sentence for check, run logs and warnings.
-  std::string verdict() const;
-};
-CentreOfMassMode centreOfMassMode(const SceneDef& scene, double rAst);
 
 /// (2/ω)(√(1+ζ²) - ζ): the central-difference limit of a damped oscillator.
 double dampedCentralDifferenceLimit(double omega, double zeta);

@@ -244,7 +244,7 @@ StepOutcome World::step() {
     energyCheckArmed_ = false;
     if (scene_.departure.spinReset && scene_.quake.duration > 0.0)  // a quake starts: eq. D6
       std::fill(state_.omega.begin(), state_.omega.end(), 0.0);
-    if (scene_.field.centre == "com") removeCentreOfMassMode();
+    if (scene_.field.towardCentreOfMass()) removeCentreOfMassMode();
   }
   const double t = time();
   if (scene_.rest.detect && stepInPeriod_ % kRestEvery == 0 && atRest()) {  // (2) rest skip

@@ -60,7 +60,7 @@ std::string lammpsRefusal(const SceneDef& scene) {
   if (const std::vector<std::string> d = sceneDepartures(scene); !d.empty())
     return d.front() + " is a departure from the paper's model that the LAMMPS deck does not "
            "write (it runs the paper's law only); set it back to its default to export";
-  if (scene.field.centre != "origin")
+  if (scene.field.towardCentreOfMass())
     return "field.centre = " + scene.field.centre + " is not written by the LAMMPS deck (its field "
            "pulls toward the fixed point O); export with field.centre = origin";
   const double j = scene.grains.inertiaScale;

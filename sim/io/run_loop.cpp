@@ -192,7 +192,7 @@ Result<RunOutcome> executeRun(const RunRequest& req, const RunHooks& hooks) {
   if ((stability.pastLimit || stability.closeToLimit) && hooks.onWarning)
     hooks.onWarning(stability.verdict());
   // ... and the centre-of-mass mode of its field (a warning: the run is the model as asked).
-  const CentreOfMassMode com = centreOfMassMode(world->scene(), world->rAst());
+  const CentreOfMassMode& com = stability.centreOfMass;
   if (com.unstable() && hooks.onWarning) hooks.onWarning(com.verdict());
   if (!req.resume) {
     // A replaced run's checkpoint must not outlive it: a new run that fails before its first
