@@ -83,7 +83,7 @@ have jstar_scan && "$rubble" report docs/results/jstar_scan $(finished docs/resu
   --out docs/results/jstar_scan/report > /dev/null
 have jstar_scan_long && "$rubble" report docs/results/jstar_scan_long $(finished docs/results/fig3) \
   --out docs/results/jstar_scan_long/report > /dev/null
-have fig3 && "$rubble" plot $(finished docs/results/fig3) --out docs/img/fig3_campaign.png > /dev/null
+have fig3 && "$rubble" plot $(finished docs/results/fig3) --height 1000 --out docs/img/fig3_campaign.png > /dev/null
 have fig3_torque_damping && "$rubble" plot $(finished docs/results/fig3_torque_damping) \
-  $(finished docs/results/fig3) --out docs/img/fig3_torque_damping.png > /dev/null
+  $(finished docs/results/fig3) --height 1000 --out docs/img/fig3_torque_damping.png > /dev/null
 echo "paper_reports.sh: collected and reported $(ls -d docs/results/fig* docs/results/jstar_scan 2>/dev/null | wc -l) result folders"

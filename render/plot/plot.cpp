@@ -13,10 +13,20 @@
 namespace rubble::render::plot {
 namespace {
 
-// Okabe–Ito palette (distinguishable with colour-vision deficiencies), then greys.
-constexpr int kPalette[8][3] = {{0, 114, 178}, {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
-                                {230, 159, 0}, {86, 180, 233}, {0, 0, 0},     {120, 120, 120}};
+// Okabe–Ito palette (distinguishable with colour-vision deficiencies), then greys, then a
+// purple and a brown so that ten runs overlaid (Fig. 3's grids) get ten colours.
+constexpr int kColours = 10;
+constexpr int kPalette[kColours][3] = {{0, 114, 178},  {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
+                                       {230, 159, 0},  {86, 180, 233}, {0, 0, 0},     {120, 120, 120},
+                                       {117, 112, 179}, {140, 86, 40}};
 constexpr int kFirstData = 2;  // cmap0 index of palette entry 0 (0 = background, 1 = ink)
+
+// A legend below the axes starts this far under them (tick labels and the x label above it);
+// each of its rows is about kLegendRowPx high. Pixels on a 1200 × 800 page: PLplot's text
+// grows with the page, as √(width · height) (measured on 1200 × 800, 1200 × 1088, 2400 × 1600).
+constexpr double kBelowAxesPx = 92.0;
+constexpr double kLegendRowPx = 32.0;  // at kBelowTextScale
+constexpr double kBelowTextScale = 0.7;
 
 std::mutex gPlplotMutex;  // PLplot keeps global state
 
@@ -122,7 +132,7 @@ sim::Status checkPanel(const Panel& p, std::size_t index) {
   return sim::okStatus();
 }
 
-void drawPanel(const Panel& p) {
+void drawPanel(const Panel& p, int pageWidth, int pageHeight) {
   Range rx, ry;
   for (const Series& s : p.series) {
     for (double v : s.x) rx.add(v);
@@ -163,7 +173,7 @@ void drawPanel(const Panel& p) {
   std::vector<double> lineWidths, symbolScales;
   std::vector<std::string> texts, symbols;
   for (const Series& s : p.series) {
-    const int colour = kFirstData + (s.colour >= 0 ? s.colour : auto_++) % 8;
+    const int colour = kFirstData + (s.colour >= 0 ? s.colour : auto_++) % kColours;
     const std::vector<double> x = transformed(s.x, p.xLog), y = transformed(s.y, p.yLog);
     const int n = static_cast<int>(x.size());
     if (!s.yLow.empty() && s.yLow.size() == s.x.size() && s.yHigh.size() == s.x.size()) {
@@ -174,7 +184,7 @@ void drawPanel(const Panel& p) {
           bx.push_back(x[static_cast<std::size_t>(i)]);
           by.push_back(lo[static_cast<std::size_t>(i)]);
         }
-        const auto& c = kPalette[(colour - kFirstData) % 8];
+        const auto& c = kPalette[(colour - kFirstData) % kColours];
         plscol0a(14, c[0], c[1], c[2], 0.2);
         plcol0(14);
         plfill(static_cast<PLINT>(bx.size()), bx.data(), by.data());
@@ -221,7 +231,7 @@ void drawPanel(const Panel& p) {
   for (const ReferenceLine& r : p.references) {
     const double yy = p.yLog ? std::log10(r.y) : r.y;
     const double xs[2] = {x0, x1}, ys[2] = {yy, yy};
-    const int colour = kFirstData + r.colour % 8;
+    const int colour = kFirstData + r.colour % kColours;
     plcol0(colour);
     plwidth(1.5);
     pllsty(3);
@@ -254,10 +264,19 @@ void drawPanel(const Panel& p) {
     for (int o : optArray) anyLine = anyLine || (o & PL_LEGEND_LINE);
     const double sampleWidth = anyLine ? 0.08 : 0.02;
     plscol0a(13, 255, 255, 255, 0.85);
-    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-             PL_POSITION_INSIDE | PL_POSITION_TOP |
-                 (p.legendTopLeft ? PL_POSITION_LEFT : PL_POSITION_RIGHT),
-             0.02, 0.02, sampleWidth, 13, 1, 1, 0, 0, n, optArray.data(), 0.8, 0.8 * p.textScale, 1.6, 0.0,
+    int position = PL_POSITION_INSIDE | PL_POSITION_TOP |
+                   (p.legendTopLeft ? PL_POSITION_LEFT : PL_POSITION_RIGHT);
+    double xOffset = 0.02, yOffset = 0.02, textScale = 0.8 * p.textScale;
+    if (p.legendBelow) {  // the strip under the axes, from below the x label to the page's foot
+      plvpor(p.left, p.right, 0.0, p.bottom);
+      plwind(0.0, 1.0, 0.0, 1.0);
+      position = PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_LEFT;
+      xOffset = 0.0;
+      textScale = kBelowTextScale * p.textScale;
+      yOffset = kBelowAxesPx * textGrowth(pageWidth, pageHeight) / (p.bottom * pageHeight);
+    }
+    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position,
+             xOffset, yOffset, sampleWidth, 13, 1, 1, 0, 0, n, optArray.data(), 0.8, textScale, 1.6, 0.0,
              ink.data(), textPtrs.data(), nullptr, nullptr, nullptr, nullptr, lineColours.data(),
              lineStyles.data(), lineWidths.data(), symbolColours.data(), symbolScales.data(),
              symbolNumbers.data(), symbolPtrs.data());
@@ -265,6 +284,14 @@ void drawPanel(const Panel& p) {
 }
 
 }  // namespace
+
+double textGrowth(int width, int height) {
+  return std::sqrt(width * static_cast<double>(height) / (1200.0 * 800.0));
+}
+
+double legendBelowShare(int entries, int width, int height) {
+  return (kBelowAxesPx + kLegendRowPx * entries + 16.0) * textGrowth(width, height) / height;
+}
 
 void gridLayout(Figure& fig, int rows, int cols) {
   const double scale = rows > 1 || cols > 1 ? 0.8 : 1.0;
@@ -299,20 +326,20 @@ sim::Status savePlot(const Figure& fig, const std::string& path) {
   plscmap0n(16);
   plscol0(0, 255, 255, 255);  // background
   plscol0(1, 20, 20, 20);     // ink
-  for (int i = 0; i < 8; ++i)
+  for (int i = 0; i < kColours; ++i)
     plscol0(kFirstData + i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
   plsetopt("drvopt", "text_clipping=1");
   plinit();
   pladv(0);
   plfontld(1);
   if (fig.note.empty()) {
-    for (const Panel& p : fig.panels) drawPanel(p);
+    for (const Panel& p : fig.panels) drawPanel(p, fig.width, fig.height);
   } else {  // a strip of ~56 px on top for the note; every panel's box scaled into the rest
     const double keep = 1.0 - std::min(0.2, 56.0 / fig.height);
     for (Panel p : fig.panels) {
       p.bottom *= keep;
       p.top *= keep;
-      drawPanel(p);
+      drawPanel(p, fig.width, fig.height);
     }
     plvpor(0.0, 1.0, keep, 1.0);
     plwind(0.0, 1.0, 0.0, 1.0);

@@ -44,6 +44,8 @@ struct Panel {
   std::vector<ReferenceLine> references;
   bool legend = true;
   bool legendTopLeft = false;  ///< default top right
+  bool legendBelow = false;    ///< under the axes (x label included), for many entries: the
+                               ///< panel's `bottom` must leave legendBelowShare() of room
   double textScale = 1.0;      ///< relative text size (insets use ~0.7)
   /// Where the axes sit on the page, as fractions of width/height (0..1, y up).
   double left = 0.12, right = 0.95, bottom = 0.12, top = 0.9;
@@ -56,6 +58,12 @@ struct Figure {
                      ///< paper's model); the panels move down to make room for it
 };
 
+/// How much larger PLplot's text is on a width × height page than on 1200 × 800 (it grows as
+/// √(width · height): measured on 1200 × 800, 1200 × 1088 and 2400 × 1600).
+double textGrowth(int width, int height);
+/// The share of a width × height page's height that a legend of `entries` rows below the axes
+/// needs between the axes and the page's foot.
+double legendBelowShare(int entries, int width, int height);
 /// Lays out rows × cols panels on the page (row 0 on top), leaving room for labels.
 void gridLayout(Figure& fig, int rows, int cols);
 /// Draws the figure to `path` (.png, .svg or .pdf). Errors: unknown extension, driver missing,

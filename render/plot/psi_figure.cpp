@@ -13,15 +13,19 @@ std::string fitLabel(const sim::RunRecord& r) {
 Figure psiFigure(const std::vector<sim::RunRecord>& runs, bool inset, int width, int height) {
   Figure fig;
   fig.width = width;
-  fig.height = height;
   Panel main;
   main.xLabel = "quakes n";
   main.yLabel = "segregation Ψ";
   main.title = runs.size() == 1 ? "Ψ(n) of " + runs[0].label : "Ψ(n)";
-  main.legendTopLeft = true;
-  main.left = 0.12;
+  main.left = std::min(0.25, 0.12 * textGrowth(width, height) * 1200.0 / width);  // room for the y label
   main.right = 0.97;
-  main.bottom = 0.11;
+  // A few runs: the legend in the top left corner, where Ψ starts low. More: under the axes,
+  // where it hides no curve, the axes giving up the room it needs.
+  const int entries = static_cast<int>(runs.size());
+  fig.height = height;
+  main.legendBelow = entries > kLegendInsideMax;
+  main.legendTopLeft = !main.legendBelow;
+  main.bottom = main.legendBelow ? std::min(0.6, legendBelowShare(entries, width, height)) : 0.11;
   main.top = 0.92;
   Panel semilog;
   semilog.xLabel = "n";
@@ -31,8 +35,8 @@ Figure psiFigure(const std::vector<sim::RunRecord>& runs, bool inset, int width,
   semilog.textScale = 0.7;
   semilog.left = 0.64;
   semilog.right = 0.95;
-  semilog.bottom = 0.2;
-  semilog.top = 0.5;
+  semilog.bottom = main.bottom + (main.legendBelow ? 0.2 : 0.11) * (main.top - main.bottom);  // lower right, above the x ticks
+  semilog.top = main.bottom + (main.legendBelow ? 0.58 : 0.48) * (main.top - main.bottom);
   int colour = 0;
   for (const sim::RunRecord& r : runs) {
     Series data;

@@ -12,10 +12,10 @@ rubble_test(render_unit_tests
     yuv_test.cpp
   LIBS rubble_render)
 
-# Figures 4-10 from synthetic runs (render/plot/paper_figures.cpp).
+# Figures 3-10 from synthetic runs (render/plot/paper_figures.cpp, psi_figure.cpp).
 rubble_test(plot_unit_tests
-  SOURCES paper_figures_test.cpp
-  LIBS rubble_plot)
+  SOURCES paper_figures_test.cpp psi_figure_test.cpp
+  LIBS rubble_plot rubble_render)
 
 # The movie test decodes with the same ffmpeg libraries (imported GLOBAL by render/).
 rubble_test(render_gl_tests
