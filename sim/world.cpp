@@ -244,7 +244,7 @@ StepOutcome World::step() {
     energyCheckArmed_ = false;
     if (scene_.departure.spinReset && scene_.quake.duration > 0.0)  // a quake starts: eq. D6
       std::fill(state_.omega.begin(), state_.omega.end(), 0.0);
-    if (scene_.field.towardCentreOfMass()) removeCentreOfMassMode();
+    if (scene_.field.towardCentreOfMass() && !removeCentreOfMassMode()) return StepOutcome::Failed;
   }
   const double t = time();
   if (scene_.rest.detect && stepInPeriod_ % kRestEvery == 0 && atRest()) {  // (2) rest skip
@@ -279,7 +279,7 @@ StepOutcome World::step() {
 // centre of mass is at O and at rest, and the field part of each stored force, c m_i r_i, follows
 // the move (c = the field sample the forces were computed with). Positions, velocities and forces
 // change by the mode's size only (rounding, 1e-14 m), the contact history not at all.
-void World::removeCentreOfMassMode() {
+bool World::removeCentreOfMassMode() {
   WorldState s = save();
   const CentreOfMass com = centreOfMass(model_, s.grains);
   const double c = fieldSample(time());
@@ -292,7 +292,14 @@ void World::removeCentreOfMassMode() {
     g.fx[i] -= c * model_.mass[i] * com.x;
     g.fy[i] -= c * model_.mass[i] * com.y;
   }
-  (void)restore(s);  // the same arrays, clock and history as save() gave: cannot fail
+  // The arrays, clock and history save() gave, so restore() should not refuse them; if a backend
+  // ever does, the run stops with its reason rather than stepping on a state it did not take.
+  if (Status r = restore(s); !r) {
+    failure_ = describeStep(*this) + ": field.centre = com could not move the pile to O: " +
+               r.error().message;
+    return false;
+  }
+  return true;
 }
 
 bool World::atRest() const {

@@ -131,8 +131,9 @@ class World {
   static Result<std::unique_ptr<World>> build(const SceneDef& scene, GrainModel model,
                                               GrainState state, std::unique_ptr<Backend> backend);
   bool atRest() const;
-  /// field.centre = "com": moves the pile so its centre of mass is at O and at rest (world.cpp).
-  void removeCentreOfMassMode();
+  /// field.centre = "com": moves the pile so its centre of mass is at O and at rest (world.cpp);
+  /// false (failure() says why) if the backend refuses the moved state.
+  bool removeCentreOfMassMode();
   /// The field sample velocity Verlet uses at t: c averaged over [t - dt/2, t + dt/2], so the
   /// trapezoid rule integrates the quake's step function exactly.
   double fieldSample(double t) const;
