@@ -339,12 +339,8 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     // each determined point is named by the keys that vary between the figure's points.
     // (μ is left out of the names: the legend and the colour give it.)
     std::map<std::string, std::string> names;
-    for (const sim::PointStats& p : sim::groupByPoint(runs)) {
-      std::string name, rest = p.label + ", ";
-      for (std::size_t at; (at = rest.find(", ")) != std::string::npos; rest.erase(0, at + 2))
-        if (rest.rfind("mu = ", 0) != 0) name += (name.empty() ? "" : ", ") + rest.substr(0, at);
-      names[sim::pointKey(p.scene)] = name;
-    }
+    for (const sim::PointStats& p : sim::groupByPoint(runs))
+      names[sim::pointKey(p.scene)] = sim::pointLabel(p, {"mu"});
     Figure f6;
     Panel p6 = panel("Fig. 6: segregation time against mobility", "1/d̄ [1/m]", "τ [quakes]");
     p6.yLog = true;

@@ -1,5 +1,6 @@
 #include "sim/io/point_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -52,6 +53,14 @@ std::string pointKey(const SceneDef& scene) {
   return key;
 }
 
+std::string pointLabel(const PointStats& point, const std::vector<std::string>& leaveOut) {
+  std::string label;
+  for (const auto& [key, value] : point.varying)
+    if (std::find(leaveOut.begin(), leaveOut.end(), key) == leaveOut.end())
+      label += (label.empty() ? "" : ", ") + key + " = " + value;
+  return label;
+}
+
 std::vector<PointStats> groupByPoint(const std::vector<RunRecord>& runs) {
   std::vector<PointStats> points;
   std::map<std::string, std::size_t> index;
@@ -81,9 +90,9 @@ std::vector<PointStats> groupByPoint(const std::vector<RunRecord>& runs) {
     for (std::size_t k = 0; k < kv.size(); ++k)
       if (varies[k]) {
         const std::string& key = kv[k].first;
-        p.label +=
-            (p.label.empty() ? "" : ", ") + key.substr(key.rfind('.') + 1) + " = " + kv[k].second;
+        p.varying.emplace_back(key.substr(key.rfind('.') + 1), kv[k].second);
       }
+    p.label = pointLabel(p);
     if (p.label.empty()) p.label = "all runs";
     std::vector<double> psiInf, tau, ds, dl, as;
     for (const RunRecord* r : members[i]) {

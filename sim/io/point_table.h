@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/analysis/seed_stats.h"
@@ -19,6 +20,8 @@ std::string pointKey(const SceneDef& scene);
 /// One parameter point and its seeds.
 struct PointStats {
   std::string label;                 ///< the keys that differ between points: "mu = 0.5"
+  /// Those keys (last part of the name: "mu") and their values ("0.5"), in the scene's order.
+  std::vector<std::pair<std::string, std::string>> varying;
   SceneDef scene;                    ///< the scene of its first run
   std::vector<std::string> runs;     ///< run directories, in the order given
   std::vector<std::uint64_t> seeds;  ///< their init.seed
@@ -28,6 +31,9 @@ struct PointStats {
   int fitsDetermined = 0;  ///< seeds whose shown fit is determined (of seeds.size())
   SeedStats dSmall, dLarge, alphaS;  ///< mobility [m] and sliding fraction over the first τ quakes
 };
+
+/// "key = value, ..." of the point's varying keys but those in `leaveOut` ("" if none is left).
+std::string pointLabel(const PointStats& point, const std::vector<std::string>& leaveOut = {});
 
 /// The points of `runs`, in the order of their first run.
 std::vector<PointStats> groupByPoint(const std::vector<RunRecord>& runs);
