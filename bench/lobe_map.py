@@ -14,10 +14,11 @@ most 8 N e^(-s^2) (Bonferroni). The run has lobes beyond chance when its largest
 exceeds s_N = sqrt(ln(8 N / 0.05)), a family-wise false-positive rate of 5 % (3.46 for 1000
 rows). Rows of one run are correlated in time, so the N tests are fewer in effect and s_N is
 conservative.
-Run: bench/lobe_map.py DIR [DIR ...]"""
+Run: bench/lobe_map.py DIR [DIR ...]   (RUBBLE=path/to/rubble, default build/rubble)"""
 import csv
 import math
 import os
+import subprocess
 import sys
 import tomllib
 
@@ -44,10 +45,19 @@ def chance_threshold(rows_searched):
 # A row whose centre of mass is this far from O [m] is off O (a grain radius is 0.4-1.2 m).
 COM_OFF_O = 0.1
 
-# The departure.* defaults (sim/scene.h, DepartureDef): a scene file written since session 7
-# spells out every key, so a departure is a value away from these, not any value that is set.
-PAPER_LAW = {"rolling_omega": 0.001, "slide_reset": False, "spin_reset": False,
-             "inertia_rule": "grain"}
+def paper_law():
+    """The departure.* defaults, from the build's own key table (`rubble keys`, $RUBBLE or
+    build/rubble): a scene file written since session 7 spells out every key, so a departure is a
+    value away from these, not any value that is set."""
+    exe = os.environ.get("RUBBLE", "build/rubble")
+    try:
+        out = subprocess.run([exe, "keys"], capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError) as e:
+        sys.exit(f"lobe_map.py: cannot list the scene keys with '{exe} keys' ({e}); set RUBBLE to a rubble binary")
+    return tomllib.loads(out)["departure"]
+
+
+PAPER_LAW = paper_law()
 
 
 def fmt(v):
@@ -65,7 +75,7 @@ for arg in sys.argv[1:]:
         g, c, q = scene["grains"], scene["contact"], scene["quake"]
         dep = scene.get("departure", {})
         departures = ", ".join(f"{k} {v}" if isinstance(v, (str, bool)) else f"{k} {v:g}"
-                               for k, v in dep.items() if v != PAPER_LAW.get(k, 0)) or "–"
+                               for k, v in dep.items() if v != PAPER_LAW.get(k)) or "–"
         # g, and "(com)" when the field points at the centre of mass (field.centre = com)
         field = scene["field"]
         gfield = fmt(field["g"]) + (" (com)" if field.get("centre", "origin") == "com" else "")

@@ -77,7 +77,7 @@ have fig9_10_torque_damping && "$rubble" report docs/results/fig9_10_torque_damp
   echo "searched (the largest of 8 N null tests stays below s_N with probability 95 %; bench/lobe_map.py)."
   echo "Partial series of unfinished jobs are included: they are what was searched."
   echo
-  python3 bench/lobe_map.py $(for n in fig3 fig3_torque_damping fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 \
+  RUBBLE="$rubble" python3 bench/lobe_map.py $(for n in fig3 fig3_torque_damping fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 \
     fig9_10_torque_damping friction jstar_scan jstar_scan_long lobe_search lobe_search_com lobe_g2_seeds lobe_star; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done)
 } > docs/results/lobe_map.md
 # the J* scan beside Fig. 3's finished J* = 1e4 and inf runs (the rise panel at the scan's length)

@@ -105,3 +105,8 @@ endif()
 add_test(NAME reliability.kill_trials
   COMMAND env RUBBLE=${CMAKE_BINARY_DIR}/rubble bash ${CMAKE_SOURCE_DIR}/scripts/kill_trials.sh 5 3)
 set_tests_properties(reliability.kill_trials PROPERTIES LABELS reliability TIMEOUT 300)
+# bench/lobe_map.py: the per-run verdict "lobes beyond chance", departures, rows off O.
+add_test(NAME app.lobe_map
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lobe_map_test.sh $<TARGET_FILE:rubble>
+          ${CMAKE_BINARY_DIR}/lobe_map_test)
+set_tests_properties(app.lobe_map PROPERTIES LABELS app)
