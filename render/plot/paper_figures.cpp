@@ -158,8 +158,10 @@ template <class XFn>
 void markUndetermined(Panel& p, const std::vector<const sim::RunRecord*>& runs, XFn x) {
   bool any = false;
   for (const Series& s : p.series) any = any || !s.x.empty();
-  if (any || !p.references.empty()) return;
-  p.title += (p.title.empty() ? "" : ": ") + std::string("undetermined (no run resolves its fit)");
+  if (any) return;
+  p.title += (p.title.empty() ? "" : ": ") +
+             std::string(p.references.empty() ? "undetermined (no run resolves its fit)"
+                                              : "undetermined but for the reference line");
   double lo = INFINITY, hi = -INFINITY;
   for (const sim::RunRecord* r : runs) {
     const double v = x(*r);
@@ -173,6 +175,12 @@ void markUndetermined(Panel& p, const std::vector<const sim::RunRecord*>& runs, 
   }
   p.yMin = p.yLog ? 1.0 : 0.0;  // τ [quakes] on a log axis: one to a thousand
   p.yMax = p.yLog ? 1000.0 : 1.0;
+}
+
+// "0.986 ± 0.0098 (3)": a mean over seeds with its standard error and count.
+std::string meanText(const sim::SeedStats& st) {
+  return fmt(st.mean) + (st.n > 1 ? " ± " + fmt(st.standardError(), "%.2g") : "") + " (" +
+         std::to_string(st.n) + ")";
 }
 
 // Room above the rise panel's points and lines for its legend: y from min(0, data) to 1.4 times
@@ -375,9 +383,17 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     for (const sim::RunRecord* r : unresolved)
       if (!std::isinf(js(*r))) finiteUnresolved.push_back(r);
     addTauLowerBounds(b, finiteUnresolved, mu, js, muColours);
+    // J* = ∞ as one line per μ at the mean over its seeds (fitted holds a point's runs only
+    // when every seed is determined), not a line per seed
+    std::map<double, std::pair<std::vector<double>, std::vector<double>>> frozenFits;
     for (const sim::RunRecord* r : frozen) {
-      a.references.push_back({psiInf(*r), "J* = ∞ (rotation frozen), μ = " + fmt(mu(*r)), 6});
-      b.references.push_back({tau(*r), "J* = ∞, μ = " + fmt(mu(*r)), 6});
+      frozenFits[mu(*r)].first.push_back(psiInf(*r));
+      frozenFits[mu(*r)].second.push_back(tau(*r));
+    }
+    for (const auto& [m0, fits] : frozenFits) {
+      const sim::SeedStats ps = sim::seedStats(fits.first), ts = sim::seedStats(fits.second);
+      a.references.push_back({ps.mean, "J* = ∞ (rotation frozen), μ = " + fmt(m0) + ": " + meanText(ps), 6});
+      b.references.push_back({ts.mean, "J* = ∞, μ = " + fmt(m0) + ": " + meanText(ts), 6});
     }
     // the early rise of every run, finite J* as points, J* = ∞ as a line at its mean over the
     // seeds (one line per μ)
@@ -396,12 +412,10 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     c.xLog = true;
     for (const auto& [m0, rises] : frozenRise) {
       const sim::SeedStats st = sim::seedStats(rises);
-      c.references.push_back({st.mean,
-                              "J* = ∞, μ = " + fmt(m0) + ": " + fmt(st.mean) +
-                                  (st.n > 1 ? " ± " + fmt(st.standardError(), "%.2g") : "") +
-                                  " (" + std::to_string(st.n) + ")",
-                              6});
+      c.references.push_back({st.mean, "J* = ∞, μ = " + fmt(m0) + ": " + meanText(st), 6});
     }
+    roomForLegend(a);  // the legends above the points and lines, not over them
+    roomForLegend(b);
     roomForLegend(c);
     f.height = 1100;
     f.panels = {a, b, c};
