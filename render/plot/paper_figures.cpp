@@ -183,10 +183,11 @@ std::string meanText(const sim::SeedStats& st) {
          std::to_string(st.n) + ")";
 }
 
-// Room above the rise panel's points and lines for its legend: y from min(0, data) to 1.4 times
-// the largest value drawn.
-void roomForLegend(Panel& p) {
-  double lo = 0.0, hi = 0.0;
+// Room above a panel's points and lines for its legend (top right, over the axes): y from
+// min(0, data) to 1.4 times the largest value drawn; with fromZero false, for values far from 0
+// (Ψ∞ near 1, mobilities), from the data's bottom less 5 % of their span to 1.4 spans above it.
+void roomForLegend(Panel& p, bool fromZero = true) {
+  double lo = fromZero ? 0.0 : INFINITY, hi = fromZero ? 0.0 : -INFINITY;
   for (const Series& s : p.series)
     for (std::size_t i = 0; i < s.y.size(); ++i) {
       const double top = s.yHigh.empty() ? s.y[i] : s.yHigh[i];
@@ -199,7 +200,7 @@ void roomForLegend(Panel& p) {
     lo = std::min(lo, r.y);
   }
   if (hi > lo) {
-    p.yMin = lo;
+    p.yMin = fromZero ? lo : lo - 0.05 * (hi - lo);
     p.yMax = lo + 1.4 * (hi - lo);
   }
 }
@@ -268,6 +269,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle, muColours);
     addTauLowerBounds(b, unresolved, mu, strength, muColours);
     Panel c = risePanel(all, commonLastQuake(all), "μ", mu, strength, "T#dS#u √g [m#u1/2#d]");
+    roomForLegend(a, false);  // the legend above the Ψ∞ points (an error bar reached the frame)
     roomForLegend(c);
     markUndetermined(a, all, strength);
     markUndetermined(b, all, strength);
@@ -303,6 +305,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     c.series = grouped(
         all, "T#dS#u", ts, mu, [&](const sim::RunRecord& r) { return m(r).dLarge - m(r).dSmall; },
         Marker::Diamond);
+    for (Panel* p : {&a, &b, &c}) roomForLegend(*p, false);  // the legends above the points
     f.panels = {a, b, c};
     gridLayout(f, 3, 1);
     figures.emplace_back("fig5_mobility_vs_mu.png", f);
@@ -366,6 +369,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
         fitted, "μ", mu, [&](const sim::RunRecord& r) { return m(r).dLarge - m(r).dSmall; }, psiInf,
         Marker::Circle, muColours, &names);
     for (auto& s : p7.series) s.line = false;
+    roomForLegend(p7, false);  // the legend above the points (it hid the largest Ψ∞)
     f7.panels = {p7};
     figures.emplace_back("fig7_quality_vs_mobility_difference.png", f7);
   }
@@ -417,6 +421,22 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     roomForLegend(a);  // the legends above the points and lines, not over them
     roomForLegend(b);
     roomForLegend(c);
+    {  // one J* axis for the three panels (an undetermined panel showed other decades than the
+       // rest): the finite J* range and 5 % of its decades on either side
+      double lo = INFINITY, hi = -INFINITY;
+      for (const sim::RunRecord* r : allFinite)
+        if (std::isfinite(js(*r)) && js(*r) > 0) {
+          lo = std::min(lo, js(*r));
+          hi = std::max(hi, js(*r));
+        }
+      if (lo <= hi) {
+        const double pad = lo < hi ? 0.05 * std::log10(hi / lo) : 0.5;
+        for (Panel* p : {&a, &b, &c}) {
+          p->xMin = lo * std::pow(10.0, -pad);
+          p->xMax = hi * std::pow(10.0, pad);
+        }
+      }
+    }
     f.height = 1100;
     f.panels = {a, b, c};
     gridLayout(f, 3, 1);

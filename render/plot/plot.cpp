@@ -27,6 +27,11 @@ constexpr int kFirstData = 2;  // cmap0 index of palette entry 0 (0 = background
 constexpr double kBelowAxesPx = 92.0;
 constexpr double kLegendRowPx = 32.0;  // at kBelowTextScale
 constexpr double kBelowTextScale = 0.7;
+// A grid panel's tick labels and x label (with a subscript) reach this far under its axes, its
+// title this far above them: pixels on a 1200 × 800 page at text scale 0.8 (measured on Fig. 4's
+// 1200 × 1100 page: 76 and 38 px there, 65 and 32 px here), with ~10 px to spare.
+constexpr double kGridBelowPx = 76.0;
+constexpr double kGridAbovePx = 40.0;
 
 std::mutex gPlplotMutex;  // PLplot keeps global state
 
@@ -295,15 +300,21 @@ double legendBelowShare(int entries, int width, int height) {
 
 void gridLayout(Figure& fig, int rows, int cols) {
   const double scale = rows > 1 || cols > 1 ? 0.8 : 1.0;
+  // Under each panel its tick labels and x label (a subscript included), above it its title:
+  // at least their height on this page (text grows as textGrowth), else a row's x label runs
+  // into the title of the row below and the last one off the page's foot.
+  const double rh = 1.0 / rows, cw = 1.0 / cols;
+  const double grow = textGrowth(fig.width, fig.height) * scale / 0.8;
+  const double below = std::max(0.2 * rh, kGridBelowPx * grow / fig.height);
+  const double above = std::max(0.12 * rh, kGridAbovePx * grow / fig.height);
   for (std::size_t k = 0; k < fig.panels.size(); ++k) {
     const int r = static_cast<int>(k) / cols, c = static_cast<int>(k) % cols;
     Panel& p = fig.panels[k];
-    const double cw = 1.0 / cols, rh = 1.0 / rows;
     p.textScale = scale;
     p.left = c * cw + 0.15 * cw;
     p.right = (c + 1) * cw - 0.03 * cw;
-    p.top = 1.0 - r * rh - 0.12 * rh;
-    p.bottom = 1.0 - (r + 1) * rh + 0.2 * rh;
+    p.top = 1.0 - r * rh - above;
+    p.bottom = 1.0 - (r + 1) * rh + below;
   }
 }
 

@@ -1,16 +1,19 @@
 // render/plot/paper_figures: the early-rise panel Ψ(L) − Ψ(0) of Figs. 4 and 9-10, which shows what
-// runs too short for the fit measure, at the last quake every run reached.
+// runs too short for the fit measure, at the last quake every run reached; and the figures' layout
+// (legends above the points, one x axis per grid, labels that neither meet nor leave the page).
 
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "render/plot/paper_figures.h"
+#include "render/png_io.h"
 #include "sim/analysis/run_analysis.h"
 
 namespace rubble::render::plot {
@@ -63,7 +66,8 @@ TEST(PaperFigures, InertiaFigureShowsTheRiseAtTheCommonLastQuakeAndJStarInfinity
 }
 
 // Runs of 30 quakes of a rise with τ = 1000 quakes: no fit resolves, so the Ψ∞ panel has no point
-// and says "undetermined" over the J* the runs have, instead of an empty frame.
+// and says "undetermined" over the J* the runs have, instead of an empty frame, on the same J*
+// axis as the other panels (it showed 10⁻² … 10⁴ over their 10⁻³ … 10⁵).
 TEST(PaperFigures, AQualityPanelWithNoResolvedFitSaysUndetermined) {
   auto slow = [](double inertiaScale) {
     sim::RunRecord r = linearRun(inertiaScale, 1.25, 30, 0.0, 0.0);
@@ -79,8 +83,15 @@ TEST(PaperFigures, AQualityPanelWithNoResolvedFitSaysUndetermined) {
   const Panel& quality = f->panels[0];
   EXPECT_NE(quality.title.find("undetermined"), std::string::npos) << quality.title;
   ASSERT_TRUE(quality.xMin && quality.xMax);
-  EXPECT_EQ(*quality.xMin, 1.0);
-  EXPECT_EQ(*quality.xMax, 100.0);
+  EXPECT_LE(*quality.xMin, 1.0);
+  EXPECT_GE(*quality.xMax, 100.0);
+  EXPECT_GT(*quality.xMin, 0.5);  // not the decades below and above the runs'
+  EXPECT_LT(*quality.xMax, 200.0);
+  for (std::size_t k = 1; k < f->panels.size(); ++k) {  // the same J* axis in every panel
+    ASSERT_TRUE(f->panels[k].xMin && f->panels[k].xMax) << k;
+    EXPECT_EQ(*f->panels[k].xMin, *quality.xMin) << k;
+    EXPECT_EQ(*f->panels[k].xMax, *quality.xMax) << k;
+  }
 }
 
 // Every figure of runs that resolve nothing is drawn (it once hung: an undetermined τ panel on a
@@ -131,6 +142,102 @@ TEST(PaperFigures, EveryFigureOfRunsThatDepartNamesTheDeparture) {
   for (const auto& [name, fig] : figures)
     EXPECT_EQ(fig.note, "departs from the paper: departure.torque_damping = 0.7 (in 2 of 3 runs)")
         << name;
+}
+
+// A run of 300 quakes whose rise Ψ∞ (1 − e^{−n/40}) is determined (its own scatter added), at
+// friction μ and strength T_S, with the mobilities d̄_l, d̄_s given.
+sim::RunRecord determinedRun(double mu, double duration, double psiInf, double dLarge, double dSmall) {
+  sim::RunRecord r = linearRun(1e4, duration, 300, 0.0, 0.0);
+  r.scene.contact.mu = mu;
+  r.dir = r.label = "mu" + std::to_string(mu) + "T" + std::to_string(duration);
+  for (sim::SeriesRow& row : r.series)
+    row.bigPsi = psiInf * (1.0 - std::exp(-row.quake / 40.0)) + 0.003 * std::sin(2.1 * row.quake + 0.3);
+  r.analysis = sim::analyzeSeries(r.series);
+  r.analysis.mobility.dLarge = dLarge;
+  r.analysis.mobility.dSmall = dSmall;
+  r.analysis.mobility.dAll = 0.5 * (dLarge + dSmall);
+  return r;
+}
+
+// The top quarter of the panel's y range is free of its points and error bars (the legend's
+// place, top right), and the bottom keeps them all.
+void expectRoomForTheLegend(const Panel& p, const std::string& what) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Series& s : p.series)
+    for (std::size_t i = 0; i < s.y.size(); ++i) {
+      lo = std::min(lo, s.yLow.empty() ? s.y[i] : s.yLow[i]);
+      hi = std::max(hi, s.yHigh.empty() ? s.y[i] : s.yHigh[i]);
+    }
+  ASSERT_TRUE(lo <= hi) << what << ": no points";
+  ASSERT_TRUE(p.yMin && p.yMax) << what << ": y range left to the data, the legend over them";
+  EXPECT_LE(*p.yMin, lo) << what;
+  EXPECT_GE((*p.yMax - hi) / (*p.yMax - *p.yMin), 0.25) << what;
+}
+
+// Fig. 5's three panels, Fig. 7's and Fig. 4's Ψ∞ panel put their legends above the points: Fig.
+// 5's d̄_l − d̄_s legend hid the points at large μ, Fig. 7's the largest Ψ∞, and Fig. 4's largest
+// Ψ∞ had its error bar on the frame.
+TEST(PaperFigures, LegendsOfFigs4To7SitAboveThePoints) {
+  std::vector<sim::RunRecord> runs = {
+      determinedRun(0.0, 1.75, 0.85, 0.28, 0.32), determinedRun(0.4, 1.75, 0.95, 0.12, 0.13),
+      determinedRun(0.8, 1.75, 0.99, 0.16, 0.17), determinedRun(0.8, 1.5, 0.97, 0.15, 0.16)};
+  for (const sim::RunRecord& r : runs) ASSERT_TRUE(sim::shownFit(r.analysis).ok()) << r.label;
+  const auto figures = paperFigures(runs);
+  const Figure* f5 = find(figures, "fig5_mobility_vs_mu.png");
+  ASSERT_NE(f5, nullptr);
+  ASSERT_EQ(f5->panels.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) expectRoomForTheLegend(f5->panels[k], "Fig. 5 panel " + std::to_string(k));
+  const Figure* f7 = find(figures, "fig7_quality_vs_mobility_difference.png");
+  ASSERT_NE(f7, nullptr);
+  expectRoomForTheLegend(f7->panels.at(0), "Fig. 7");
+  const Figure* f4 = find(figures, "fig4_strength.png");
+  ASSERT_NE(f4, nullptr);
+  expectRoomForTheLegend(f4->panels.at(0), "Fig. 4 Ψ∞");
+}
+
+bool inkRow(const Image& im, int y) {  // a row with any pixel darker than light grey
+  for (int x = 0; x < im.width; ++x) {
+    const std::uint8_t* p = &im.rgba[static_cast<std::size_t>(y * im.stride() + 4 * x)];
+    if (p[0] < 160 && p[1] < 160 && p[2] < 160) return true;
+  }
+  return false;
+}
+
+// Fig. 4's grid of three panels, drawn: the last panel's x label (T_S, subscript and all) ends
+// above the page's foot, and between one panel's x label and the next one's title there are
+// blank rows (the label ran into the title, the last label off the page).
+TEST(PaperFigures, GridPanelsKeepTheirXLabelsOffTheNextTitleAndOnThePage) {
+  std::vector<sim::RunRecord> runs = {linearRun(1e4, 1.0, 10, 0.0, 0.001),
+                                      linearRun(1e4, 1.5, 10, 0.0, 0.003)};
+  const auto figures = paperFigures(runs);
+  const Figure* f4 = find(figures, "fig4_strength.png");
+  ASSERT_NE(f4, nullptr);
+  ASSERT_EQ(f4->panels.size(), 3u);
+  Figure small = *f4;  // the same grid on a smaller page
+  small.width = 1200;
+  small.height = 800;
+  gridLayout(small, 3, 1);
+  int page = 0;
+  for (const Figure* f : {f4, static_cast<const Figure*>(&small)}) {
+    const std::string path = ::testing::TempDir() + "grid_labels_" + std::to_string(getpid()) + "_" +
+                             std::to_string(page++) + ".png";
+    ASSERT_TRUE(savePlot(*f, path));
+    const auto im = readPng(path);
+    ASSERT_TRUE(im) << im.error().message;
+    std::filesystem::remove(path);
+    const std::string size = std::to_string(im->width) + "x" + std::to_string(im->height);
+    for (int y = im->height - 3; y < im->height; ++y) EXPECT_FALSE(inkRow(*im, y)) << size << " row " << y;
+    for (std::size_t k = 0; k + 1 < f->panels.size(); ++k) {
+      const int foot = static_cast<int>((1.0 - f->panels[k].bottom) * im->height) + 2;
+      const int head = static_cast<int>((1.0 - f->panels[k + 1].top) * im->height) - 2;
+      int blank = 0, longest = 0;
+      for (int y = foot; y < head; ++y) {
+        blank = inkRow(*im, y) ? 0 : blank + 1;
+        longest = std::max(longest, blank);
+      }
+      EXPECT_GE(longest, 8) << size << ": panel " << k << "'s x label meets panel " << k + 1 << "'s title";
+    }
+  }
 }
 
 }  // namespace
