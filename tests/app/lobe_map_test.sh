@@ -5,23 +5,12 @@
 # centre of mass leaving O are not searched.
 #   lobe_map_test.sh RUBBLE WORKDIR
 set -euo pipefail
-rubble=$1
-work=$2
-here=$(cd "$(dirname "$0")/../.." && pwd)
-rm -rf "$work" && mkdir -p "$work"
-cd "$work"
-cat > tiny.toml <<'TOML'
-name = "tiny"
-[grains]
-n_large = 5
-n_small = 20
-[quake]
-period = 1.0
-duration = 0.1
-TOML
+. "$(dirname "$0")/../lib/prelude.sh" lobe_map_test.sh "$@"
+here=$(dirname "$tests")
+tiny_scene tiny.toml
 "$rubble" run tiny.toml --quakes 1 --no-frames --out plain > /dev/null
 "$rubble" run tiny.toml --quakes 1 --no-frames --set departure.torque_damping=0.7 --out damped > /dev/null
-fail() { echo "FAIL: $1"; cat map.md; exit 1; }
+fail() { echo "FAIL: $1"; [ -f map.md ] && cat map.md; exit 1; }  # the prelude's, and the map
 # series.csv of 1000 quakes (rows 0-1000, s_N = 3.46): every row at 1, one row at PEAK (quake
 # 500; lobes = 3 there when PEAK > 3, as the measure counts them), and the centre of mass 1 m off
 # O from quake OFF on

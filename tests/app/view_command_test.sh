@@ -4,19 +4,8 @@
 # Ctrl-C (SIGINT) stops it with status 130.
 #   view_command_test.sh RUBBLE WORKDIR
 set -euo pipefail
-rubble=$1
-work=$2
-rm -rf "$work" && mkdir -p "$work"
-cd "$work"
-cat > tiny.toml <<'TOML'
-name = "tiny"
-[grains]
-n_large = 5
-n_small = 20
-[quake]
-period = 1.0
-duration = 0.1
-TOML
+. "$(dirname "$0")/../lib/prelude.sh" view_command_test.sh "$@"
+tiny_scene tiny.toml
 "$rubble" run tiny.toml --quakes 1 --out run > /dev/null
 fail() { echo "FAIL: $1"; [ -f out.txt ] && cat out.txt; exit 1; }
 

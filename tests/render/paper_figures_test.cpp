@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "plot_pixels.h"
 #include "render/plot/paper_figures.h"
 #include "render/png_io.h"
 #include "sim/analysis/run_analysis.h"
@@ -193,14 +194,6 @@ TEST(PaperFigures, LegendsOfFigs4To7SitAboveThePoints) {
   const Figure* f4 = find(figures, "fig4_strength.png");
   ASSERT_NE(f4, nullptr);
   expectRoomForTheLegend(f4->panels.at(0), "Fig. 4 Ψ∞");
-}
-
-bool inkRow(const Image& im, int y) {  // a row with any pixel darker than light grey
-  for (int x = 0; x < im.width; ++x) {
-    const std::uint8_t* p = &im.rgba[static_cast<std::size_t>(y * im.stride() + 4 * x)];
-    if (p[0] < 160 && p[1] < 160 && p[2] < 160) return true;
-  }
-  return false;
 }
 
 // Fig. 4's grid of three panels, drawn: the last panel's x label (T_S, subscript and all) ends

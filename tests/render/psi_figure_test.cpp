@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "plot_pixels.h"
 #include "render/plot/psi_figure.h"
 #include "render/png_io.h"
 #include "sim/analysis/run_analysis.h"
@@ -34,14 +35,6 @@ std::vector<sim::RunRecord> runs(int count) {
     out.push_back(r);
   }
   return out;
-}
-
-bool ink(const Image& im, int y) {  // a row with any pixel darker than light grey
-  for (int x = 0; x < im.width; ++x) {
-    const std::uint8_t* p = &im.rgba[static_cast<std::size_t>(y * im.stride() + 4 * x)];
-    if (p[0] < 160 && p[1] < 160 && p[2] < 160) return true;
-  }
-  return false;
 }
 
 TEST(PsiFigure, AFewRunsKeepTheLegendInTheCornerOfTheAxes) {
@@ -74,9 +67,9 @@ TEST(PsiFigure, ManyRunsPutTheLegendUnderTheAxesInDistinctColoursAndThePageHolds
     // last rows (a legend cut off by the foot would run through them)
     const int axesFoot = static_cast<int>((1.0 - p.bottom) * im->height);
     bool legendInk = false;
-    for (int y = (axesFoot + im->height) / 2; y < im->height - 4; ++y) legendInk = legendInk || ink(*im, y);
+    for (int y = (axesFoot + im->height) / 2; y < im->height - 4; ++y) legendInk = legendInk || inkRow(*im, y);
     EXPECT_TRUE(legendInk) << w << "x" << h;
-    for (int y = im->height - 3; y < im->height; ++y) EXPECT_FALSE(ink(*im, y)) << w << "x" << h << " row " << y;
+    for (int y = im->height - 3; y < im->height; ++y) EXPECT_FALSE(inkRow(*im, y)) << w << "x" << h << " row " << y;
   }
 }
 
