@@ -45,6 +45,11 @@ const Figure* find(const std::vector<std::pair<std::string, Figure>>& figures,
   return nullptr;
 }
 
+// Fig. 4's smallest grid: two quake strengths, T_S = 1.0 and 1.5 s, 10 quakes each.
+std::vector<sim::RunRecord> twoStrengths() {
+  return {linearRun(1e4, 1.0, 10, 0.0, 0.001), linearRun(1e4, 1.5, 10, 0.0, 0.003)};
+}
+
 TEST(PaperFigures, InertiaFigureShowsTheRiseAtTheCommonLastQuakeAndJStarInfinityAsALine) {
   std::vector<sim::RunRecord> runs = {linearRun(1.0, 1.25, 20, -0.1, 0.001),
                                       linearRun(100.0, 1.25, 30, 0.05, 0.002),
@@ -117,8 +122,7 @@ TEST(PaperFigures, FiguresOfRunsThatResolveNothingAreDrawn) {
 }
 
 TEST(PaperFigures, StrengthFigureHasTheRisePanel) {
-  std::vector<sim::RunRecord> runs = {linearRun(1e4, 1.0, 10, 0.0, 0.001),
-                                      linearRun(1e4, 1.5, 10, 0.0, 0.003)};
+  const std::vector<sim::RunRecord> runs = twoStrengths();
   const auto figures = paperFigures(runs);
   const Figure* f = find(figures, "fig4_strength.png");
   ASSERT_NE(f, nullptr);
@@ -200,8 +204,7 @@ TEST(PaperFigures, LegendsOfFigs4To7SitAboveThePoints) {
 // above the page's foot, and between one panel's x label and the next one's title there are
 // blank rows (the label ran into the title, the last label off the page).
 TEST(PaperFigures, GridPanelsKeepTheirXLabelsOffTheNextTitleAndOnThePage) {
-  std::vector<sim::RunRecord> runs = {linearRun(1e4, 1.0, 10, 0.0, 0.001),
-                                      linearRun(1e4, 1.5, 10, 0.0, 0.003)};
+  const std::vector<sim::RunRecord> runs = twoStrengths();
   const auto figures = paperFigures(runs);
   const Figure* f4 = find(figures, "fig4_strength.png");
   ASSERT_NE(f4, nullptr);
