@@ -29,6 +29,7 @@ rubble_bench(speed_vs_error SOURCES speed_vs_error.cpp LIBS rubble_io rubble_sce
 find_package(Threads REQUIRED)
 target_link_libraries(speed_vs_error PRIVATE Threads::Threads)
 rubble_bench(export_lammps_data SOURCES export_lammps_data.cpp LIBS rubble_io)
+rubble_bench(core_to_core SOURCES core_to_core.cpp LIBS Threads::Threads)
 if(TARGET rubble_render)
   rubble_bench(bench_render SOURCES bench_render.cpp LIBS rubble_render)
   rubble_bench(view_speed SOURCES view_speed.cpp LIBS rubble_view)

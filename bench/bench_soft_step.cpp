@@ -64,6 +64,7 @@ void profileCounters(World& world, int steps, benchmark::State& st) {
   st.counters["profile_integrate_us"] = p.integrateSeconds * per;
   st.counters["profile_world_us"] = p.worldSeconds() * per;
   st.counters["profile_builds_per_1000"] = 1000.0 * static_cast<double>(p.neighborBuilds) / p.steps;
+  if (p.partBusySeconds > 0.0) st.counters["profile_part_busy_us"] = p.partBusySeconds * per;
   world.setProfiling(false);
 }
 
@@ -84,6 +85,9 @@ void stepReferencePile(benchmark::State& st, Warm warm) {
   const bool baseline = st.range(0) != 0;
   auto world = unwrap(referencePile(baseline, static_cast<int>(st.range(1))), st);
   if (!world) return;
+  if (!baseline && st.range(2) != st.range(1))
+    dynamic_cast<rubble::sim::soft::SoftBackend&>((*world).backend())
+        .useParts(static_cast<int>(st.range(2)), static_cast<int>(st.range(1)));
   warm(*world);
   for (auto _ : st) world->step();
   st.counters["contacts"] = static_cast<double>(world->backend().totals().contacts);
@@ -92,12 +96,15 @@ void stepReferencePile(benchmark::State& st, Warm warm) {
   if (!baseline) profileCounters(*world, 2000, st);
 }
 
-// baseline 1 thread, solver on 1 and on 2 threads, in one run.
+// baseline 1 thread, solver on 1 and on 2 threads, in one run; and the solver's two parts on one
+// thread: what parting costs without a second core (the 2-thread case's part_busy against this
+// one's is what running the parts on two cores at once costs, docs/PERFORMANCE.md, session 9).
 void baselineAndThreads(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"baseline", "threads"})
-      ->Args({1, 1})
-      ->Args({0, 1})
-      ->Args({0, 2})
+  b->ArgNames({"baseline", "threads", "parts"})
+      ->Args({1, 1, 1})
+      ->Args({0, 1, 1})
+      ->Args({0, 2, 2})
+      ->Args({0, 1, 2})
       ->Unit(benchmark::kMicrosecond)
       ->UseRealTime()
       ->Iterations(8000);

@@ -20,6 +20,9 @@ struct StepProfile {
                                     ///< field schedule, health checks, rest detection) [s]
   double observeSeconds = 0.0;      ///< filled by the caller (World::addObserveTime): series
                                     ///< rows, frames, checkpoints between steps [s]
+  double partBusySeconds = 0.0;     ///< soft with several parts: per step, the busiest part's
+                                    ///< own time in stages (1), (3), (4), summed; the stages'
+                                    ///< wall time less this is waiting and handing over [s]
 
   /// The World's own share: stepSeconds minus the backend stages [s].
   double worldSeconds() const {

@@ -74,6 +74,22 @@ TEST(Determinism, ThreadsGiveTheBitsOfOneThreadWhenAQuakeFlingsGrainsOut) {
   EXPECT_EQ(hashWithThreads(quake, 3, 10400), one);
 }
 
+// Parts without threads (SoftBackend::useParts, the benchmarks' measure of what parting costs):
+// 3 parts on 1 thread and on 2 give the bits of one part, through the quake that flings grains.
+TEST(Determinism, PartsOnFewerThreadsGiveTheBitsOfOnePart) {
+  const SceneDef quake = scenes::quakePileScene(200);
+  const std::uint64_t one = hashWithThreads(quake, 1, 10400);
+  for (int threads : {1, 2}) {
+    auto w = testing::makeWorld(quake);
+    ASSERT_TRUE(w);
+    auto& soft = dynamic_cast<soft::SoftBackend&>(w->backend());
+    soft.useParts(3, threads);
+    EXPECT_EQ(soft.threads(), threads);
+    for (int k = 0; k < 10400; ++k) ASSERT_NE(w->step(), StepOutcome::Failed) << w->failure();
+    EXPECT_EQ(stateHash(w->state()), one) << "3 parts on " << threads << " thread(s)";
+  }
+}
+
 // The vectorised loops compiled for each instruction set this CPU has (isa.h) give the bits of the
 // baseline SSE2 build.
 TEST(Determinism, EveryInstructionSetGivesThePinnedBits) {

@@ -82,7 +82,7 @@ void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   margin_.resize(n);
   list_.build(model, state, margins(state.vx.data(), state.vy.data(), n));
   pairConstants(model);
-  useThreads(threadsWanted_);
+  configureParts();
   if (!inPlace()) {  // the pair loop's half-step velocities at attach: v itself
     ux_ = state.vx;
     uy_ = state.vy;
@@ -129,13 +129,26 @@ void SoftBackend::pairLoop(Part& part, const PairArrays& view, const GrainArrays
 
 void SoftBackend::useThreads(int threads) {
   threadsWanted_ = threads;
+  partsWanted_ = 0;
+  configureParts();
+}
+
+void SoftBackend::useParts(int parts, int threads) {
+  partsWanted_ = std::max(1, parts);
+  threadsWanted_ = std::clamp(threads, 1, partsWanted_);
+  configureParts();
+}
+
+void SoftBackend::configureParts() {
   // Automatic (threads = 0): a part per 4000 grains at least. Below that a step is too short to
   // share: 2 threads measured 0.78-0.96x of one at 10^3 grains and 1.6-1.8x at 10^4
   // (docs/PERFORMANCE.md, session 5), so a 1000-grain pile steps on one.
   constexpr int kGrainsPerPart = 4000;
   const int useful = std::max<int>(1, static_cast<int>(invRadius_.size()) / kGrainsPerPart);
-  const int parts = threads > 0 ? threads : resolveThreads(0, useful);
-  if (parts != this->threads()) pool_ = parts > 1 ? std::make_unique<WorkerPool>(parts) : nullptr;
+  const int threads = threadsWanted_ > 0 ? threadsWanted_ : resolveThreads(0, useful);
+  const int parts = partsWanted_ > 0 ? partsWanted_ : threads;
+  if (threads != this->threads())
+    pool_ = threads > 1 ? std::make_unique<WorkerPool>(threads) : nullptr;
   parts_.resize(static_cast<std::size_t>(parts));
   // Separate half-step velocities only for several parts (openPart); at attach they hold v.
   if (inPlace()) {
@@ -306,6 +319,8 @@ void closeSweepFor(Isa isa, const Kick& a) {
 // the part's incoming pair state, which no part writes before stage (3).
 void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, GrainState& s) {
   Part& part = parts_[static_cast<std::size_t>(p)];
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = profile_ ? Clock::now() : Clock::time_point{};
   const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
   const double* im = model.invMass.data() + begin;
   const double* ij = model.invInertia.data() + begin;
@@ -354,6 +369,7 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
     part.stale = inPlace ? openSweepFor<true>(isa_, a) : openSweepFor<false>(isa_, a);
   }
   snapshotIncoming(part);
+  if (profile_) part.openSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 // Stages (3) and (4) of part p: contact forces over the part's pairs, then the closing kick of
@@ -418,7 +434,7 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
     if (pool_)
       pool_->forEach(parts, job);
     else
-      job(0);
+      for (int p = 0; p < parts; ++p) job(p);
   };
   {  // (1) opening kick, drift, the field force at the new positions
     StageTimer t(profile_ ? &profile_->integrateSeconds : nullptr);
@@ -444,11 +460,13 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
     if (profile_) {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      double contact = 0.0, kick = 0.0;
+      double contact = 0.0, kick = 0.0, busiest = 0.0;
       for (const Part& part : parts_) {
         contact += part.contactSeconds;
         kick += part.kickSeconds;
+        busiest = std::max(busiest, part.openSeconds + part.contactSeconds + part.kickSeconds);
       }
+      profile_->partBusySeconds += busiest;
       const double share = contact + kick > 0.0 ? contact / (contact + kick) : 1.0;
       profile_->contactSeconds += wall * share;
       profile_->integrateSeconds += wall * (1.0 - share);

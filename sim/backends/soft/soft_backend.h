@@ -45,6 +45,10 @@ class SoftBackend final : public Backend {
   void usePortableLaw(bool on);
   /// Steps in `threads` parts (0 = automatic, resolveThreads); the same bits for any number.
   void useThreads(int threads);
+  /// Steps in `parts` parts on `threads` threads (1 <= threads <= parts): useThreads(t) is
+  /// useParts(t, t). Several parts on one thread cost what parting costs without a second
+  /// core (bench_soft_step's parts:2 threads:1 case); the same bits.
+  void useParts(int parts, int threads);
   /// Parts the steps run in.
   int threads() const { return pool_ ? pool_->threads() : 1; }
   /// Bytes the backend holds: its arrays, the neighbour list, the parts' buffers (benchmarks).
@@ -64,6 +68,7 @@ class SoftBackend final : public Backend {
     ContactScratch scratch;
     ContactTotals totals;                            // this step's statistics of the part's rows
     int stale = 0;                                   // a grain of the part moved past skin/2
+    double openSeconds = 0.0;                        // its last (1), when profiling
     double contactSeconds = 0.0, kickSeconds = 0.0;  // its last (3) and (4), when profiling
   };
 
@@ -102,6 +107,9 @@ class SoftBackend final : public Backend {
   bool rotation_ = true;  // some grain has 1/J > 0
   Isa isa_ = bestIsa();
   int threadsWanted_ = 1;  // soft.threads (0 = automatic)
+  int partsWanted_ = 0;    // useParts (0: one part per thread)
+  /// Makes the pool and the parts that threadsWanted_ and partsWanted_ ask for.
+  void configureParts();
   double torqueDamping_ = 0.0;  // departure.torque_damping α (0: the paper's law, never read)
   double forceDamping_ = 0.0;   // departure.force_damping α (likewise)
   std::unique_ptr<DepartureLaw> departureLaw_;  // departure.tangential_damping, rolling_*, ...
