@@ -70,15 +70,18 @@ have fig9_10_torque_damping && "$rubble" report docs/results/fig9_10_torque_damp
 {
   echo "# The lobe search: every run of the campaign (bench/lobe_map.py)"
   echo
-  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig5_long,fig6_7,fig9_10,fig9_10_torque_damping,friction,jstar_scan,jstar_scan_long,lobe_search,lobe_search_com,lobe_g2_seeds,lobe_star}\`;"
+  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig5_long,fig6_7,fig9_10,fig9_10_torque_damping,friction,jstar_scan,jstar_scan_long,lobe_search,lobe_search_com,lobe_g2_seeds,lobe_star,fig12_runs,dt_checks}\`;"
   echo "per run the largest lobe significance over its rows (quake, lobes there), then per"
   echo "parameter point; a row counts lobes above significance 3 (docs/OBSERVABLES.md), and a run has"
   echo "lobes *beyond chance* when its largest significance exceeds s_N = √ln(8 N / 0.05) for its N rows"
   echo "searched (the largest of 8 N null tests stays below s_N with probability 95 %; bench/lobe_map.py)."
-  echo "Partial series of unfinished jobs are included: they are what was searched."
+  echo "Partial series of unfinished jobs are included: they are what was searched. Runs at another"
+  echo "time step are other points (dt named); a run whose series is byte for byte another's is listed"
+  echo "and not counted again."
   echo
   RUBBLE="$rubble" python3 bench/lobe_map.py $(for n in fig3 fig3_torque_damping fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 \
-    fig9_10_torque_damping friction jstar_scan jstar_scan_long lobe_search lobe_search_com lobe_g2_seeds lobe_star; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done)
+    fig9_10_torque_damping friction jstar_scan jstar_scan_long lobe_search lobe_search_com lobe_g2_seeds lobe_star; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done) \
+    $(for n in fig12_runs dt_checks; do [ -d "docs/results/$n" ] && echo "docs/results/$n"; done)
 } > docs/results/lobe_map.md
 # the J* scan beside Fig. 3's finished J* = 1e4 and inf runs (the rise panel at the scan's length)
 have jstar_scan && "$rubble" report docs/results/jstar_scan $(finished docs/results/fig3) \

@@ -31,7 +31,13 @@ series 3.3 5000 > sweep/runs/below/series.csv    # one row past 3, not past s_N
 series 3.6 5000 > sweep/runs/above/series.csv    # past s_N
 series 3.6 400 > sweep/runs/away/series.csv      # off O before its peak: 9.0 rows not searched
 series 1.0 5000 > damped/series.csv
-RUBBLE=$rubble python3 "$here/bench/lobe_map.py" sweep damped > map.md
+cp -r sweep/runs/above again                     # a byte-identical repeat of "above"
+cp -r sweep/runs/below start; head -301 sweep/runs/below/series.csv > start/series.csv  # its start
+cp -r plain finer                                # the same point at half the time step
+sed -i 's/^dt = 5e-04$/dt = 2.5e-04/; s/^dt = 0.0005$/dt = 0.00025/' finer/scene.toml
+grep -q '^dt = 0.00025$\|^dt = 2.5e-04$' finer/scene.toml || fail "test set-up: no top-level dt in scene.toml"
+series 3.6 5000 > finer/series.csv; echo "1001,0,1.0,0" >> finer/series.csv
+RUBBLE=$rubble python3 "$here/bench/lobe_map.py" sweep damped again start finer > map.md
 row() { grep "^| $1 |" map.md || fail "no row for $1"; }
 row below | grep -q '| 3.30 (500, 3) | 1 | no (3.46) |' || fail "below: one row past 3 is not beyond chance"
 row above | grep -q '| 3.60 (500, 3) | 1 | yes (3.46) |' || fail "above: past s_N is beyond chance"
@@ -39,5 +45,8 @@ row away | grep -q '| 1.00 (0, 0) | 0 | no (3.33) |' || fail "away: rows off O m
 row away | grep -q 'off O from quake 400' || fail "away: says where it left O"
 row below | grep -q '| – |' || fail "plain scene: no departure"
 row damped | grep -q '| torque_damping 0.7 | 1000 | 1.00 (0, 0) | 0 | no (3.46) |' || fail "damped: names its departure"
-grep -q '| 3 | 2400 | 3.60 | 2 | 1 of 3 |' map.md || fail "the point of the three: 2400 quakes searched, 1 of 3 beyond chance"
+grep -q ', – | 3 | 2400 | 3.60 | 2 | 1 of 3 |' map.md || fail "the point of the three: 2400 quakes searched, 1 of 3 beyond chance (its repeat not counted)"
+row 'again (series byte-identical to sweep/above.s or its start: not counted again)' > /dev/null
+grep -q '^| start (series byte-identical to sweep/[a-z]*.s or its start: not counted again) |' map.md || fail "start: a run whose series is another's beginning is a repeat"
+grep -q ', –, dt 0.00025 s | 1 | 1001 | 3.60 | 1 | 1 of 1 |' map.md || fail "another dt is another point"
 echo "lobe_map_test: ok"
