@@ -106,14 +106,20 @@ std::vector<double> keyPalette(const std::vector<const sim::RunRecord*>& runs, K
 }
 
 // Runs whose series shows a rise without its end are drawn in τ panels at their lower bound
-// (open triangles, "τ ≳"), and nowhere at a τ or Ψ∞ the data do not support.
+// (triangles with an arrow up, "τ ≳"; the mean over a point's seeds of their bounds), and
+// nowhere at a τ or Ψ∞ the data do not support.
 template <class KeyFn, class XFn>
 void addTauLowerBounds(Panel& p, const std::vector<const sim::RunRecord*>& unresolved, KeyFn key,
                        XFn x, const std::vector<double>& palette) {
   auto low = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).tauLow; };
   for (Series s : grouped(unresolved, "lower bound on τ (not resolved), μ", key, x, low,
                           Marker::Triangle, palette)) {
+    // one-sided: each seed's τ lies above its bound, so the point's mean τ above the mean of
+    // the bounds; the seeds' spread of bounds is no interval on τ and is not drawn
     s.line = false;
+    s.lowerBounds = true;
+    s.yLow.clear();
+    s.yHigh.clear();
     p.series.push_back(s);
   }
 }
@@ -187,18 +193,21 @@ std::string meanText(const sim::SeedStats& st) {
 // min(0, data) to 1.4 times the largest value drawn; with fromZero false, for values far from 0
 // (Ψ∞ near 1, mobilities), from the data's bottom less 5 % of their span to 1.4 spans above it.
 void roomForLegend(Panel& p, bool fromZero = true) {
-  double lo = fromZero ? 0.0 : INFINITY, hi = fromZero ? 0.0 : -INFINITY;
+  double lo = fromZero ? 0.0 : INFINITY, hi = fromZero ? 0.0 : -INFINITY, bound = -INFINITY;
   for (const Series& s : p.series)
     for (std::size_t i = 0; i < s.y.size(); ++i) {
       const double top = s.yHigh.empty() ? s.y[i] : s.yHigh[i];
       const double bottom = s.yLow.empty() ? s.y[i] : s.yLow[i];
       hi = std::max(hi, top);
       lo = std::min(lo, bottom);
+      if (s.lowerBounds) bound = std::max(bound, s.y[i]);
     }
   for (const ReferenceLine& r : p.references) {
     hi = std::max(hi, r.y);
     lo = std::min(lo, r.y);
   }
+  // a lower bound's arrow (about a seventh of the axes' height) below the legend too
+  if (bound > -INFINITY) hi = std::max(hi, bound + 0.2 * (hi - lo));
   if (hi > lo) {
     p.yMin = fromZero ? lo : lo - 0.05 * (hi - lo);
     p.yMax = lo + 1.4 * (hi - lo);
@@ -351,7 +360,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     // (μ is left out of the names: the legend and the colour give it.)
     std::map<std::string, std::string> names;
     for (const sim::PointStats& p : sim::groupByPoint(runs))
-      names[sim::pointKey(p.scene)] = sim::pointLabel(p, {"mu"});
+      names[sim::pointKey(p.scene)] = sim::pointLabel(p, {"mu"}, sim::LabelNumbers::Readable);
     Figure f6;
     Panel p6 = panel("Fig. 6: segregation time against mobility", "1/d̄ [1/m]", "τ [quakes]");
     p6.yLog = true;

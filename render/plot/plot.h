@@ -25,7 +25,13 @@ struct Series {
   Marker marker = Marker::None;     ///< marker at each point
   int colour = -1;                  ///< palette index 0..7 (-1 = by series order)
   double width = 2.0;               ///< line width [pt]
-  std::vector<std::string> pointLabels;  ///< optional text beside each point (same length)
+  /// Each y is a lower bound (a τ the data do not resolve): drawn as its marker with an arrow
+  /// pointing up from it, no error bars (yLow, yHigh are ignored); the legend shows the arrow.
+  bool lowerBounds = false;
+  /// Optional text beside each point (same length, "" = none). savePlot places each where it
+  /// covers no point, error bar, line, legend or label placed before it (beside, then above or
+  /// below the point, then farther out with a leader line), in series and point order.
+  std::vector<std::string> pointLabels;
 };
 
 /// A horizontal reference line (e.g. the J* = ∞ value of Figs. 9-10).
@@ -66,8 +72,35 @@ double textGrowth(int width, int height);
 double legendBelowShare(int entries, int width, int height);
 /// Lays out rows × cols panels on the page (row 0 on top), leaving room for labels.
 void gridLayout(Figure& fig, int rows, int cols);
-/// Draws the figure to `path` (.png, .svg or .pdf). Errors: unknown extension, driver missing,
-/// empty data, non-positive data on a log axis.
-sim::Status savePlot(const Figure& fig, const std::string& path);
+/// A rectangle on the drawn page: pixels (points for SVG, PDF), x right, y down from the top left.
+struct PageBox {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool overlaps(const PageBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
+/// What savePlot placed on the page itself, for tests: every point label's box, what the labels
+/// had to keep clear of (markers, error bars, arrows, lines, leader lines, legends) and where
+/// the markers are.
+struct PlotLayout {
+  struct Label {
+    std::size_t panel = 0;
+    std::string text;
+    PageBox box;          ///< the text's extent as PLplot's driver measures it
+    bool leader = false;  ///< placed away from its point, with a line to it
+    bool clear = true;    ///< covers nothing (false: no candidate place was free)
+  };
+  struct Point {
+    std::size_t panel = 0, series = 0, index = 0;  ///< Figure::panels, Panel::series, the point
+    double x = 0, y = 0;                           ///< where its marker is centred
+  };
+  std::vector<Label> labels;
+  std::vector<std::pair<std::size_t, PageBox>> obstacles;  ///< (panel, box)
+  std::vector<Point> points;                               ///< every point with a marker
+};
+
+/// Draws the figure to `path` (.png, .svg or .pdf), and, given `layout`, says where it placed the
+/// point labels. Errors: unknown extension, driver missing, empty data, non-positive data on a
+/// log axis.
+sim::Status savePlot(const Figure& fig, const std::string& path, PlotLayout* layout = nullptr);
 
 }  // namespace rubble::render::plot

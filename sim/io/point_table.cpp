@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdlib>
 #include <map>
 
 #include "sim/io/json.h"
@@ -53,12 +54,41 @@ std::string pointKey(const SceneDef& scene) {
   return key;
 }
 
-std::string pointLabel(const PointStats& point, const std::vector<std::string>& leaveOut) {
+std::string pointLabel(const PointStats& point, const std::vector<std::string>& leaveOut,
+                       LabelNumbers numbers) {
   std::string label;
   for (const auto& [key, value] : point.varying)
     if (std::find(leaveOut.begin(), leaveOut.end(), key) == leaveOut.end())
-      label += (label.empty() ? "" : ", ") + key + " = " + value;
+      label += (label.empty() ? "" : ", ") + key + " = " +
+               (numbers == LabelNumbers::Readable ? readableValue(value) : value);
   return label;
+}
+
+std::string readableValue(const std::string& sceneText) {
+  const char* begin = sceneText.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (sceneText.empty() || end != begin + sceneText.size() || std::isnan(v)) return sceneText;
+  const std::string minus = v < 0 ? "−" : "";
+  const double a = std::abs(v);
+  if (std::isinf(a)) return minus + "∞";
+  if (a == 0.0) return "0";
+  // "10" and the exponent in superscript digits (U+2070 ...; ¹ ² ³ sit in Latin-1)
+  auto powerOfTen = [](int e) {
+    static const char* const kDigits[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    std::string digits = std::to_string(std::abs(e)), out = e < 0 ? "10⁻" : "10";
+    for (char c : digits) out += kDigits[c - '0'];
+    return out;
+  };
+  int e = static_cast<int>(std::floor(std::log10(a)));
+  double mantissa = a / std::pow(10.0, e);
+  if (mantissa >= 9.9995) {  // log10 rounded down a power of ten (or "%.4g" would round up)
+    ++e;
+    mantissa /= 10.0;
+  }
+  if (std::abs(mantissa - 1.0) < 1e-9 && std::abs(e) >= 3) return minus + powerOfTen(e);
+  if (e >= 4 || e < -3) return minus + formatNumber(mantissa, "%.3g") + "×" + powerOfTen(e);
+  return minus + formatNumber(a, "%.4g");
 }
 
 std::vector<PointStats> groupByPoint(const std::vector<RunRecord>& runs) {

@@ -32,8 +32,20 @@ struct PointStats {
   SeedStats dSmall, dLarge, alphaS;  ///< mobility [m] and sliding fraction over the first τ quakes
 };
 
+/// How a label writes its values: as the scene file does ("10000.0", "inf": the tables, whose
+/// labels name points as their scene keys do), or as a scientist does ("10⁴", "∞": a figure's
+/// point labels).
+enum class LabelNumbers { Scene, Readable };
+
 /// "key = value, ..." of the point's varying keys but those in `leaveOut` ("" if none is left).
-std::string pointLabel(const PointStats& point, const std::vector<std::string>& leaveOut = {});
+std::string pointLabel(const PointStats& point, const std::vector<std::string>& leaveOut = {},
+                       LabelNumbers numbers = LabelNumbers::Scene);
+
+/// A scene value's text (PointStats::varying) as a scientist writes it: a power of ten from 10³
+/// up or 10⁻³ down as "10⁴", "10⁻³"; other numbers from 10⁴ up or below 10⁻³ as "2.5×10⁴"; the
+/// rest with up to 4 significant digits ("0.8", "1.25", "100"); ±inf as "∞", "−∞"; a minus as
+/// "−". Text that is not a number ("true", "\"auto\"") is returned as it is.
+std::string readableValue(const std::string& sceneText);
 
 /// The points of `runs`, in the order of their first run.
 std::vector<PointStats> groupByPoint(const std::vector<RunRecord>& runs);

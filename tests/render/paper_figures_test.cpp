@@ -236,5 +236,193 @@ TEST(PaperFigures, GridPanelsKeepTheirXLabelsOffTheNextTitleAndOnThePage) {
   }
 }
 
+// A run whose fit is given (not fitted): `status` "ok" (τ, Ψ∞) or "unresolved" (τ ≳ tauLow), at
+// friction μ, inertia J*, strength T_S, seed; mobility d̄ = dAll (d̄_l = d̄_s + diff).
+sim::RunRecord givenFit(double mu, double inertiaScale, double duration, std::uint64_t seed,
+                        double dAll, double diff, const char* status, double tau, double psiInf,
+                        double tauLow) {
+  sim::RunRecord r;
+  r.scene.contact.mu = mu;
+  r.scene.grains.inertiaScale = inertiaScale;
+  r.scene.quake.duration = duration;
+  r.scene.init.seed = seed;
+  r.dir = r.label = "mu" + std::to_string(mu) + "J" + std::to_string(inertiaScale) + "T" +
+                    std::to_string(duration) + "s" + std::to_string(seed);
+  for (int q = 0; q <= 10; ++q) {
+    sim::SeriesRow row;
+    row.quake = q;
+    row.bigPsi = 0.01 * q;
+    r.series.push_back(row);
+  }
+  r.analysis.fit.status = status;
+  r.analysis.fit.tau = tau;
+  r.analysis.fit.psiInf = psiInf;
+  r.analysis.fit.tauLow = tauLow;
+  r.analysis.offsetFit.status = "no-trend";
+  r.analysis.mobility.dAll = dAll;
+  r.analysis.mobility.dSmall = dAll - 0.5 * diff;
+  r.analysis.mobility.dLarge = dAll + 0.5 * diff;
+  return r;
+}
+
+// The pooled long runs of Figs. 6-7 (docs/results/fig6_7/report), three seeds a point: four
+// determined points named by J* and T_S, four points whose τ is a lower bound (seeds' bounds far
+// apart), and one more determined point beside T_S = 1.5 s's (J* = 10², crowding its label).
+std::vector<sim::RunRecord> pooledLongRuns() {
+  std::vector<sim::RunRecord> runs;
+  auto point = [&](double mu, double js, double ts, double invD, double diff, const char* status,
+                   double tau, double psiInf) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const double k = static_cast<double>(seed) - 2.0;  // -1, 0, 1
+      runs.push_back(givenFit(mu, js, ts, seed, 1.0 / (invD * (1.0 + 0.003 * k)), diff * (1.0 + 0.05 * k),
+                              status, tau * (1.0 + 0.04 * k), psiInf + 0.005 * k, tau * (1.0 + 0.6 * k)));
+    }
+  };
+  point(0.4, 1e4, 1.75, 3.58, 0.0006, "ok", 813, 0.858);
+  point(0.8, 1e4, 1.75, 2.83, -0.0011, "ok", 280, 0.973);
+  point(0.8, 1e4, 1.5, 4.15, -0.0006, "ok", 604, 0.985);
+  point(0.8, INFINITY, 1.25, 5.09, 0.0029, "ok", 590, 0.986);
+  point(0.8, 100.0, 1.5, 4.4, -0.0004, "ok", 640, 0.98);
+  point(0.0, 1e4, 1.75, 1.78, 0.008, "unresolved", 290, NAN);
+  point(0.2, 1e4, 1.75, 3.67, -0.004, "unresolved", 3500, NAN);
+  point(0.6, 1e4, 1.75, 3.18, 0.006, "unresolved", 380, NAN);
+  point(0.8, 1e4, 1.25, 6.5, 0.004, "unresolved", 1200, NAN);
+  return runs;
+}
+
+// A pixel of a colour (not the white page, the grey grid or the black ink): the data's palette.
+bool chromatic(const Image& im, int x, int y) {
+  const std::uint8_t* p = &im.rgba[static_cast<std::size_t>(y * im.stride() + 4 * x)];
+  return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 60;
+}
+
+std::string boxText(const PageBox& b) {
+  return "[" + std::to_string(b.x0) + ", " + std::to_string(b.y0) + "; " + std::to_string(b.x1) +
+         ", " + std::to_string(b.y1) + "]";
+}
+
+// Figs. 6 and 7's point labels, drawn: each covers no other label, no point, error bar or arrow,
+// nor the legend, and every coloured pixel inside the axes is in a label's box or in one of those
+// (the boxes are where the text is). Fig. 6's labels once sat at fixed offsets: "J* = ∞, T_S =
+// 1.25" under the T_S = 1.5 s point, labels over one another.
+TEST(PaperFigures, PointLabelsOfFigs6And7CoverNothingElse) {
+  const auto figures = paperFigures(pooledLongRuns());
+  for (const char* name : {"fig6_tau_vs_inverse_mobility.png", "fig7_quality_vs_mobility_difference.png"}) {
+    const Figure* f = find(figures, name);
+    ASSERT_NE(f, nullptr) << name;
+    const std::string path = ::testing::TempDir() + "labels_" + std::to_string(getpid()) + name;
+    PlotLayout layout;
+    ASSERT_TRUE(savePlot(*f, path, &layout)) << name;
+    const auto im = readPng(path);
+    ASSERT_TRUE(im) << im.error().message;
+    std::filesystem::remove(path);
+    ASSERT_EQ(layout.labels.size(), 5u) << name;  // the determined points
+    for (std::size_t a = 0; a < layout.labels.size(); ++a) {
+      const PlotLayout::Label& la = layout.labels[a];
+      EXPECT_TRUE(la.clear) << name << ": '" << la.text << "'";
+      for (std::size_t b = a + 1; b < layout.labels.size(); ++b)
+        EXPECT_FALSE(la.box.overlaps(layout.labels[b].box))
+            << name << ": '" << la.text << "' " << boxText(la.box) << " over '" << layout.labels[b].text
+            << "' " << boxText(layout.labels[b].box);
+      for (const auto& [panel, o] : layout.obstacles)
+        EXPECT_FALSE(la.box.overlaps(o)) << name << ": '" << la.text << "' " << boxText(la.box) << " over "
+                                         << boxText(o);
+    }
+    const Panel& p = f->panels.at(0);
+    const int ax0 = static_cast<int>(p.left * im->width) + 3, ax1 = static_cast<int>(p.right * im->width) - 3;
+    const int ay0 = static_cast<int>((1 - p.top) * im->height) + 3,
+              ay1 = static_cast<int>((1 - p.bottom) * im->height) - 3;
+    auto inAny = [&](int x, int y) {
+      auto in = [&](const PageBox& b) {
+        return x >= b.x0 - 2 && x <= b.x1 + 2 && y >= b.y0 - 2 && y <= b.y1 + 2;
+      };
+      for (const auto& l : layout.labels)
+        if (in(l.box)) return true;
+      for (const auto& [panel, o] : layout.obstacles)
+        if (in(o)) return true;
+      return false;
+    };
+    int stray = 0;
+    for (int y = ay0; y < ay1; ++y)
+      for (int x = ax0; x < ax1; ++x)
+        if (chromatic(*im, x, y) && !inAny(x, y) && stray++ < 5)
+          ADD_FAILURE() << name << ": coloured pixel (" << x << ", " << y << ") outside every box";
+    EXPECT_EQ(stray, 0) << name;
+  }
+}
+
+// A point label writes J* = 10⁴ as a scientist does, not as the scene file ("10000.0"), and J* = ∞
+// as ∞.
+TEST(PaperFigures, PointLabelsWriteNumbersAsAScientistDoes) {
+  const auto figures = paperFigures(pooledLongRuns());
+  const Figure* f6 = find(figures, "fig6_tau_vs_inverse_mobility.png");
+  ASSERT_NE(f6, nullptr);
+  std::vector<std::string> labels;
+  for (const Series& s : f6->panels.at(0).series)
+    for (const std::string& l : s.pointLabels) labels.push_back(l);
+  std::sort(labels.begin(), labels.end());
+  EXPECT_EQ(labels, (std::vector<std::string>{"inertia_scale = 100, duration = 1.5",
+                                              "inertia_scale = 10⁴, duration = 1.5",
+                                              "inertia_scale = 10⁴, duration = 1.75",
+                                              "inertia_scale = 10⁴, duration = 1.75",
+                                              "inertia_scale = ∞, duration = 1.25"}));
+}
+
+// Where τ is only a lower bound (Figs. 4, 6 and 9-10), the point reads as one: a marker with an
+// arrow up, no error bars (the seeds' bounds, far apart, drew a two-sided bar), and the legend
+// says "lower bound". Drawn: below the marker nothing, and above it, 6-7 px either side of its
+// centre column (inside an error bar's 8-px cap, outside the arrow's head), no whisker cap; the
+// centre column above it carries the arrow. Three determined points and two bounds, apart.
+TEST(PaperFigures, LowerBoundsAreOneSided) {
+  std::vector<sim::RunRecord> runs;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const double k = static_cast<double>(seed) - 2.0;
+    runs.push_back(givenFit(0.8, 1e4, 1.75, seed, 1 / 2.83, 0.001, "ok", 280 + 10 * k, 0.97, 0));
+    runs.push_back(givenFit(0.8, 1e4, 1.5, seed, 1 / 4.15, 0.002, "ok", 604 + 10 * k, 0.98, 0));
+    runs.push_back(givenFit(0.8, 100, 1.5, seed, 1 / 4.4, 0.003, "ok", 640 + 10 * k, 0.99, 0));
+    runs.push_back(givenFit(0.8, 1e4, 1.25, seed, 1 / 6.5, 0.004, "unresolved", NAN, NAN, 1200 * (1 + 0.6 * k)));
+    runs.push_back(givenFit(0.8, 1.0, 1.5, seed, 1 / 2.0, 0.005, "unresolved", NAN, NAN, 100 * (1 + 0.6 * k)));
+  }
+  const auto figures = paperFigures(runs);
+  int checked = 0;
+  for (const char* name : {"fig4_strength.png", "fig6_tau_vs_inverse_mobility.png", "fig9_10_inertia.png"}) {
+    const Figure* f = find(figures, name);
+    ASSERT_NE(f, nullptr) << name;
+    bool any = false;
+    for (const Panel& p : f->panels)
+      for (const Series& s : p.series) {
+        if (s.label.find("lower bound") == std::string::npos) continue;
+        any = true;
+        EXPECT_TRUE(s.lowerBounds) << name << ": " << s.label;
+        EXPECT_TRUE(s.yLow.empty() && s.yHigh.empty()) << name << ": " << s.label << " has error bars";
+      }
+    EXPECT_TRUE(any) << name << ": no lower bound drawn";
+    const std::string path = ::testing::TempDir() + "bounds_" + std::to_string(getpid()) + name;
+    PlotLayout layout;
+    ASSERT_TRUE(savePlot(*f, path, &layout)) << name;
+    const auto im = readPng(path);
+    ASSERT_TRUE(im) << im.error().message;
+    std::filesystem::remove(path);
+    for (const PlotLayout::Point& pt : layout.points) {
+      const Panel& p = f->panels.at(pt.panel);
+      if (p.series.at(pt.series).label.find("lower bound") == std::string::npos) continue;
+      ++checked;
+      const int cx = static_cast<int>(std::lround(pt.x)), cy = static_cast<int>(std::lround(pt.y));
+      int below = 0, caps = 0, arrow = 0;
+      for (int dy = 11; dy <= 48; ++dy) {
+        for (int dx = -7; dx <= 7; ++dx) below += chromatic(*im, cx + dx, std::min(cy + dy, im->height - 1));
+        if (cy - dy < 0) continue;
+        for (int dx : {-7, -6, 6, 7}) caps += chromatic(*im, cx + dx, cy - dy);
+        if (dy <= 24) arrow += chromatic(*im, cx, cy - dy);
+      }
+      const std::string at = " (" + std::to_string(cx) + ", " + std::to_string(cy) + ")";
+      EXPECT_EQ(below, 0) << name << ": ink below the lower bound at" << at;
+      EXPECT_EQ(caps, 0) << name << ": a whisker cap above the lower bound at" << at;
+      EXPECT_GE(arrow, 10) << name << ": no arrow above the lower bound at" << at;
+    }
+  }
+  EXPECT_EQ(checked, 2 + 2 + 2);  // two bounds in Fig. 4's τ panel, Fig. 6, Figs. 9-10's τ panel
+}
+
 }  // namespace
 }  // namespace rubble::render::plot

@@ -69,5 +69,50 @@ TEST(PointTable, APointWithoutAnyFitIsUndetermined) {
             std::string::npos);
 }
 
+// A figure's point label writes its numbers as a scientist does (Fig. 6 printed
+// "inertia_scale = 10000.0"), while the tables keep the scene file's text, which names the key's
+// value exactly.
+TEST(PointTable, AFigureLabelWritesNumbersAsAScientistDoes) {
+  std::vector<RunRecord> runs = {run(0.8, 1, 1.0, true, 0.5), run(0.8, 1, 1.0, true, 0.5),
+                                 run(0.8, 1, 1.0, true, 0.5), run(0.4, 1, 1.0, true, 0.5)};
+  runs[0].scene.grains.inertiaScale = 1e4;
+  runs[0].scene.quake.duration = 1.25;
+  runs[1].scene.grains.inertiaScale = INFINITY;
+  runs[1].scene.quake.duration = 1.5;
+  runs[2].scene.grains.inertiaScale = 0.01;
+  runs[2].scene.quake.duration = 1.75;
+  runs[3].scene.grains.inertiaScale = 25000.0;
+  runs[3].scene.quake.duration = 1.75;
+  const auto points = groupByPoint(runs);
+  ASSERT_EQ(points.size(), 4u);
+  EXPECT_EQ(points[0].label, "inertia_scale = 10000.0, mu = 0.8, duration = 1.25");  // the table's
+  EXPECT_EQ(pointLabel(points[0], {"mu"}, LabelNumbers::Readable), "inertia_scale = 10⁴, duration = 1.25");
+  EXPECT_EQ(pointLabel(points[1], {"mu"}, LabelNumbers::Readable), "inertia_scale = ∞, duration = 1.5");
+  EXPECT_EQ(pointLabel(points[2], {}, LabelNumbers::Readable),
+            "inertia_scale = 0.01, mu = 0.8, duration = 1.75");
+  EXPECT_EQ(pointLabel(points[3], {"mu"}, LabelNumbers::Readable),
+            "inertia_scale = 2.5×10⁴, duration = 1.75");
+}
+
+TEST(PointTable, ReadableValuesOfSceneTexts) {
+  EXPECT_EQ(readableValue("10000.0"), "10⁴");
+  EXPECT_EQ(readableValue("1000.0"), "10³");
+  EXPECT_EQ(readableValue("100.0"), "100");
+  EXPECT_EQ(readableValue("0.8"), "0.8");
+  EXPECT_EQ(readableValue("1.25"), "1.25");
+  EXPECT_EQ(readableValue("0.0"), "0");
+  EXPECT_EQ(readableValue("0.001"), "10⁻³");
+  EXPECT_EQ(readableValue("0.0025"), "0.0025");
+  EXPECT_EQ(readableValue("1e-05"), "10⁻⁵");
+  EXPECT_EQ(readableValue("3e-05"), "3×10⁻⁵");
+  EXPECT_EQ(readableValue("1e+20"), "10²⁰");
+  EXPECT_EQ(readableValue("-0.5"), "−0.5");
+  EXPECT_EQ(readableValue("inf"), "∞");
+  EXPECT_EQ(readableValue("-inf"), "−∞");
+  EXPECT_EQ(readableValue("true"), "true");
+  EXPECT_EQ(readableValue("\"auto\""), "\"auto\"");
+  EXPECT_EQ(readableValue("1"), "1");
+}
+
 }  // namespace
 }  // namespace rubble::sim
