@@ -68,14 +68,19 @@ struct Range {
   bool empty() const { return !(lo <= hi); }
 };
 
-// Axis limits in plot coordinates (log10 for log axes), with a 5 % margin when not fixed.
-void limits(Range r, bool log, std::optional<double> fixedLo, std::optional<double> fixedHi,
-            double& lo, double& hi) {
-  // a fixed limit a log axis cannot take (≤ 0) or that is not a number is no limit: PLplot would
-  // loop for ever drawing the ticks of an axis from log10(0) = −∞
-  auto usable = [&](const std::optional<double>& v) { return v && std::isfinite(*v) && (!log || *v > 0); };
-  if (!usable(fixedLo)) fixedLo.reset();
-  if (!usable(fixedHi)) fixedHi.reset();
+// A fixed axis limit in plot coordinates (log10 on a log axis), NaN for none: a limit a log axis
+// cannot take (≤ 0) or that is not a number is no limit, since PLplot would loop for ever drawing
+// the ticks of an axis from log10(0) = −∞.
+double fixedLimit(const std::optional<double>& v, bool log) {
+  if (!v || !std::isfinite(*v) || (log && !(*v > 0))) return NAN;
+  return log ? std::log10(*v) : *v;
+}
+
+// Axis limits in plot coordinates (log10 for log axes), with a 5 % margin when not fixed. (The
+// optionals are read once, by reference: GCC 12 warned of copies it thought uninitialised.)
+void limits(Range r, bool log, const std::optional<double>& fixedLo,
+            const std::optional<double>& fixedHi, double& lo, double& hi) {
+  const double fLo = fixedLimit(fixedLo, log), fHi = fixedLimit(fixedHi, log);
   if (log) {
     r.lo = std::log10(r.lo);
     r.hi = std::log10(r.hi);
@@ -89,11 +94,11 @@ void limits(Range r, bool log, std::optional<double> fixedLo, std::optional<doub
     r.hi += 0.5;
   }
   const double pad = 0.05 * (r.hi - r.lo);
-  lo = fixedLo ? (log ? std::log10(*fixedLo) : *fixedLo) : r.lo - pad;
-  hi = fixedHi ? (log ? std::log10(*fixedHi) : *fixedHi) : r.hi + pad;
+  lo = std::isnan(fLo) ? r.lo - pad : fLo;
+  hi = std::isnan(fHi) ? r.hi + pad : fHi;
   if (log) {  // PLplot labels decades only: show at least one whole decade
-    if (!fixedLo) lo = std::floor(lo);
-    if (!fixedHi) hi = std::max(std::ceil(hi), lo + 1.0);
+    if (std::isnan(fLo)) lo = std::floor(lo);
+    if (std::isnan(fHi)) hi = std::max(std::ceil(hi), lo + 1.0);
   }
 }
 
@@ -262,7 +267,7 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
   {
     const double axesPx = (p.top - p.bottom) * pageHeight;
     const double share = (arrowPx + markerR) / axesPx;
-    const bool fixedTop = p.yMax && std::isfinite(*p.yMax) && (!p.yLog || *p.yMax > 0);
+    const bool fixedTop = !std::isnan(fixedLimit(p.yMax, p.yLog));
     for (const Series& s : p.series)
       if (s.lowerBounds && !fixedTop && share < 0.5)
         for (double v : s.y) {
