@@ -356,11 +356,15 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
   }
   if (runs.size() > 1) {  // Figs. 6 and 7
     // Pooled long runs (docs/results/fig6_7 with Fig. 3's and Fig. 4's) differ in more than μ:
-    // each determined point is named by the keys that vary between the figure's points.
-    // (μ is left out of the names: the legend and the colour give it.)
+    // each determined point is named by the keys that vary between the figure's points, by the
+    // paper's symbols where the figures have them ("J* = 10⁴, T_S = 1.75", as the legends and
+    // axes write them). (μ is left out of the names: the legend and the colour give it.)
+    const std::map<std::string, std::string> symbols = {
+        {"inertia_scale", "J*"}, {"duration", "T#dS#u"}, {"mu", "μ"}};
     std::map<std::string, std::string> names;
     for (const sim::PointStats& p : sim::groupByPoint(runs))
-      names[sim::pointKey(p.scene)] = sim::pointLabel(p, {"mu"}, sim::LabelNumbers::Readable);
+      names[sim::pointKey(p.scene)] =
+          sim::pointLabel(p, {"mu"}, sim::LabelNumbers::Readable, symbols);
     Figure f6;
     Panel p6 = panel("Fig. 6: segregation time against mobility", "1/d̄ [1/m]", "τ [quakes]");
     p6.yLog = true;

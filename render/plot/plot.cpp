@@ -467,10 +467,10 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
   // Point labels, after every point is known, each where it covers nothing placed before it.
   {
     const double labelScale = 0.55 * p.textScale;
-    const double h = 1.2 * charHeightPx(labelScale, pxPerMm);  // accents to descenders (measured)
+    const double h = charHeightPx(labelScale, pxPerMm);
     plschr(0.0, 1.0 * p.textScale);
     PageBox inside = map.axes();
-    const double margin = 0.4 * h;  // clear of the frame and its ticks
+    const double margin = 0.5 * h;  // clear of the frame and its ticks
     inside = {inside.x0 + margin, inside.y0 + margin, inside.x1 - margin, inside.y1 - margin};
     for (std::size_t si = 0; si < p.series.size(); ++si) {
       const Series& s = p.series[si];
@@ -480,11 +480,15 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
         const std::string& text = s.pointLabels[k];
         if (text.empty()) continue;
         const double w = textWidthPx(text, labelScale, map);
+        // the text's extent about its centre line, accents to descenders, and a superscript
+        // (#u) or subscript (#d) 0.7 of a character beyond (measured on the drawn PNGs)
+        const double above = (0.6 + (text.find("#u") != std::string::npos ? 0.7 : 0.0)) * h;
+        const double below = (0.6 + (text.find("#d") != std::string::npos ? 0.7 : 0.0)) * h;
         const double cx = map.px(x[k]), cy = map.py(y[k]);
-        const Placement at = placeLabel(cx, cy, markerR, w, h, inside, taken);
+        const Placement at = placeLabel(cx, cy, markerR, w, above + below, inside, taken);
         plcol0(seriesColour[si]);
         plschr(0.0, labelScale);
-        plptex(map.wx(at.box.x0), map.wy(0.5 * (at.box.y0 + at.box.y1)), 1.0, 0.0, 0.0, text.c_str());
+        plptex(map.wx(at.box.x0), map.wy(at.box.y0 + above), 1.0, 0.0, 0.0, text.c_str());
         if (at.leader) {  // from the marker's edge to the label's nearest point
           const double lx = std::clamp(cx, at.box.x0, at.box.x1), ly = std::clamp(cy, at.box.y0, at.box.y1);
           const double len = std::hypot(lx - cx, ly - cy);

@@ -55,12 +55,14 @@ std::string pointKey(const SceneDef& scene) {
 }
 
 std::string pointLabel(const PointStats& point, const std::vector<std::string>& leaveOut,
-                       LabelNumbers numbers) {
+                       LabelNumbers numbers, const std::map<std::string, std::string>& names) {
   std::string label;
-  for (const auto& [key, value] : point.varying)
-    if (std::find(leaveOut.begin(), leaveOut.end(), key) == leaveOut.end())
-      label += (label.empty() ? "" : ", ") + key + " = " +
-               (numbers == LabelNumbers::Readable ? readableValue(value) : value);
+  for (const auto& [key, value] : point.varying) {
+    if (std::find(leaveOut.begin(), leaveOut.end(), key) != leaveOut.end()) continue;
+    const auto name = names.find(key);
+    label += (label.empty() ? "" : ", ") + (name == names.end() ? key : name->second) + " = " +
+             (numbers == LabelNumbers::Readable ? readableValue(value) : value);
+  }
   return label;
 }
 

@@ -4,6 +4,7 @@
 // (points.md, points.csv, points.json; docs/CAMPAIGNS.md, "Report").
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,9 +38,11 @@ struct PointStats {
 /// point labels).
 enum class LabelNumbers { Scene, Readable };
 
-/// "key = value, ..." of the point's varying keys but those in `leaveOut` ("" if none is left).
+/// "key = value, ..." of the point's varying keys but those in `leaveOut` ("" if none is left);
+/// a key found in `names` (e.g. "inertia_scale" -> "J*") is written by that name.
 std::string pointLabel(const PointStats& point, const std::vector<std::string>& leaveOut = {},
-                       LabelNumbers numbers = LabelNumbers::Scene);
+                       LabelNumbers numbers = LabelNumbers::Scene,
+                       const std::map<std::string, std::string>& names = {});
 
 /// A scene value's text (PointStats::varying) as a scientist writes it: a power of ten from 10³
 /// up or 10⁻³ down as "10⁴", "10⁻³"; other numbers from 10⁴ up or below 10⁻³ as "2.5×10⁴"; the

@@ -351,8 +351,8 @@ TEST(PaperFigures, PointLabelsOfFigs6And7CoverNothingElse) {
   }
 }
 
-// A point label writes J* = 10⁴ as a scientist does, not as the scene file ("10000.0"), and J* = ∞
-// as ∞.
+// A point label writes J* = 10⁴ as a scientist does, not as the scene file ("10000.0"), J* = ∞
+// as ∞, and the keys by the symbols of the legends and axes (J*, T_S), not "inertia_scale".
 TEST(PaperFigures, PointLabelsWriteNumbersAsAScientistDoes) {
   const auto figures = paperFigures(pooledLongRuns());
   const Figure* f6 = find(figures, "fig6_tau_vs_inverse_mobility.png");
@@ -361,11 +361,9 @@ TEST(PaperFigures, PointLabelsWriteNumbersAsAScientistDoes) {
   for (const Series& s : f6->panels.at(0).series)
     for (const std::string& l : s.pointLabels) labels.push_back(l);
   std::sort(labels.begin(), labels.end());
-  EXPECT_EQ(labels, (std::vector<std::string>{"inertia_scale = 100, duration = 1.5",
-                                              "inertia_scale = 10⁴, duration = 1.5",
-                                              "inertia_scale = 10⁴, duration = 1.75",
-                                              "inertia_scale = 10⁴, duration = 1.75",
-                                              "inertia_scale = ∞, duration = 1.25"}));
+  EXPECT_EQ(labels, (std::vector<std::string>{"J* = 100, T#dS#u = 1.5", "J* = 10⁴, T#dS#u = 1.5",
+                                              "J* = 10⁴, T#dS#u = 1.75", "J* = 10⁴, T#dS#u = 1.75",
+                                              "J* = ∞, T#dS#u = 1.25"}));
 }
 
 // Where τ is only a lower bound (Figs. 4, 6 and 9-10), the point reads as one: a marker with an

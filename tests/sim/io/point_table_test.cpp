@@ -92,6 +92,8 @@ TEST(PointTable, AFigureLabelWritesNumbersAsAScientistDoes) {
             "inertia_scale = 0.01, mu = 0.8, duration = 1.75");
   EXPECT_EQ(pointLabel(points[3], {"mu"}, LabelNumbers::Readable),
             "inertia_scale = 2.5×10⁴, duration = 1.75");
+  EXPECT_EQ(pointLabel(points[0], {"mu"}, LabelNumbers::Readable, {{"inertia_scale", "J*"}}),
+            "J* = 10⁴, duration = 1.25");
 }
 
 TEST(PointTable, ReadableValuesOfSceneTexts) {
