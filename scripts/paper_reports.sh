@@ -6,14 +6,18 @@
 # done) is remade too, since the fit rule it shows may have changed. A sweep not started yet is skipped. Reports use
 # done jobs only (a sweep directory stands for its done jobs); the plots list finished runs.
 # Usage: scripts/paper_reports.sh CAMPAIGN_ROOT     (e.g. /work/campaign-runs)
+#        scripts/paper_reports.sh docs/results     (no campaign here: refit and remake from the copy)
 set -euo pipefail
 root=${1:?usage: scripts/paper_reports.sh CAMPAIGN_ROOT}
 rubble=${RUBBLE:-build/rubble}
+[ -d "$root" ] || { echo "paper_reports.sh: $root is not a directory" >&2; exit 2; }
+root=$(cd "$root" && pwd)
 cd "$(dirname "$0")/.."
+same=$([ "$root" = "$(pwd)/docs/results" ] && echo 1 || echo 0)  # the copy itself: nothing to collect
 for name in fig3 fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 jstar_scan jstar_scan_long \
   fig3_torque_damping fig9_10_torque_damping lobe_search lobe_search_com lobe_g2_seeds lobe_star; do
   [ -f "$root/$name/jobs.csv" ] || continue
-  scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
+  [ "$same" = 1 ] || scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
   # results.csv and each run's summary.json analysis again with this build's fit rule (the
   # campaign binary wrote them with its own)
   # (status exits 1 when some job failed: a failed job is a result, e.g. lobe_search's g = 2, and
