@@ -112,8 +112,8 @@ template <class KeyFn, class XFn>
 void addTauLowerBounds(Panel& p, const std::vector<const sim::RunRecord*>& unresolved, KeyFn key,
                        XFn x, const std::vector<double>& palette) {
   auto low = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).tauLow; };
-  for (Series s : grouped(unresolved, "lower bound on τ (not resolved), μ", key, x, low,
-                          Marker::Triangle, palette)) {
+  for (Series s : grouped(unresolved, "μ", key, x, low, Marker::Triangle, palette)) {
+    s.label += ": lower bound on τ";  // short: a long legend found no place clear of the data
     // one-sided: each seed's τ lies above its bound, so the point's mean τ above the mean of
     // the bounds; the seeds' spread of bounds is no interval on τ and is not drawn
     s.line = false;
@@ -189,29 +189,14 @@ std::string meanText(const sim::SeedStats& st) {
          std::to_string(st.n) + ")";
 }
 
-// Room above a panel's points and lines for its legend (top right, over the axes): y from
-// min(0, data) to 1.4 times the largest value drawn; with fromZero false, for values far from 0
-// (Ψ∞ near 1, mobilities), from the data's bottom less 5 % of their span to 1.4 spans above it.
-void roomForLegend(Panel& p, bool fromZero = true) {
-  double lo = fromZero ? 0.0 : INFINITY, hi = fromZero ? 0.0 : -INFINITY, bound = -INFINITY;
+// A y axis from min(0, data) (τ, rises: quantities measured from 0); its top is the data's, and
+// savePlot raises it when the legend finds no place clear of the data.
+void fromZero(Panel& p) {
+  double lo = 0.0;
   for (const Series& s : p.series)
-    for (std::size_t i = 0; i < s.y.size(); ++i) {
-      const double top = s.yHigh.empty() ? s.y[i] : s.yHigh[i];
-      const double bottom = s.yLow.empty() ? s.y[i] : s.yLow[i];
-      hi = std::max(hi, top);
-      lo = std::min(lo, bottom);
-      if (s.lowerBounds) bound = std::max(bound, s.y[i]);
-    }
-  for (const ReferenceLine& r : p.references) {
-    hi = std::max(hi, r.y);
-    lo = std::min(lo, r.y);
-  }
-  // a lower bound's arrow (about a seventh of the axes' height) below the legend too
-  if (bound > -INFINITY) hi = std::max(hi, bound + 0.2 * (hi - lo));
-  if (hi > lo) {
-    p.yMin = fromZero ? lo : lo - 0.05 * (hi - lo);
-    p.yMax = lo + 1.4 * (hi - lo);
-  }
+    for (std::size_t i = 0; i < s.y.size(); ++i) lo = std::min(lo, s.yLow.empty() ? s.y[i] : s.yLow[i]);
+  for (const ReferenceLine& r : p.references) lo = std::min(lo, r.y);
+  p.yMin = lo;
 }
 
 // What the figure's runs depart from the paper's model (docs/FLYWHEELS.md): "departs from the
@@ -278,8 +263,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle, muColours);
     addTauLowerBounds(b, unresolved, mu, strength, muColours);
     Panel c = risePanel(all, commonLastQuake(all), "μ", mu, strength, "T#dS#u √g [m#u1/2#d]");
-    roomForLegend(a, false);  // the legend above the Ψ∞ points (an error bar reached the frame)
-    roomForLegend(c);
+    fromZero(c);
     markUndetermined(a, all, strength);
     markUndetermined(b, all, strength);
     {  // one T_S √g axis for the three panels, the data's range and 5 % on either side
@@ -314,7 +298,6 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     c.series = grouped(
         all, "T#dS#u", ts, mu, [&](const sim::RunRecord& r) { return m(r).dLarge - m(r).dSmall; },
         Marker::Diamond);
-    for (Panel* p : {&a, &b, &c}) roomForLegend(*p, false);  // the legends above the points
     f.panels = {a, b, c};
     gridLayout(f, 3, 1);
     figures.emplace_back("fig5_mobility_vs_mu.png", f);
@@ -382,7 +365,6 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
         fitted, "μ", mu, [&](const sim::RunRecord& r) { return m(r).dLarge - m(r).dSmall; }, psiInf,
         Marker::Circle, muColours, &names);
     for (auto& s : p7.series) s.line = false;
-    roomForLegend(p7, false);  // the legend above the points (it hid the largest Ψ∞)
     f7.panels = {p7};
     figures.emplace_back("fig7_quality_vs_mobility_difference.png", f7);
   }
@@ -431,9 +413,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
       const sim::SeedStats st = sim::seedStats(rises);
       c.references.push_back({st.mean, "J* = ∞, μ = " + fmt(m0) + ": " + meanText(st), 6});
     }
-    roomForLegend(a);  // the legends above the points and lines, not over them
-    roomForLegend(b);
-    roomForLegend(c);
+    for (Panel* p : {&a, &b, &c}) fromZero(*p);
     {  // one J* axis for the three panels (an undetermined panel showed other decades than the
        // rest): the finite J* range and 5 % of its decades on either side
       double lo = INFINITY, hi = -INFINITY;

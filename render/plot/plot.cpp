@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <tuple>
+#include <utility>
 
 namespace rubble::render::plot {
 namespace {
@@ -93,7 +95,10 @@ void limits(Range r, bool log, const std::optional<double>& fixedLo,
     r.lo -= 0.5;
     r.hi += 0.5;
   }
-  const double pad = 0.05 * (r.hi - r.lo);
+  // 5 % of the span shown: from a fixed limit when there is one (a y axis from 0 under data
+  // near 1 put the largest point on the frame with 5 % of the data's own span)
+  const double pad = 0.05 * ((std::isnan(fHi) ? r.hi : std::max(fHi, r.hi)) -
+                             (std::isnan(fLo) ? r.lo : std::min(fLo, r.lo)));
   lo = std::isnan(fLo) ? r.lo - pad : fLo;
   hi = std::isnan(fHi) ? r.hi + pad : fHi;
   if (log) {  // PLplot labels decades only: show at least one whole decade
@@ -241,7 +246,14 @@ Placement placeLabel(double px, double py, double r, double w, double h, const P
   return p;
 }
 
-void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight, PlotLayout* layout) {
+// `covering`: the page boxes of panels drawn after this one over its axes (an inset), which its
+// legend keeps clear of. With `planOnly`, draws nothing and returns the width [px] its legend
+// needs right of the axes: positive when it finds no free place inside them, negative when it
+// does, 0 with no legend inside; with `outside`, draws the legend there (savePlot narrowed the
+// axes for it).
+double drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
+                 const std::vector<PageBox>& covering, bool planOnly, bool outside,
+                 PlotLayout* layout) {
   Range rx, ry;
   for (const Series& s : p.series) {
     for (double v : s.x) rx.add(v);
@@ -266,7 +278,7 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
   // a lower bound's arrow inside the axes: the y range's top raised when it is the data's
   {
     const double axesPx = (p.top - p.bottom) * pageHeight;
-    const double share = (arrowPx + markerR) / axesPx;
+    const double share = (arrowPx + markerR + 0.5 * markerPx) / axesPx;  // the tip off the frame
     const bool fixedTop = !std::isnan(fixedLimit(p.yMax, p.yLog));
     for (const Series& s : p.series)
       if (s.lowerBounds && !fixedTop && share < 0.5)
@@ -276,31 +288,7 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
         }
     if (p.yLog && !fixedTop) y1 = std::ceil(y1 - 1e-9);
   }
-  const PageMap map{x0, x1, y0, y1, p.left, p.right, p.bottom, p.top, pageWidth, pageHeight};
-  plwind(0.0, 1.0, 0.0, 1.0);  // clear the panel's area (an inset covers its host's grid)
-  {
-    const double bx[4] = {0, 1, 1, 0}, by[4] = {0, 0, 1, 1};
-    plcol0(0);
-    plfill(4, bx, by);
-  }
-  plwind(x0, x1, y0, y1);
-  plcol0(1);
-  plwidth(1.0);
-  // 'f': fixed-point labels (no detached "x10^k" factor that a reader can miss).
-  const std::string xopt = std::string("bcnst") + (p.xLog ? "l" : "f");
-  const std::string yopt = std::string("bcnstv") + (p.yLog ? "l" : "f");
-  plscol0a(15, 225, 225, 225, 1.0);  // grid lines are drawn in the box colour: box first in grey
-  plcol0(15);
-  plbox(p.xLog ? "gl" : "g", 0, 0, p.yLog ? "gl" : "g", 0, 0);
-  plcol0(1);
-  plbox(xopt.c_str(), 0, 0, yopt.c_str(), 0, 0);
-  // Labels placed by hand: pllab's fixed y-label offset collides with wide tick labels.
-  plmtex("b", 3.0, 0.5, 0.5, p.xLabel.c_str());
-  plmtex("l", 6.5, 0.5, 0.5, p.yLabel.c_str());
-  plmtex("t", 1.5, 0.5, 0.5, p.title.c_str());
-
-  // The legend's entries first: its box (measured with an invisible legend) is a place the point
-  // labels keep clear of.
+  // The legend's entries (its size is measured below with an invisible legend).
   std::vector<int> optArray, lineColours, lineStyles, symbolColours, symbolNumbers;
   std::vector<double> lineWidths, symbolScales;
   std::vector<std::string> texts, symbols;
@@ -338,13 +326,11 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
       symbols.push_back("");
     }
   }
-  std::vector<PageBox> taken;  // what the point labels keep clear of
-  auto obstacle = [&](const PageBox& b) {
-    taken.push_back(b);
-    if (layout) layout->obstacles.emplace_back(index, b);
-  };
   const bool legendInside = p.legend && !texts.empty() && !p.legendBelow;
-  auto drawLegend = [&](bool visible) {
+  // Draws the legend (visible) or only measures it (drawn in the transparent colour); inside the
+  // axes its top left corner at (bx0, byTop), fractions of the axes (y up). Returns its size, in
+  // fractions of the axes.
+  auto drawLegend = [&](bool visible, double bx0, double byTop) {
     std::vector<const char*> textPtrs, symbolPtrs;
     for (const auto& t : texts) textPtrs.push_back(t.c_str());
     for (const auto& s : symbols) symbolPtrs.push_back(s.c_str());
@@ -357,13 +343,11 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
     for (int o : optArray) anyLine = anyLine || (o & PL_LEGEND_LINE);
     const double sampleWidth = anyLine ? 0.08 : 0.02;
     plscol0a(13, 255, 255, 255, 0.85);
-    int position = PL_POSITION_INSIDE | PL_POSITION_TOP |
-                   (p.legendTopLeft ? PL_POSITION_LEFT : PL_POSITION_RIGHT);
-    double xOffset = 0.02, yOffset = 0.02, textScale = 0.8 * p.textScale;
+    const int position = PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_LEFT;
+    double xOffset = bx0, yOffset = 1.0 - byTop, textScale = 0.8 * p.textScale;
     if (p.legendBelow) {  // the strip under the axes, from below the x label to the page's foot
       plvpor(p.left, p.right, 0.0, p.bottom);
       plwind(0.0, 1.0, 0.0, 1.0);
-      position = PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_LEFT;
       xOffset = 0.0;
       textScale = kBelowTextScale * p.textScale;
       yOffset = kBelowAxesPx * textGrowth(pageWidth, pageHeight) / (p.bottom * pageHeight);
@@ -376,15 +360,177 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
              visible ? lineColours.data() : hidden.data(), lineStyles.data(), lineWidths.data(),
              visible ? symbolColours.data() : hidden.data(), symbolScales.data(),
              symbolNumbers.data(), symbolPtrs.data());
-    // its box on the page (inside the axes, from the top corner by the offsets)
-    const double bx0 = p.legendTopLeft ? xOffset : 1.0 - xOffset - w;
-    const double by1 = 1.0 - yOffset;
-    return PageBox{(p.left + bx0 * (p.right - p.left)) * pageWidth,
-                   (1.0 - (p.bottom + by1 * (p.top - p.bottom))) * pageHeight,
-                   (p.left + (bx0 + w) * (p.right - p.left)) * pageWidth,
-                   (1.0 - (p.bottom + (by1 - h) * (p.top - p.bottom))) * pageHeight};
+    return std::pair<double, double>{w, h};
   };
-  if (legendInside) obstacle(drawLegend(false));
+
+  // Everything the data put inside the axes on `m`, as page boxes: markers, error bars, lower
+  // bounds' arrows, lines (a box every few pixels), reference lines; and the markers' centres.
+  // What the legend and the point labels keep clear of.
+  auto dataBoxes = [&](const PageMap& m, std::vector<PageBox>& out, std::vector<bool>& line,
+                       std::vector<PlotLayout::Point>* points) {
+    const std::size_t before = out.size();
+    std::vector<std::size_t> lineFrom;  // where each run of line boxes starts and ends
+    for (std::size_t si = 0; si < p.series.size(); ++si) {
+      const Series& s = p.series[si];
+      const std::vector<double> x = transformed(s.x, p.xLog), y = transformed(s.y, p.yLog);
+      const std::size_t n = x.size();
+      const bool bars = !s.lowerBounds && !s.band && !s.yLow.empty() && s.yLow.size() == n &&
+                        s.yHigh.size() == n;
+      if (bars) {
+        const std::vector<double> lo = transformed(s.yLow, p.yLog), hi = transformed(s.yHigh, p.yLog);
+        for (std::size_t k = 0; k < n; ++k)
+          out.push_back({m.px(x[k]) - markerR, m.py(hi[k]), m.px(x[k]) + markerR, m.py(lo[k])});
+      }
+      if (s.line && n > 1) lineFrom.push_back(out.size());
+      if (s.line && n > 1)
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+          const double ax = m.px(x[k]), ay = m.py(y[k]), bx = m.px(x[k + 1]), by = m.py(y[k + 1]);
+          const int steps = 1 + static_cast<int>(std::hypot(bx - ax, by - ay) / 4.0);
+          for (int j = 0; j <= steps; ++j)
+            out.push_back(around(ax + (bx - ax) * j / steps, ay + (by - ay) * j / steps, 2.0, 2.0));
+        }
+      if (s.line && n > 1) lineFrom.push_back(out.size());
+      if (s.marker != Marker::None)
+        for (std::size_t k = 0; k < n; ++k) {
+          out.push_back(around(m.px(x[k]), m.py(y[k]), markerR, markerR));
+          if (points) points->push_back({index, si, k, m.px(x[k]), m.py(y[k])});
+        }
+      if (s.lowerBounds)
+        for (std::size_t k = 0; k < n; ++k) {
+          const double cx = m.px(x[k]), cy = m.py(y[k]), tip = cy - markerR - arrowPx;
+          const double head = 0.45 * markerPx;
+          out.push_back({cx - 0.6 * head, tip, cx + 0.6 * head, cy});
+        }
+    }
+    lineFrom.push_back(out.size());
+    for (const ReferenceLine& r : p.references) {
+      const double yy = p.yLog ? std::log10(r.y) : r.y;
+      out.push_back({m.axes().x0, m.py(yy) - 1.5, m.axes().x1, m.py(yy) + 1.5});
+    }
+    lineFrom.push_back(out.size());
+    line.resize(out.size(), false);
+    for (std::size_t i = before; i < out.size(); ++i) line[i] = false;
+    for (std::size_t k = 0; k + 1 < lineFrom.size(); k += 2)
+      for (std::size_t i = lineFrom[k]; i < lineFrom[k + 1]; ++i) line[i] = true;
+  };
+
+  // Where the legend goes inside the axes: the first place, in a fixed order, whose box covers
+  // nothing dataBoxes lists nor a panel drawn over this one: the preferred top corner (right, or
+  // left with legendTopLeft), the other, the bottom corners on the same sides, the top centre,
+  // the bottom centre. With none free, the y range's top (when not fixed) is raised, step by step
+  // (a tenth of the span, up to 60 %; on a log axis one decade), until one is. Failing that, the
+  // range as it was and the place that covers least.
+  PageBox legendBox;
+  bool legendClear = true;
+  double legendX0 = 0.02, legendTop = 0.98;
+  {
+    double lw = 0, lh = 0;
+    plwind(0.0, 1.0, 0.0, 1.0);  // a window set (pllegend restores the one it finds)
+    if (legendInside) std::tie(lw, lh) = drawLegend(false, 0.02, 0.98);
+    const double o = 0.02;
+    const double xl = o, xr = 1.0 - o - lw, xc = 0.5 - 0.5 * lw, yt = 1.0 - o, yb = o + lh;
+    const double first = p.legendTopLeft ? xl : xr, second = p.legendTopLeft ? xr : xl;
+    const std::pair<double, double> places[] = {{first, yt}, {second, yt}, {first, yb},
+                                                {second, yb}, {xc, yt},     {xc, yb}};
+    const bool fixedTop = !std::isnan(fixedLimit(p.yMax, p.yLog));
+    const int maxGrow = !legendInside || fixedTop ? 0 : p.yLog ? 1 : 6;
+    const double y1Data = y1, step = p.yLog ? 1.0 : 0.1 * (y1 - y0);
+    double bestCover = INFINITY, bestX = xr, bestTop = yt;
+    for (int grow = 0; legendInside && grow <= maxGrow; ++grow) {
+      const double top = y1Data + grow * step;
+      const PageMap m{x0, x1, y0, top, p.left, p.right, p.bottom, p.top, pageWidth, pageHeight};
+      std::vector<PageBox> boxes = covering;
+      std::vector<bool> line(boxes.size(), false);
+      dataBoxes(m, boxes, line, nullptr);
+      bool found = false;
+      for (const auto& [bx0, byTop] : places) {
+        const PageBox b{(p.left + bx0 * (p.right - p.left)) * pageWidth,
+                        (1.0 - (p.bottom + byTop * (p.top - p.bottom))) * pageHeight,
+                        (p.left + (bx0 + lw) * (p.right - p.left)) * pageWidth,
+                        (1.0 - (p.bottom + (byTop - lh) * (p.top - p.bottom))) * pageHeight};
+        const PageBox clearOf{b.x0 - 2, b.y0 - 2, b.x1 + 2, b.y1 + 2};  // a gap of 2 px
+        // covered area, a line's counted a hundredth of a point's (a legend with no free place
+        // had better cut a line, which the eye follows on either side, than hide a point)
+        double cover = 0;
+        for (std::size_t i = 0; i < boxes.size(); ++i)
+          cover += overlapArea(clearOf, boxes[i]) * (line[i] ? 0.01 : 1.0);
+        if (cover == 0) {
+          y1 = top;
+          legendBox = b;
+          legendX0 = bx0;
+          legendTop = byTop;
+          found = true;
+          break;
+        }
+        if (grow == 0 && cover < bestCover) {
+          bestCover = cover;
+          bestX = bx0;
+          bestTop = byTop;
+          legendBox = b;
+        }
+      }
+      if (found) break;
+      if (grow == maxGrow) {  // nothing free: the range as it was, the place covering least
+        legendClear = false;
+        legendX0 = bestX;
+        legendTop = bestTop;
+      }
+    }
+    // or, when savePlot has made room, right of the axes from their top (a gap of 12 px)
+    const double axesWidthPx = (p.right - p.left) * pageWidth;
+    const double gapPx = 12.0 * textGrowth(pageWidth, pageHeight);
+    if (planOnly) return !legendInside ? 0.0 : (legendClear ? -1.0 : 1.0) * (lw * axesWidthPx + gapPx);
+    if (outside && legendInside) {
+      legendClear = true;
+      legendX0 = 1.0 + gapPx / axesWidthPx;
+      legendTop = 1.0;
+      const double right = p.right * pageWidth + gapPx, top = (1.0 - p.top) * pageHeight;
+      legendBox = {right, top, right + lw * axesWidthPx, top + lh * (p.top - p.bottom) * pageHeight};
+    }
+  }
+  const PageMap map{x0, x1, y0, y1, p.left, p.right, p.bottom, p.top, pageWidth, pageHeight};
+  plwind(0.0, 1.0, 0.0, 1.0);  // clear the panel's area (an inset covers its host's grid)
+  {
+    const double bx[4] = {0, 1, 1, 0}, by[4] = {0, 0, 1, 1};
+    plcol0(0);
+    plfill(4, bx, by);
+  }
+  plwind(x0, x1, y0, y1);
+  plcol0(1);
+  plwidth(1.0);
+  // 'f': fixed-point labels (no detached "x10^k" factor that a reader can miss).
+  const std::string xopt = std::string("bcnst") + (p.xLog ? "l" : "f");
+  const std::string yopt = std::string("bcnstv") + (p.yLog ? "l" : "f");
+  plscol0a(15, 225, 225, 225, 1.0);  // grid lines are drawn in the box colour: box first in grey
+  plcol0(15);
+  plbox(p.xLog ? "gl" : "g", 0, 0, p.yLog ? "gl" : "g", 0, 0);
+  plcol0(1);
+  plbox(xopt.c_str(), 0, 0, yopt.c_str(), 0, 0);
+  // Labels placed by hand: pllab's fixed y-label offset collides with wide tick labels.
+  plmtex("b", 3.0, 0.5, 0.5, p.xLabel.c_str());
+  plmtex("l", 6.5, 0.5, 0.5, p.yLabel.c_str());
+  plmtex("t", 1.5, 0.5, 0.5, p.title.c_str());
+
+  // What the point labels keep clear of: the data, the legend, panels drawn over this one.
+  std::vector<PageBox> taken = covering;
+  std::vector<bool> takenLine(taken.size(), false);
+  dataBoxes(map, taken, takenLine, layout ? &layout->points : nullptr);
+  if (layout)
+    for (std::size_t i = 0; i < taken.size(); ++i) {
+      layout->obstacles.emplace_back(index, taken[i]);
+      layout->obstacleIsLine.push_back(takenLine[i]);
+    }
+  if (legendInside) {
+    taken.push_back(legendBox);
+    if (layout) layout->legends.push_back({index, legendBox, legendClear});
+  }
+  auto obstacle = [&](const PageBox& b) {  // a label's leader line
+    taken.push_back(b);
+    if (layout) {
+      layout->obstacles.emplace_back(index, b);
+      layout->obstacleIsLine.push_back(true);
+    }
+  };
 
   for (std::size_t si = 0; si < p.series.size(); ++si) {
     const Series& s = p.series[si];
@@ -408,37 +554,19 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
       } else {
         plcol0(colour);
         plerry(n, x.data(), lo.data(), hi.data());
-        for (int i = 0; i < n; ++i) {
-          const std::size_t k = static_cast<std::size_t>(i);
-          obstacle({map.px(x[k]) - markerR, map.py(hi[k]), map.px(x[k]) + markerR, map.py(lo[k])});
-        }
       }
     }
     plcol0(colour);
     plwidth(s.width);
     pllsty(s.dashed ? 2 : 1);
-    if (s.line && n > 1) {
-      plline(n, x.data(), y.data());
-      for (int i = 0; i + 1 < n; ++i) {  // the line as boxes every few pixels along it
-        const std::size_t k = static_cast<std::size_t>(i);
-        const double ax = map.px(x[k]), ay = map.py(y[k]), bx = map.px(x[k + 1]), by = map.py(y[k + 1]);
-        const int steps = 1 + static_cast<int>(std::hypot(bx - ax, by - ay) / 4.0);
-        for (int j = 0; j <= steps; ++j)
-          obstacle(around(ax + (bx - ax) * j / steps, ay + (by - ay) * j / steps, 2.0, 2.0));
-      }
-    }
+    if (s.line && n > 1) plline(n, x.data(), y.data());
     pllsty(1);
     if (s.marker != Marker::None) {
       plschr(0.0, 0.6 * p.textScale);
       plstring(n, x.data(), y.data(), markerGlyph(s.marker));
       plschr(0.0, 1.0 * p.textScale);
-      for (int i = 0; i < n; ++i) {
-        const std::size_t k = static_cast<std::size_t>(i);
-        obstacle(around(map.px(x[k]), map.py(y[k]), markerR, markerR));
-        if (layout) layout->points.push_back({index, si, k, map.px(x[k]), map.py(y[k])});
-      }
     }
-    if (s.lowerBounds) {  // an arrow up from each point: the value lies above it
+    if (s.lowerBounds) {  // an arrow up from each point: the value lies above it (its box: dataBoxes)
       plwidth(1.5);
       for (int i = 0; i < n; ++i) {
         const std::size_t k = static_cast<std::size_t>(i);
@@ -449,7 +577,6 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
         const double hx[3] = {map.wx(cx - 0.6 * head), x[k], map.wx(cx + 0.6 * head)};
         const double hy[3] = {map.wy(tip + head), map.wy(tip), map.wy(tip + head)};
         plline(3, hx, hy);
-        obstacle({cx - 0.6 * head, tip, cx + 0.6 * head, cy});
       }
     }
   }
@@ -462,7 +589,6 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
     pllsty(3);
     plline(2, xs, ys);
     pllsty(1);
-    obstacle({map.axes().x0, map.py(yy) - 1.5, map.axes().x1, map.py(yy) + 1.5});
   }
   // Point labels, after every point is known, each where it covers nothing placed before it.
   {
@@ -508,7 +634,8 @@ void drawPanel(const Panel& p, std::size_t index, int pageWidth, int pageHeight,
     }
     plschr(0.0, 1.0 * p.textScale);
   }
-  if (p.legend && !texts.empty()) drawLegend(true);
+  if (p.legend && !texts.empty()) drawLegend(true, legendX0, legendTop);
+  return 0.0;
 }
 
 }  // namespace
@@ -567,17 +694,62 @@ sim::Status savePlot(const Figure& fig, const std::string& path, PlotLayout* lay
   plinit();
   pladv(0);
   plfontld(1);
-  if (fig.note.empty()) {
-    for (std::size_t k = 0; k < fig.panels.size(); ++k)
-      drawPanel(fig.panels[k], k, fig.width, fig.height, layout);
-  } else {  // a strip of ~56 px on top for the note; every panel's box scaled into the rest
-    const double keep = 1.0 - std::min(0.2, 56.0 / fig.height);
-    for (std::size_t k = 0; k < fig.panels.size(); ++k) {
-      Panel p = fig.panels[k];
-      p.bottom *= keep;
-      p.top *= keep;
-      drawPanel(p, k, fig.width, fig.height, layout);
+  // the panels as drawn: under the note's strip, when there is one (~56 px on top)
+  const double keep = fig.note.empty() ? 1.0 : 1.0 - std::min(0.2, 56.0 / fig.height);
+  std::vector<Panel> panels = fig.panels;
+  for (Panel& p : panels) {
+    p.bottom *= keep;
+    p.top *= keep;
+  }
+  // the panels drawn after each one over its axes (an inset), their tick labels and titles
+  // included (PLplot's text is ~25 px high on a 1200 × 800 page)
+  auto axesOf = [&](const Panel& q) {
+    return PageBox{q.left * fig.width, (1.0 - q.top) * fig.height, q.right * fig.width,
+                   (1.0 - q.bottom) * fig.height};
+  };
+  std::vector<std::vector<PageBox>> covering(panels.size());
+  std::vector<bool> covers(panels.size(), false);
+  for (std::size_t k = 0; k < panels.size(); ++k)
+    for (std::size_t j = k + 1; j < panels.size(); ++j) {
+      const double t = 25.0 * panels[j].textScale * textGrowth(fig.width, fig.height);
+      const PageBox a = axesOf(panels[j]);
+      const PageBox around{a.x0 - 3.5 * t, a.y0 - 2.0 * t, a.x1 + 0.5 * t, a.y1 + 2.5 * t};
+      if (around.overlaps(axesOf(panels[k]))) {
+        covering[k].push_back(around);
+        covers[j] = true;
+      }
     }
+  // A legend with no free place inside its axes goes right of them, and so do the legends of
+  // every panel of its column (the same left and right edges, none with an inset or one), the
+  // column narrowed by the widest of them (its x axes stay aligned); not when that would leave
+  // the axes less than half their width.
+  std::vector<double> need(panels.size(), 0.0);
+  for (std::size_t k = 0; k < panels.size(); ++k)
+    if (!covers[k] && covering[k].empty())
+      need[k] = drawPanel(panels[k], k, fig.width, fig.height, covering[k], true, false, nullptr);
+  std::vector<bool> outside(panels.size(), false);
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    if (need[k] <= 0 || outside[k]) continue;
+    std::vector<std::size_t> column;
+    bool movable = true;
+    double widest = 0;
+    for (std::size_t j = 0; j < panels.size(); ++j)
+      if (std::abs(panels[j].left - panels[k].left) < 1e-9 && std::abs(panels[j].right - panels[k].right) < 1e-9) {
+        column.push_back(j);
+        movable = movable && covering[j].empty() && !covers[j];
+        widest = std::max(widest, std::abs(need[j]));
+      }
+    const double axesWidth = (panels[k].right - panels[k].left) * fig.width;
+    if (!movable || widest > 0.5 * axesWidth) continue;
+    const double right = panels[k].right - widest / fig.width;
+    for (std::size_t j : column) {
+      outside[j] = true;
+      panels[j].right = right;
+    }
+  }
+  for (std::size_t k = 0; k < panels.size(); ++k)
+    drawPanel(panels[k], k, fig.width, fig.height, covering[k], false, outside[k], layout);
+  if (!fig.note.empty()) {
     plvpor(0.0, 1.0, keep, 1.0);
     plwind(0.0, 1.0, 0.0, 1.0);
     plschr(0.0, 0.9);

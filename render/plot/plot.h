@@ -49,7 +49,10 @@ struct Panel {
   std::vector<Series> series;
   std::vector<ReferenceLine> references;
   bool legend = true;
-  bool legendTopLeft = false;  ///< default top right
+  /// The legend's preferred corner: top right, or top left. savePlot moves it where it covers
+  /// no data (the other top corner, the bottom ones, the top or bottom centre, in that order),
+  /// raising the y range's top when it is not fixed and no place is free.
+  bool legendTopLeft = false;
   bool legendBelow = false;    ///< under the axes (x label included), for many entries: the
                                ///< panel's `bottom` must leave legendBelowShare() of room
   double textScale = 1.0;      ///< relative text size (insets use ~0.7)
@@ -78,9 +81,9 @@ struct PageBox {
   bool overlaps(const PageBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
 };
 
-/// What savePlot placed on the page itself, for tests: every point label's box, what the labels
-/// had to keep clear of (markers, error bars, arrows, lines, leader lines, legends) and where
-/// the markers are.
+/// What savePlot placed on the page itself, for tests: every point label's box, every legend's
+/// box inside the axes, what they had to keep clear of (markers, error bars, arrows, lines,
+/// reference lines, leader lines, panels drawn over a panel) and where the markers are.
 struct PlotLayout {
   struct Label {
     std::size_t panel = 0;
@@ -93,8 +96,15 @@ struct PlotLayout {
     std::size_t panel = 0, series = 0, index = 0;  ///< Figure::panels, Panel::series, the point
     double x = 0, y = 0;                           ///< where its marker is centred
   };
+  struct Legend {
+    std::size_t panel = 0;
+    PageBox box;
+    bool clear = true;  ///< covers no obstacle (false: no place was free)
+  };
   std::vector<Label> labels;
+  std::vector<Legend> legends;  ///< legends inside the axes (not those under them)
   std::vector<std::pair<std::size_t, PageBox>> obstacles;  ///< (panel, box)
+  std::vector<bool> obstacleIsLine;  ///< per obstacle: part of a line (data, reference, leader)
   std::vector<Point> points;                               ///< every point with a marker
 };
 

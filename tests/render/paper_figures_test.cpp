@@ -164,40 +164,44 @@ sim::RunRecord determinedRun(double mu, double duration, double psiInf, double d
   return r;
 }
 
-// The top quarter of the panel's y range is free of its points and error bars (the legend's
-// place, top right), and the bottom keeps them all.
-void expectRoomForTheLegend(const Panel& p, const std::string& what) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (const Series& s : p.series)
-    for (std::size_t i = 0; i < s.y.size(); ++i) {
-      lo = std::min(lo, s.yLow.empty() ? s.y[i] : s.yLow[i]);
-      hi = std::max(hi, s.yHigh.empty() ? s.y[i] : s.yHigh[i]);
-    }
-  ASSERT_TRUE(lo <= hi) << what << ": no points";
-  ASSERT_TRUE(p.yMin && p.yMax) << what << ": y range left to the data, the legend over them";
-  EXPECT_LE(*p.yMin, lo) << what;
-  EXPECT_GE((*p.yMax - hi) / (*p.yMax - *p.yMin), 0.25) << what;
+std::string boxText(const PageBox& b) {
+  return "[" + std::to_string(b.x0) + ", " + std::to_string(b.y0) + "; " + std::to_string(b.x1) +
+         ", " + std::to_string(b.y1) + "]";
 }
 
-// Fig. 5's three panels, Fig. 7's and Fig. 4's Ψ∞ panel put their legends above the points: Fig.
-// 5's d̄_l − d̄_s legend hid the points at large μ, Fig. 7's the largest Ψ∞, and Fig. 4's largest
-// Ψ∞ had its error bar on the frame.
+// Fig. 5's three panels, Fig. 7's and Fig. 4's Ψ∞ panel, drawn: each legend found a place that
+// covers none of its panel's points, error bars or lines, and every marker and error bar lies
+// inside its axes, off the frame. (Fig. 5's d̄_l − d̄_s legend hid the points at large μ, Fig.
+// 7's the largest Ψ∞, and Fig. 4's largest Ψ∞ had its error bar on the frame.)
 TEST(PaperFigures, LegendsOfFigs4To7SitAboveThePoints) {
   std::vector<sim::RunRecord> runs = {
       determinedRun(0.0, 1.75, 0.85, 0.28, 0.32), determinedRun(0.4, 1.75, 0.95, 0.12, 0.13),
       determinedRun(0.8, 1.75, 0.99, 0.16, 0.17), determinedRun(0.8, 1.5, 0.97, 0.15, 0.16)};
   for (const sim::RunRecord& r : runs) ASSERT_TRUE(sim::shownFit(r.analysis).ok()) << r.label;
   const auto figures = paperFigures(runs);
-  const Figure* f5 = find(figures, "fig5_mobility_vs_mu.png");
-  ASSERT_NE(f5, nullptr);
-  ASSERT_EQ(f5->panels.size(), 3u);
-  for (std::size_t k = 0; k < 3; ++k) expectRoomForTheLegend(f5->panels[k], "Fig. 5 panel " + std::to_string(k));
-  const Figure* f7 = find(figures, "fig7_quality_vs_mobility_difference.png");
-  ASSERT_NE(f7, nullptr);
-  expectRoomForTheLegend(f7->panels.at(0), "Fig. 7");
-  const Figure* f4 = find(figures, "fig4_strength.png");
-  ASSERT_NE(f4, nullptr);
-  expectRoomForTheLegend(f4->panels.at(0), "Fig. 4 Ψ∞");
+  for (const char* name : {"fig5_mobility_vs_mu.png", "fig7_quality_vs_mobility_difference.png", "fig4_strength.png"}) {
+    const Figure* f = find(figures, name);
+    ASSERT_NE(f, nullptr) << name;
+    const std::string path = ::testing::TempDir() + "legends4to7_" + std::to_string(getpid()) + name;
+    PlotLayout layout;
+    ASSERT_TRUE(savePlot(*f, path, &layout)) << name;
+    std::filesystem::remove(path);
+    ASSERT_FALSE(layout.legends.empty()) << name;
+    for (const PlotLayout::Legend& l : layout.legends) {
+      EXPECT_TRUE(l.clear) << name << " panel " << l.panel;
+      for (const auto& [panel, o] : layout.obstacles)
+        EXPECT_FALSE(panel == l.panel && l.box.overlaps(o))
+            << name << " panel " << l.panel << ": legend " << boxText(l.box) << " over " << boxText(o);
+    }
+    for (std::size_t i = 0; i < layout.obstacles.size(); ++i) {
+      if (layout.obstacleIsLine[i]) continue;
+      const auto& [panel, o] = layout.obstacles[i];
+      const Panel& p = f->panels.at(panel);
+      const double top = (1.0 - p.top) * f->height, foot = (1.0 - p.bottom) * f->height;
+      EXPECT_GT(o.y0, top + 1) << name << " panel " << panel << ": " << boxText(o) << " on the top frame";
+      EXPECT_LT(o.y1, foot - 1) << name << " panel " << panel << ": " << boxText(o) << " on the foot";
+    }
+  }
 }
 
 // Fig. 4's grid of three panels, drawn: the last panel's x label (T_S, subscript and all) ends
@@ -296,10 +300,6 @@ bool chromatic(const Image& im, int x, int y) {
   return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 60;
 }
 
-std::string boxText(const PageBox& b) {
-  return "[" + std::to_string(b.x0) + ", " + std::to_string(b.y0) + "; " + std::to_string(b.x1) +
-         ", " + std::to_string(b.y1) + "]";
-}
 
 // Figs. 6 and 7's point labels, drawn: each covers no other label, no point, error bar or arrow,
 // nor the legend, and every coloured pixel inside the axes is in a label's box or in one of those
@@ -327,6 +327,8 @@ TEST(PaperFigures, PointLabelsOfFigs6And7CoverNothingElse) {
       for (const auto& [panel, o] : layout.obstacles)
         EXPECT_FALSE(la.box.overlaps(o)) << name << ": '" << la.text << "' " << boxText(la.box) << " over "
                                          << boxText(o);
+      for (const PlotLayout::Legend& l : layout.legends)
+        EXPECT_FALSE(la.box.overlaps(l.box)) << name << ": '" << la.text << "' over the legend";
     }
     const Panel& p = f->panels.at(0);
     const int ax0 = static_cast<int>(p.left * im->width) + 3, ax1 = static_cast<int>(p.right * im->width) - 3;
@@ -340,6 +342,8 @@ TEST(PaperFigures, PointLabelsOfFigs6And7CoverNothingElse) {
         if (in(l.box)) return true;
       for (const auto& [panel, o] : layout.obstacles)
         if (in(o)) return true;
+      for (const PlotLayout::Legend& l : layout.legends)
+        if (in(l.box)) return true;
       return false;
     };
     int stray = 0;
@@ -349,6 +353,44 @@ TEST(PaperFigures, PointLabelsOfFigs6And7CoverNothingElse) {
           ADD_FAILURE() << name << ": coloured pixel (" << x << ", " << y << ") outside every box";
     EXPECT_EQ(stray, 0) << name;
   }
+}
+
+// Every legend of the paper figures, drawn for the pooled long runs (fig6_7's report: most
+// points at J* = 10⁴, T_S = 1.75 s, lower bounds among them): its box lies on the page and
+// covers no marker, error bar or arrow of its panel (with a gap of 2 px), nor a line unless it
+// says it found no free place (Figs. 9-10's τ legend, taller than its panel less the J* = ∞
+// line: it cuts that line). The legends sat top right whatever lay there: Figs. 9-10's over
+// every point (all at J* = 10⁴), Fig. 4's τ legend over the T_S = 1.75 s points, Fig. 6's over
+// μ = 0.2's bound.
+TEST(PaperFigures, LegendsCoverNoData) {
+  const auto figures = paperFigures(pooledLongRuns());
+  int legends = 0, clear = 0;
+  for (const auto& [name, f] : figures) {
+    const std::string path = ::testing::TempDir() + "legends_" + std::to_string(getpid()) + name;
+    PlotLayout layout;
+    ASSERT_TRUE(savePlot(f, path, &layout)) << name;
+    std::filesystem::remove(path);
+    ASSERT_EQ(layout.obstacleIsLine.size(), layout.obstacles.size());
+    for (const PlotLayout::Legend& l : layout.legends) {
+      ++legends;
+      clear += l.clear;
+      const std::string at = name + " panel " + std::to_string(l.panel) + " legend " + boxText(l.box);
+      EXPECT_GE(l.box.x0, 0) << at;
+      EXPECT_GE(l.box.y0, 0) << at;
+      EXPECT_LE(l.box.x1, f.width) << at;
+      EXPECT_LE(l.box.y1, f.height) << at;
+      const PageBox around{l.box.x0 - 2, l.box.y0 - 2, l.box.x1 + 2, l.box.y1 + 2};
+      int covered = 0;
+      for (std::size_t i = 0; i < layout.obstacles.size(); ++i) {
+        const auto& [panel, o] = layout.obstacles[i];
+        if (panel != l.panel || !around.overlaps(o) || (!l.clear && layout.obstacleIsLine[i])) continue;
+        if (covered++ < 3) ADD_FAILURE() << at << " over " << boxText(o);
+      }
+      EXPECT_EQ(covered, 0) << at;
+    }
+  }
+  EXPECT_GE(legends, 9);  // Figs. 4 (3), 5 (3), 6, 7, 9-10 (3), 8
+  EXPECT_GE(clear, legends - 1);
 }
 
 // A point label writes J* = 10⁴ as a scientist does, not as the scene file ("10000.0"), J* = ∞
