@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,15 +51,22 @@ std::vector<sim::RunRecord> twoStrengths() {
   return {linearRun(1e4, 1.0, 10, 0.0, 0.001), linearRun(1e4, 1.5, 10, 0.0, 0.003)};
 }
 
+// The figure `name` of paperFigures(runs) if it is there with its three panels (Figs. 4, 9-10).
+std::optional<Figure> threePanelFigure(const std::vector<sim::RunRecord>& runs,
+                                       const std::string& name) {
+  const auto figures = paperFigures(runs);
+  const Figure* f = find(figures, name);
+  if (!f || f->panels.size() != 3u) return std::nullopt;
+  return *f;
+}
+
 TEST(PaperFigures, InertiaFigureShowsTheRiseAtTheCommonLastQuakeAndJStarInfinityAsALine) {
   std::vector<sim::RunRecord> runs = {linearRun(1.0, 1.25, 20, -0.1, 0.001),
                                       linearRun(100.0, 1.25, 30, 0.05, 0.002),
                                       linearRun(INFINITY, 1.25, 20, 0.0, 0.004),
                                       linearRun(INFINITY, 1.25, 25, 0.0, 0.006)};
-  const auto figures = paperFigures(runs);
-  const Figure* f = find(figures, "fig9_10_inertia.png");
-  ASSERT_NE(f, nullptr);
-  ASSERT_EQ(f->panels.size(), 3u);
+  const auto f = threePanelFigure(runs, "fig9_10_inertia.png");
+  ASSERT_TRUE(f) << "fig9_10_inertia.png with three panels";
   const Panel& rise = f->panels[2];
   EXPECT_NE(rise.yLabel.find("Ψ(20)"), std::string::npos) << rise.yLabel;  // L = 20: all reach it
   ASSERT_EQ(rise.series.size(), 1u);  // one μ
@@ -122,11 +130,8 @@ TEST(PaperFigures, FiguresOfRunsThatResolveNothingAreDrawn) {
 }
 
 TEST(PaperFigures, StrengthFigureHasTheRisePanel) {
-  const std::vector<sim::RunRecord> runs = twoStrengths();
-  const auto figures = paperFigures(runs);
-  const Figure* f = find(figures, "fig4_strength.png");
-  ASSERT_NE(f, nullptr);
-  ASSERT_EQ(f->panels.size(), 3u);
+  const auto f = threePanelFigure(twoStrengths(), "fig4_strength.png");
+  ASSERT_TRUE(f) << "fig4_strength.png with three panels";
   const Series& s = f->panels[2].series.at(0);
   ASSERT_EQ(s.y.size(), 2u);
   EXPECT_NEAR(s.y[0], 0.010, 1e-12);
@@ -208,11 +213,9 @@ TEST(PaperFigures, LegendsOfFigs4To7SitAboveThePoints) {
 // above the page's foot, and between one panel's x label and the next one's title there are
 // blank rows (the label ran into the title, the last label off the page).
 TEST(PaperFigures, GridPanelsKeepTheirXLabelsOffTheNextTitleAndOnThePage) {
-  const std::vector<sim::RunRecord> runs = twoStrengths();
-  const auto figures = paperFigures(runs);
-  const Figure* f4 = find(figures, "fig4_strength.png");
-  ASSERT_NE(f4, nullptr);
-  ASSERT_EQ(f4->panels.size(), 3u);
+  const auto fig4 = threePanelFigure(twoStrengths(), "fig4_strength.png");
+  ASSERT_TRUE(fig4) << "fig4_strength.png with three panels";
+  const Figure* f4 = &*fig4;
   Figure small = *f4;  // the same grid on a smaller page
   small.width = 1200;
   small.height = 800;
