@@ -46,6 +46,16 @@ const Figure* find(const std::vector<std::pair<std::string, Figure>>& figures,
   return nullptr;
 }
 
+// f drawn by savePlot to a temporary PNG (tag names it) and read back, the file removed; the
+// layout savePlot reports goes to `layout` if given.
+sim::Result<Image> drawn(const Figure& f, const std::string& tag, PlotLayout* layout = nullptr) {
+  const std::string path = ::testing::TempDir() + tag + "_" + std::to_string(getpid()) + ".png";
+  if (sim::Status saved = savePlot(f, path, layout); !saved) return saved.error();
+  auto im = readPng(path);
+  std::filesystem::remove(path);
+  return im;
+}
+
 // Fig. 4's smallest grid: two quake strengths, T_S = 1.0 and 1.5 s, 10 quakes each.
 std::vector<sim::RunRecord> twoStrengths() {
   return {linearRun(1e4, 1.0, 10, 0.0, 0.001), linearRun(1e4, 1.5, 10, 0.0, 0.003)};
@@ -187,10 +197,9 @@ TEST(PaperFigures, LegendsOfFigs4To7SitAboveThePoints) {
   for (const char* name : {"fig5_mobility_vs_mu.png", "fig7_quality_vs_mobility_difference.png", "fig4_strength.png"}) {
     const Figure* f = find(figures, name);
     ASSERT_NE(f, nullptr) << name;
-    const std::string path = ::testing::TempDir() + "legends4to7_" + std::to_string(getpid()) + name;
     PlotLayout layout;
-    ASSERT_TRUE(savePlot(*f, path, &layout)) << name;
-    std::filesystem::remove(path);
+    const auto im = drawn(*f, std::string("legends4to7_") + name, &layout);
+    ASSERT_TRUE(im) << name << ": " << im.error().message;
     ASSERT_FALSE(layout.legends.empty()) << name;
     for (const PlotLayout::Legend& l : layout.legends) {
       EXPECT_TRUE(l.clear) << name << " panel " << l.panel;
@@ -222,12 +231,8 @@ TEST(PaperFigures, GridPanelsKeepTheirXLabelsOffTheNextTitleAndOnThePage) {
   gridLayout(small, 3, 1);
   int page = 0;
   for (const Figure* f : {f4, static_cast<const Figure*>(&small)}) {
-    const std::string path = ::testing::TempDir() + "grid_labels_" + std::to_string(getpid()) + "_" +
-                             std::to_string(page++) + ".png";
-    ASSERT_TRUE(savePlot(*f, path));
-    const auto im = readPng(path);
+    const auto im = drawn(*f, "grid_labels_" + std::to_string(page++));
     ASSERT_TRUE(im) << im.error().message;
-    std::filesystem::remove(path);
     const std::string size = std::to_string(im->width) + "x" + std::to_string(im->height);
     for (int y = im->height - 3; y < im->height; ++y) EXPECT_FALSE(inkRow(*im, y)) << size << " row " << y;
     for (std::size_t k = 0; k + 1 < f->panels.size(); ++k) {
@@ -313,12 +318,9 @@ TEST(PaperFigures, PointLabelsOfFigs6And7CoverNothingElse) {
   for (const char* name : {"fig6_tau_vs_inverse_mobility.png", "fig7_quality_vs_mobility_difference.png"}) {
     const Figure* f = find(figures, name);
     ASSERT_NE(f, nullptr) << name;
-    const std::string path = ::testing::TempDir() + "labels_" + std::to_string(getpid()) + name;
     PlotLayout layout;
-    ASSERT_TRUE(savePlot(*f, path, &layout)) << name;
-    const auto im = readPng(path);
-    ASSERT_TRUE(im) << im.error().message;
-    std::filesystem::remove(path);
+    const auto im = drawn(*f, std::string("labels_") + name, &layout);
+    ASSERT_TRUE(im) << name << ": " << im.error().message;
     ASSERT_EQ(layout.labels.size(), 5u) << name;  // the determined points
     for (std::size_t a = 0; a < layout.labels.size(); ++a) {
       const PlotLayout::Label& la = layout.labels[a];
@@ -369,10 +371,9 @@ TEST(PaperFigures, LegendsCoverNoData) {
   const auto figures = paperFigures(pooledLongRuns());
   int legends = 0, clear = 0;
   for (const auto& [name, f] : figures) {
-    const std::string path = ::testing::TempDir() + "legends_" + std::to_string(getpid()) + name;
     PlotLayout layout;
-    ASSERT_TRUE(savePlot(f, path, &layout)) << name;
-    std::filesystem::remove(path);
+    const auto im = drawn(f, "legends_" + name, &layout);
+    ASSERT_TRUE(im) << name << ": " << im.error().message;
     ASSERT_EQ(layout.obstacleIsLine.size(), layout.obstacles.size());
     for (const PlotLayout::Legend& l : layout.legends) {
       ++legends;
@@ -440,12 +441,9 @@ TEST(PaperFigures, LowerBoundsAreOneSided) {
         EXPECT_TRUE(s.yLow.empty() && s.yHigh.empty()) << name << ": " << s.label << " has error bars";
       }
     EXPECT_TRUE(any) << name << ": no lower bound drawn";
-    const std::string path = ::testing::TempDir() + "bounds_" + std::to_string(getpid()) + name;
     PlotLayout layout;
-    ASSERT_TRUE(savePlot(*f, path, &layout)) << name;
-    const auto im = readPng(path);
-    ASSERT_TRUE(im) << im.error().message;
-    std::filesystem::remove(path);
+    const auto im = drawn(*f, std::string("bounds_") + name, &layout);
+    ASSERT_TRUE(im) << name << ": " << im.error().message;
     for (const PlotLayout::Point& pt : layout.points) {
       const Panel& p = f->panels.at(pt.panel);
       if (p.series.at(pt.series).label.find("lower bound") == std::string::npos) continue;
