@@ -27,24 +27,42 @@ std::string fmt(double v, const char* f = "%.3g") { return sim::formatNumber(v, 
 // order, or, given a palette (every key value of the figure, sorted), the key value's place in
 // it, so that one μ has one colour in every series of a panel (determined points and bounds).
 // Given pointNames (point key -> its label, sim::groupByPoint), each point is named beside it:
-// for pooled grids whose points differ in more than the legend's key (Figs. 6-7).
+// for pooled grids whose points differ in more than the legend's key (Figs. 6-7). Given
+// seriesNames (point key -> the other keys that vary between the figure's points, otherKeys), a
+// group is split into one series per name, "μ = 0.8, J* = ∞", each with its own marker (bounds
+// keep the triangle), so that a line joins only points that differ in x alone.
 template <class KeyFn, class XFn, class YFn>
 std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
                             const std::string& keyName, KeyFn key, XFn x, YFn y, Marker marker,
                             const std::vector<double>& palette = {},
-                            const std::map<std::string, std::string>* pointNames = nullptr) {
-  std::map<double, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>>
+                            const std::map<std::string, std::string>* pointNames = nullptr,
+                            const std::map<std::string, std::string>* seriesNames = nullptr) {
+  std::map<std::pair<double, std::string>,
+           std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>>
       groups;
+  std::set<std::string> splits;  // every name of the figure: one marker per name
+  if (seriesNames)
+    for (const auto& [pk, name] : *seriesNames) splits.insert(name);
   for (const sim::RunRecord* r : runs) {
     const double k = key(*r), xv = x(*r), yv = y(*r);
     if (!std::isfinite(xv) || !std::isfinite(yv)) continue;
-    auto& [xs, ys] = groups[k][sim::pointKey(r->scene)];
+    const std::string pk = sim::pointKey(r->scene);
+    std::string split;
+    if (seriesNames)
+      if (auto it = seriesNames->find(pk); it != seriesNames->end()) split = it->second;
+    auto& [xs, ys] = groups[{k, split}][pk];
     xs.push_back(xv);
     ys.push_back(yv);
   }
+  // one marker per split, the same in every panel (bounds keep their triangles)
+  std::vector<Marker> markers = {marker};
+  if (seriesNames && marker != Marker::Triangle)
+    markers = {Marker::Circle, Marker::Square, Marker::Diamond, Marker::Cross};
   std::vector<Series> out;
-  int colour = 0;
-  for (auto& [k, points] : groups) {
+  int colour = -1;
+  double lastKey = 0.0;
+  for (auto& [group, points] : groups) {
+    const auto& [k, split] = group;
     struct Point {
       double x, y, se;
       int n;
@@ -63,11 +81,15 @@ std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
     std::sort(pts.begin(), pts.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
     Series s;
     s.label = keyName.empty() ? "" : keyName + " = " + fmt(k);
-    s.marker = marker;
+    if (!split.empty()) s.label += (s.label.empty() ? "" : ", ") + split;
+    const auto place =
+        split.empty() ? 0 : static_cast<std::size_t>(std::distance(splits.begin(), splits.find(split)));
+    s.marker = markers[place % markers.size()];
+    if (out.empty() || k != lastKey) ++colour;  // by key: the splits of one key share it
+    lastKey = k;
     s.colour = palette.empty() ? colour
                                : static_cast<int>(std::lower_bound(palette.begin(), palette.end(), k) -
                                                   palette.begin());
-    ++colour;
     for (const Point& p : pts) {
       s.x.push_back(p.x);
       s.y.push_back(p.y);
@@ -110,9 +132,11 @@ std::vector<double> keyPalette(const std::vector<const sim::RunRecord*>& runs, K
 // nowhere at a τ or Ψ∞ the data do not support.
 template <class KeyFn, class XFn>
 void addTauLowerBounds(Panel& p, const std::vector<const sim::RunRecord*>& unresolved, KeyFn key,
-                       XFn x, const std::vector<double>& palette) {
+                       XFn x, const std::vector<double>& palette,
+                       const std::map<std::string, std::string>* seriesNames = nullptr) {
   auto low = [](const sim::RunRecord& r) { return sim::shownFit(r.analysis).tauLow; };
-  for (Series s : grouped(unresolved, "μ", key, x, low, Marker::Triangle, palette)) {
+  for (Series s :
+       grouped(unresolved, "μ", key, x, low, Marker::Triangle, palette, nullptr, seriesNames)) {
     s.label += ": lower bound on τ";  // short: a long legend found no place clear of the data
     // one-sided: each seed's τ lies above its bound, so the point's mean τ above the mean of
     // the bounds; the seeds' spread of bounds is no interval on τ and is not drawn
@@ -149,12 +173,13 @@ std::int64_t commonLastQuake(const std::vector<const sim::RunRecord*>& runs) {
 // (L = `last`, the figure's commonLastQuake).
 template <class KeyFn, class XFn>
 Panel risePanel(const std::vector<const sim::RunRecord*>& runs, std::int64_t last,
-                const std::string& keyName, KeyFn key, XFn x, const std::string& xLabel) {
+                const std::string& keyName, KeyFn key, XFn x, const std::string& xLabel,
+                const std::map<std::string, std::string>* seriesNames = nullptr) {
   Panel p = panel("early rise over the first " + std::to_string(last) + " quakes (measured)",
                   xLabel, "Ψ(" + std::to_string(last) + ") − Ψ(0)");
   p.series = grouped(
       runs, keyName, key, x, [&](const sim::RunRecord& r) { return riseAt(r, last); },
-      Marker::Square);
+      Marker::Square, {}, nullptr, seriesNames);
   return p;
 }
 
@@ -217,6 +242,26 @@ std::string departureNote(const std::vector<sim::RunRecord>& runs) {
   return note;
 }
 
+// Point key -> the keys but `leaveOut` that vary between the points of runs, by the paper's
+// symbols where the figures have them ("J* = 10⁴, T_S = 1.75", as the legends and axes write
+// them); empty when no other key varies. Figs. 6-7 name their points by it; Figs. 4 and 9-10
+// split their series by it (grouped), so that a pooled grid (fig6_7's, with Fig. 3's J* = ∞ and
+// 10⁴ runs at T_S = 1.25 and Fig. 4's at 1.5) never joins points of two J* or T_S in one line.
+std::map<std::string, std::string> otherKeys(const std::vector<sim::RunRecord>& runs,
+                                             const std::vector<std::string>& leaveOut) {
+  static const std::map<std::string, std::string> symbols = {
+      {"inertia_scale", "J*"}, {"duration", "T#dS#u"}, {"mu", "μ"}};
+  std::map<std::string, std::string> names;
+  bool any = false;
+  for (const sim::PointStats& p : sim::groupByPoint(runs)) {
+    std::string name = sim::pointLabel(p, leaveOut, sim::LabelNumbers::Readable, symbols);
+    any = any || !name.empty();
+    names[sim::pointKey(p.scene)] = std::move(name);
+  }
+  if (!any) names.clear();
+  return names;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::RunRecord>& runs) {
@@ -256,13 +301,18 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
       distinct(runs, [](const sim::RunRecord& r) { return r.scene.grains.inertiaScale; }) > 1;
   if (strengthVaries) {  // Fig. 4
     Figure f;
+    // a series per μ and per value of any other key that varies (J* in a pooled grid); not dt, a
+    // numerical choice (fig9_10 zips a smaller one to J* = 10⁻², docs/results/dt_checks)
+    const std::map<std::string, std::string> othersMap = otherKeys(runs, {"mu", "duration", "g", "dt"});
+    const auto* others = othersMap.empty() ? nullptr : &othersMap;
     Panel a = panel("Fig. 4: segregation quality", "T#dS#u √g [m#u1/2#d]", "Ψ∞");
-    a.series = grouped(fitted, "μ", mu, strength, psiInf, Marker::Circle, muColours);
+    a.series = grouped(fitted, "μ", mu, strength, psiInf, Marker::Circle, muColours, nullptr, others);
     Panel b = panel("segregation time", "T#dS#u √g [m#u1/2#d]", "τ [quakes]");
     b.yLog = true;
-    b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle, muColours);
-    addTauLowerBounds(b, unresolved, mu, strength, muColours);
-    Panel c = risePanel(all, commonLastQuake(all), "μ", mu, strength, "T#dS#u √g [m#u1/2#d]");
+    b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle, muColours, nullptr, others);
+    addTauLowerBounds(b, unresolved, mu, strength, muColours, others);
+    Panel c = risePanel(all, commonLastQuake(all), "μ", mu, strength, "T#dS#u √g [m#u1/2#d]",
+                        others);
     fromZero(c);
     markUndetermined(a, all, strength);
     markUndetermined(b, all, strength);
@@ -278,8 +328,8 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
         p->xMax = hi + pad;
       }
     }
-    f.height = 1100;
     f.panels = {a, b, c};
+    f.height = 1100;
     gridLayout(f, 3, 1);
     figures.emplace_back("fig4_strength.png", f);
   }
@@ -339,15 +389,9 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
   }
   if (runs.size() > 1) {  // Figs. 6 and 7
     // Pooled long runs (docs/results/fig6_7 with Fig. 3's and Fig. 4's) differ in more than μ:
-    // each determined point is named by the keys that vary between the figure's points, by the
-    // paper's symbols where the figures have them ("J* = 10⁴, T_S = 1.75", as the legends and
-    // axes write them). (μ is left out of the names: the legend and the colour give it.)
-    const std::map<std::string, std::string> symbols = {
-        {"inertia_scale", "J*"}, {"duration", "T#dS#u"}, {"mu", "μ"}};
-    std::map<std::string, std::string> names;
-    for (const sim::PointStats& p : sim::groupByPoint(runs))
-      names[sim::pointKey(p.scene)] =
-          sim::pointLabel(p, {"mu"}, sim::LabelNumbers::Readable, symbols);
+    // each determined point is named by the keys that vary between the figure's points (μ is
+    // left out of the names: the legend and the colour give it).
+    const std::map<std::string, std::string> names = otherKeys(runs, {"mu"});
     Figure f6;
     Panel p6 = panel("Fig. 6: segregation time against mobility", "1/d̄ [1/m]", "τ [quakes]");
     p6.yLog = true;
@@ -372,46 +416,61 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     std::vector<const sim::RunRecord*> finite, frozen;
     for (const sim::RunRecord* r : fitted) (std::isinf(js(*r)) ? frozen : finite).push_back(r);
     Figure f;
+    // a series per μ and per value of any other key that varies (T_S in a pooled grid; not dt),
+    // and J* = ∞ lines likewise
+    const std::map<std::string, std::string> othersMap = otherKeys(runs, {"mu", "inertia_scale", "dt"});
+    const auto* others = othersMap.empty() ? nullptr : &othersMap;
+    // "μ = 0.8" and, when other keys vary, ", T_S = 1.25": the point a J* = ∞ line belongs to
+    auto frozenPoint = [&](const sim::RunRecord& r) {
+      auto it = othersMap.find(sim::pointKey(r.scene));
+      const std::string other = it == othersMap.end() || it->second.empty() ? "" : ", " + it->second;
+      return std::make_pair(mu(r), other);
+    };
+    auto frozenName = [&](const std::pair<double, std::string>& point) {
+      return "μ = " + fmt(point.first) + point.second;
+    };
     Panel a = panel("Figs. 9-10: rotational inertia", "J*", "Ψ∞");
     a.xLog = true;
-    a.series = grouped(finite, "μ", mu, js, psiInf, Marker::Circle, muColours);
+    a.series = grouped(finite, "μ", mu, js, psiInf, Marker::Circle, muColours, nullptr, others);
     Panel b = panel("", "J*", "τ [quakes]");
     b.xLog = true;
-    b.series = grouped(finite, "μ", mu, js, tau, Marker::Circle, muColours);
+    b.series = grouped(finite, "μ", mu, js, tau, Marker::Circle, muColours, nullptr, others);
     std::vector<const sim::RunRecord*> finiteUnresolved;
     for (const sim::RunRecord* r : unresolved)
       if (!std::isinf(js(*r))) finiteUnresolved.push_back(r);
-    addTauLowerBounds(b, finiteUnresolved, mu, js, muColours);
-    // J* = ∞ as one line per μ at the mean over its seeds (fitted holds a point's runs only
-    // when every seed is determined), not a line per seed
-    std::map<double, std::pair<std::vector<double>, std::vector<double>>> frozenFits;
+    addTauLowerBounds(b, finiteUnresolved, mu, js, muColours, others);
+    // J* = ∞ as one line per point (μ and any other key) at the mean over its seeds (fitted
+    // holds a point's runs only when every seed is determined), not a line per seed
+    std::map<std::pair<double, std::string>, std::pair<std::vector<double>, std::vector<double>>>
+        frozenFits;
     for (const sim::RunRecord* r : frozen) {
-      frozenFits[mu(*r)].first.push_back(psiInf(*r));
-      frozenFits[mu(*r)].second.push_back(tau(*r));
+      frozenFits[frozenPoint(*r)].first.push_back(psiInf(*r));
+      frozenFits[frozenPoint(*r)].second.push_back(tau(*r));
     }
-    for (const auto& [m0, fits] : frozenFits) {
+    for (const auto& [point, fits] : frozenFits) {
       const sim::SeedStats ps = sim::seedStats(fits.first), ts = sim::seedStats(fits.second);
-      a.references.push_back({ps.mean, "J* = ∞ (rotation frozen), μ = " + fmt(m0) + ": " + meanText(ps), 6});
-      b.references.push_back({ts.mean, "J* = ∞, μ = " + fmt(m0) + ": " + meanText(ts), 6});
+      a.references.push_back(
+          {ps.mean, "J* = ∞ (rotation frozen), " + frozenName(point) + ": " + meanText(ps), 6});
+      b.references.push_back({ts.mean, "J* = ∞, " + frozenName(point) + ": " + meanText(ts), 6});
     }
     // the early rise of every run, finite J* as points, J* = ∞ as a line at its mean over the
-    // seeds (one line per μ)
+    // seeds (one line per point)
     std::vector<const sim::RunRecord*> allFinite;
-    std::map<double, std::vector<double>> frozenRise;
+    std::map<std::pair<double, std::string>, std::vector<double>> frozenRise;
     const std::int64_t last = commonLastQuake(all);
     for (const sim::RunRecord* r : all) {
       if (!std::isinf(js(*r)))
         allFinite.push_back(r);
       else if (std::isfinite(riseAt(*r, last)))
-        frozenRise[mu(*r)].push_back(riseAt(*r, last));
+        frozenRise[frozenPoint(*r)].push_back(riseAt(*r, last));
     }
-    Panel c = risePanel(allFinite, last, "μ", mu, js, "J*");
+    Panel c = risePanel(allFinite, last, "μ", mu, js, "J*", others);
     markUndetermined(a, allFinite, js);
     markUndetermined(b, allFinite, js);
     c.xLog = true;
-    for (const auto& [m0, rises] : frozenRise) {
+    for (const auto& [point, rises] : frozenRise) {
       const sim::SeedStats st = sim::seedStats(rises);
-      c.references.push_back({st.mean, "J* = ∞, μ = " + fmt(m0) + ": " + meanText(st), 6});
+      c.references.push_back({st.mean, "J* = ∞, " + frozenName(point) + ": " + meanText(st), 6});
     }
     for (Panel* p : {&a, &b, &c}) fromZero(*p);
     {  // one J* axis for the three panels (an undetermined panel showed other decades than the
@@ -423,15 +482,18 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
           hi = std::max(hi, js(*r));
         }
       if (lo <= hi) {
-        const double pad = lo < hi ? 0.05 * std::log10(hi / lo) : 0.5;
+        // one J* alone (a pooled grid's, beside J* = ∞ lines): a decade with its points a
+        // quarter in, so that the legends, split by T_S there, have the right half to themselves
+        const double padLow = lo < hi ? 0.05 * std::log10(hi / lo) : 0.25;
+        const double padHigh = lo < hi ? padLow : 0.75;
         for (Panel* p : {&a, &b, &c}) {
-          p->xMin = lo * std::pow(10.0, -pad);
-          p->xMax = hi * std::pow(10.0, pad);
+          p->xMin = lo * std::pow(10.0, -padLow);
+          p->xMax = hi * std::pow(10.0, padHigh);
         }
       }
     }
-    f.height = 1100;
     f.panels = {a, b, c};
+    f.height = 1100;
     gridLayout(f, 3, 1);
     figures.emplace_back("fig9_10_inertia.png", f);
   }

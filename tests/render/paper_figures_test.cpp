@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -363,8 +364,9 @@ TEST(PaperFigures, PointLabelsOfFigs6And7CoverNothingElse) {
 // Every legend of the paper figures, drawn for the pooled long runs (fig6_7's report: most
 // points at J* = 10⁴, T_S = 1.75 s, lower bounds among them): its box lies on the page and
 // covers no marker, error bar or arrow of its panel (with a gap of 2 px), nor a line unless it
-// says it found no free place (Figs. 9-10's τ legend, taller than its panel less the J* = ∞
-// line: it cuts that line). The legends sat top right whatever lay there: Figs. 9-10's over
+// says it found no free place (Figs. 9-10's τ and rise legends, a row per μ and T_S, taller than
+// their panels less the J* = ∞ line: they cut that line). The legends sat top right whatever lay
+// there: Figs. 9-10's over
 // every point (all at J* = 10⁴), Fig. 4's τ legend over the T_S = 1.75 s points, Fig. 6's over
 // μ = 0.2's bound.
 TEST(PaperFigures, LegendsCoverNoData) {
@@ -394,7 +396,68 @@ TEST(PaperFigures, LegendsCoverNoData) {
     }
   }
   EXPECT_GE(legends, 9);  // Figs. 4 (3), 5 (3), 6, 7, 9-10 (3), 8
-  EXPECT_GE(clear, legends - 1);
+  EXPECT_GE(clear, legends - 2);
+}
+
+// A pooled grid (fig6_7's report: Fig. 3's J* = ∞ and 10⁴ runs at T_S = 1.25 s beside J* = 10⁴
+// at 1.5 s) varies more than the figure's legend key and x: Fig. 4 joined J* = ∞ at T_S = 1.25 and
+// J* = 10⁴ at 1.5 in one μ = 0.8 line, and Figs. 9-10 drew the J* = 10⁴ points of two T_S as one
+// μ and its J* = ∞ line without saying at which T_S. Now a series per μ and J* (Fig. 4) or per μ
+// and T_S (Figs. 9-10), named so, each with one marker in every panel, and the J* = ∞ lines name
+// their T_S; a grid that varies nothing else keeps its "μ = 0.8" series.
+TEST(PaperFigures, PooledGridsSplitTheirSeriesByTheOtherKeysThatVary) {
+  std::vector<sim::RunRecord> runs;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    const double k = static_cast<double>(seed);
+    runs.push_back(givenFit(0.8, INFINITY, 1.25, seed, 0.3, 0.001, "ok", 590 + k, 0.986, 0));
+    runs.push_back(givenFit(0.8, 1e4, 1.25, seed, 0.3, 0.001, "ok", 900 + k, 0.90, 0));
+    runs.push_back(givenFit(0.8, 1e4, 1.5, seed, 0.3, 0.001, "ok", 600 + k, 0.98, 0));
+  }
+  const auto figures = paperFigures(runs);
+  const Figure* f4 = find(figures, "fig4_strength.png");
+  ASSERT_NE(f4, nullptr);
+  std::map<std::string, Marker> marker;  // series label -> its marker, over the panels
+  for (const Panel& p : f4->panels)
+    for (const Series& s : p.series) {
+      if (s.x.empty()) continue;
+      EXPECT_TRUE(s.label.find("J* = ") != std::string::npos) << s.label;
+      if (s.label.find("J* = ∞") != std::string::npos) {
+        ASSERT_EQ(s.x.size(), 1u) << s.label;  // T_S = 1.25 only
+      } else if (s.label.find("lower bound") == std::string::npos) {
+        ASSERT_EQ(s.x.size(), 2u) << s.label;  // J* = 10⁴ at 1.25 and 1.5
+      }
+      if (marker.count(s.label)) EXPECT_EQ(marker[s.label], s.marker) << s.label;
+      marker[s.label] = s.marker;
+    }
+  EXPECT_NE(marker["μ = 0.8, J* = ∞"], marker["μ = 0.8, J* = 10⁴"]);
+  const Panel& quality = f4->panels.at(0);
+  ASSERT_EQ(quality.series.size(), 2u);
+  for (const Series& s : quality.series)
+    if (s.label == "μ = 0.8, J* = ∞") EXPECT_NEAR(s.y.at(0), 0.986, 1e-12);
+
+  const Figure* f9 = find(figures, "fig9_10_inertia.png");
+  ASSERT_NE(f9, nullptr);
+  const Panel& a = f9->panels.at(0);
+  std::vector<std::string> labels;
+  for (const Series& s : a.series) labels.push_back(s.label);
+  std::sort(labels.begin(), labels.end());
+  EXPECT_EQ(labels, (std::vector<std::string>{"μ = 0.8, T#dS#u = 1.25", "μ = 0.8, T#dS#u = 1.5"}));
+  ASSERT_EQ(a.references.size(), 1u);
+  EXPECT_NE(a.references[0].label.find("μ = 0.8, T#dS#u = 1.25: "), std::string::npos)
+      << a.references[0].label;
+
+  // nothing else varies: the series stay "μ = 0.8"
+  std::vector<sim::RunRecord> plain;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    plain.push_back(givenFit(0.8, 1e4, 1.25, seed, 0.3, 0.001, "ok", 900, 0.90, 0));
+    plain.push_back(givenFit(0.8, 1e4, 1.5, seed, 0.3, 0.001, "ok", 600, 0.98, 0));
+  }
+  const auto plainFigures = paperFigures(plain);
+  const Figure* p4 = find(plainFigures, "fig4_strength.png");
+  ASSERT_NE(p4, nullptr);
+  ASSERT_EQ(p4->panels.at(0).series.size(), 1u);
+  EXPECT_EQ(p4->panels.at(0).series[0].label, "μ = 0.8");
+  EXPECT_EQ(p4->panels.at(0).series[0].marker, Marker::Circle);
 }
 
 // A point label writes J* = 10⁴ as a scientist does, not as the scene file ("10000.0"), J* = ∞
@@ -449,9 +512,19 @@ TEST(PaperFigures, LowerBoundsAreOneSided) {
       if (p.series.at(pt.series).label.find("lower bound") == std::string::npos) continue;
       ++checked;
       const int cx = static_cast<int>(std::lround(pt.x)), cy = static_cast<int>(std::lround(pt.y));
+      auto inLegend = [&](int x, int y) {  // a legend may sit below a bound, clear of it
+        for (const PlotLayout::Legend& l : layout.legends)
+          if (l.panel == pt.panel && x >= l.box.x0 - 2 && x <= l.box.x1 + 2 && y >= l.box.y0 - 2 &&
+              y <= l.box.y1 + 2)
+            return true;
+        return false;
+      };
       int below = 0, caps = 0, arrow = 0;
       for (int dy = 11; dy <= 48; ++dy) {
-        for (int dx = -7; dx <= 7; ++dx) below += chromatic(*im, cx + dx, std::min(cy + dy, im->height - 1));
+        for (int dx = -7; dx <= 7; ++dx) {
+          const int x = cx + dx, y = std::min(cy + dy, im->height - 1);
+          below += !inLegend(x, y) && chromatic(*im, x, y);
+        }
         if (cy - dy < 0) continue;
         for (int dx : {-7, -6, 6, 7}) caps += chromatic(*im, cx + dx, cy - dy);
         if (dy <= 24) arrow += chromatic(*im, cx, cy - dy);
