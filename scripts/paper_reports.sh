@@ -15,7 +15,7 @@ root=$(cd "$root" && pwd)
 cd "$(dirname "$0")/.."
 same=$([ "$root" = "$(pwd)/docs/results" ] && echo 1 || echo 0)  # the copy itself: nothing to collect
 for name in fig3 fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 jstar_scan jstar_scan_long \
-  fig3_torque_damping fig9_10_torque_damping lobe_search lobe_search_com lobe_g2_seeds lobe_star; do
+  fig3_torque_damping fig9_10_torque_damping lobe_search lobe_search_com lobe_g2_seeds lobe_g2_more lobe_star; do
   [ -f "$root/$name/jobs.csv" ] || continue
   [ "$same" = 1 ] || scripts/collect_sweep.sh --checkpoints "$root/$name" "docs/results/$name"
   # results.csv and each run's summary.json analysis again with this build's fit rule (the
@@ -74,7 +74,7 @@ have fig9_10_torque_damping && "$rubble" report docs/results/fig9_10_torque_damp
 {
   echo "# The lobe search: every run of the campaign (bench/lobe_map.py)"
   echo
-  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig5_long,fig6_7,fig9_10,fig9_10_torque_damping,friction,jstar_scan,jstar_scan_long,lobe_search,lobe_search_com,lobe_g2_seeds,lobe_star,fig12_runs,dt_checks}\`;"
+  echo "Made by scripts/paper_reports.sh: \`bench/lobe_map.py docs/results/{fig3,fig3_torque_damping,fig4,fig4_long,fig5_8,fig5_long,fig6_7,fig9_10,fig9_10_torque_damping,friction,jstar_scan,jstar_scan_long,lobe_search,lobe_search_com,lobe_g2_seeds,lobe_g2_more,lobe_star,fig12_runs,dt_checks}\`;"
   echo "per run the largest lobe significance over its rows (quake, lobes there), then per"
   echo "parameter point; a row counts lobes above significance 3 (docs/OBSERVABLES.md), and a run has"
   echo "lobes *beyond chance* when its largest significance exceeds s_N = √ln(8 N / 0.05) for its N rows"
@@ -84,7 +84,7 @@ have fig9_10_torque_damping && "$rubble" report docs/results/fig9_10_torque_damp
   echo "and not counted again."
   echo
   RUBBLE="$rubble" python3 bench/lobe_map.py $(for n in fig3 fig3_torque_damping fig4 fig4_long fig5_8 fig5_long fig6_7 fig9_10 \
-    fig9_10_torque_damping friction jstar_scan jstar_scan_long lobe_search lobe_search_com lobe_g2_seeds lobe_star; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done) \
+    fig9_10_torque_damping friction jstar_scan jstar_scan_long lobe_search lobe_search_com lobe_g2_seeds lobe_g2_more lobe_star; do [ -d "docs/results/$n/runs" ] && echo "docs/results/$n"; done) \
     $(for n in fig12_runs dt_checks; do [ -d "docs/results/$n" ] && echo "docs/results/$n"; done)
 } > docs/results/lobe_map.md
 # the J* scan beside Fig. 3's finished J* = 1e4 and inf runs (the rise panel at the scan's length)
