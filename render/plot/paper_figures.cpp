@@ -328,8 +328,8 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
         p->xMax = hi + pad;
       }
     }
-    f.panels = {a, b, c};
     f.height = 1100;
+    f.panels = {a, b, c};
     gridLayout(f, 3, 1);
     figures.emplace_back("fig4_strength.png", f);
   }
@@ -492,8 +492,8 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
         }
       }
     }
-    f.panels = {a, b, c};
     f.height = 1100;
+    f.panels = {a, b, c};
     gridLayout(f, 3, 1);
     figures.emplace_back("fig9_10_inertia.png", f);
   }
