@@ -29,8 +29,9 @@ std::string fmt(double v, const char* f = "%.3g") { return sim::formatNumber(v, 
 // Given pointNames (point key -> its label, sim::groupByPoint), each point is named beside it:
 // for pooled grids whose points differ in more than the legend's key (Figs. 6-7). Given
 // seriesNames (point key -> the other keys that vary between the figure's points, otherKeys), a
-// group is split into one series per name, "μ = 0.8, J* = ∞", each with its own marker (bounds
-// keep the triangle), so that a line joins only points that differ in x alone.
+// group is split into one series per name (an empty map: no split), "μ = 0.8, J* = ∞", each
+// with its own marker (bounds keep the triangle), so that a line joins only points that differ
+// in x alone.
 template <class KeyFn, class XFn, class YFn>
 std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
                             const std::string& keyName, KeyFn key, XFn x, YFn y, Marker marker,
@@ -40,6 +41,7 @@ std::vector<Series> grouped(const std::vector<const sim::RunRecord*>& runs,
   std::map<std::pair<double, std::string>,
            std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>>
       groups;
+  if (seriesNames && seriesNames->empty()) seriesNames = nullptr;  // nothing else varies
   std::set<std::string> splits;  // every name of the figure: one marker per name
   if (seriesNames)
     for (const auto& [pk, name] : *seriesNames) splits.insert(name);
@@ -304,15 +306,14 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     // a series per μ and per value of any other key that varies (J* in a pooled grid); not dt, a
     // numerical choice (fig9_10 zips a smaller one to J* = 10⁻², docs/results/dt_checks)
     const std::map<std::string, std::string> othersMap = otherKeys(runs, {"mu", "duration", "g", "dt"});
-    const auto* others = othersMap.empty() ? nullptr : &othersMap;
     Panel a = panel("Fig. 4: segregation quality", "T#dS#u √g [m#u1/2#d]", "Ψ∞");
-    a.series = grouped(fitted, "μ", mu, strength, psiInf, Marker::Circle, muColours, nullptr, others);
+    a.series = grouped(fitted, "μ", mu, strength, psiInf, Marker::Circle, muColours, nullptr, &othersMap);
     Panel b = panel("segregation time", "T#dS#u √g [m#u1/2#d]", "τ [quakes]");
     b.yLog = true;
-    b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle, muColours, nullptr, others);
-    addTauLowerBounds(b, unresolved, mu, strength, muColours, others);
+    b.series = grouped(fitted, "μ", mu, strength, tau, Marker::Circle, muColours, nullptr, &othersMap);
+    addTauLowerBounds(b, unresolved, mu, strength, muColours, &othersMap);
     Panel c = risePanel(all, commonLastQuake(all), "μ", mu, strength, "T#dS#u √g [m#u1/2#d]",
-                        others);
+                        &othersMap);
     fromZero(c);
     markUndetermined(a, all, strength);
     markUndetermined(b, all, strength);
@@ -419,11 +420,10 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     // a series per μ and per value of any other key that varies (T_S in a pooled grid; not dt),
     // and J* = ∞ lines likewise
     const std::map<std::string, std::string> othersMap = otherKeys(runs, {"mu", "inertia_scale", "dt"});
-    const auto* others = othersMap.empty() ? nullptr : &othersMap;
     // "μ = 0.8" and, when other keys vary, ", T_S = 1.25": the point a J* = ∞ line belongs to
     auto frozenPoint = [&](const sim::RunRecord& r) {
       auto it = othersMap.find(sim::pointKey(r.scene));
-      const std::string other = it == othersMap.end() || it->second.empty() ? "" : ", " + it->second;
+      const std::string other = it == othersMap.end() ? "" : ", " + it->second;
       return std::make_pair(mu(r), other);
     };
     auto frozenName = [&](const std::pair<double, std::string>& point) {
@@ -431,14 +431,14 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
     };
     Panel a = panel("Figs. 9-10: rotational inertia", "J*", "Ψ∞");
     a.xLog = true;
-    a.series = grouped(finite, "μ", mu, js, psiInf, Marker::Circle, muColours, nullptr, others);
+    a.series = grouped(finite, "μ", mu, js, psiInf, Marker::Circle, muColours, nullptr, &othersMap);
     Panel b = panel("", "J*", "τ [quakes]");
     b.xLog = true;
-    b.series = grouped(finite, "μ", mu, js, tau, Marker::Circle, muColours, nullptr, others);
+    b.series = grouped(finite, "μ", mu, js, tau, Marker::Circle, muColours, nullptr, &othersMap);
     std::vector<const sim::RunRecord*> finiteUnresolved;
     for (const sim::RunRecord* r : unresolved)
       if (!std::isinf(js(*r))) finiteUnresolved.push_back(r);
-    addTauLowerBounds(b, finiteUnresolved, mu, js, muColours, others);
+    addTauLowerBounds(b, finiteUnresolved, mu, js, muColours, &othersMap);
     // J* = ∞ as one line per point (μ and any other key) at the mean over its seeds (fitted
     // holds a point's runs only when every seed is determined), not a line per seed
     std::map<std::pair<double, std::string>, std::pair<std::vector<double>, std::vector<double>>>
@@ -464,7 +464,7 @@ std::vector<std::pair<std::string, Figure>> paperFigures(const std::vector<sim::
       else if (std::isfinite(riseAt(*r, last)))
         frozenRise[frozenPoint(*r)].push_back(riseAt(*r, last));
     }
-    Panel c = risePanel(allFinite, last, "μ", mu, js, "J*", others);
+    Panel c = risePanel(allFinite, last, "μ", mu, js, "J*", &othersMap);
     markUndetermined(a, allFinite, js);
     markUndetermined(b, allFinite, js);
     c.xLog = true;
