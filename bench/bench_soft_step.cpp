@@ -128,9 +128,11 @@ BENCHMARK(BM_SoftStepAtRest)->Apply(baselineAndThreads);
 
 // Linear scaling of the neighbour search and the kernels: scenes::squeezedRings(n), the same
 // contact structure at every size, a static steady state (no implosion). Time per grain-step
-// should not grow with n; bytes_per_grain is the resident memory the world added, per grain;
-// listed_per_grain the neighbour list's pairs, timed_builds its rebuilds in the timed steps, and
-// profile_*_us the stages of 20 more steps.
+// should not grow with n; blocked:1 is the solver as it runs (the blocked step from
+// SoftBackend::kBlockFrom grains on), blocked:0 the four stages one after the other at every
+// size; bytes_per_grain is the resident memory the world added, per grain; listed_per_grain the
+// neighbour list's pairs, timed_builds its rebuilds in the timed steps, and profile_*_us the
+// stages of 20 more steps (profiling runs the four stages).
 void BM_SoftGrainStep(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   const double before = residentBytes();
@@ -138,6 +140,7 @@ void BM_SoftGrainStep(benchmark::State& st) {
   if (!world) return;
   auto& soft = dynamic_cast<rubble::sim::soft::SoftBackend&>(world->backend());
   soft.useThreads(static_cast<int>(st.range(1)));
+  if (st.range(2) == 0) soft.useBlockedStep(SIZE_MAX);  // the four stages one after the other
   world->step();
   st.counters["resident_bytes_per_grain"] = (residentBytes() - before) / n;
   const std::int64_t builds = soft.listBuilds();
@@ -155,9 +158,10 @@ void BM_SoftGrainStep(benchmark::State& st) {
   profileCounters(*world, 20, st);  // where the time goes at this size (µs per step)
 }
 void grainStepArgs(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"n", "threads"});
+  b->ArgNames({"n", "threads", "blocked"});
   for (int threads : {1, 2})
-    for (int n : {1000, 10000, 100000, 1000000}) b->Args({n, threads});
+    for (int n : {1000, 10000, 100000, 1000000}) b->Args({n, threads, 1});
+  for (int n : {1000, 10000, 100000, 1000000}) b->Args({n, 1, 0});  // four stages in turn
 }
 // A fixed number of steps: the rings start to fall in the field, so a longer run would time
 // another structure.

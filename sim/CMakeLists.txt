@@ -18,10 +18,12 @@ add_library(rubble_sim STATIC
   step_profile.cpp
   worker_pool.cpp
   world.cpp
+  backends/soft/blocked_step.cpp
   backends/soft/contact_forces.cpp
   backends/soft/departure_law.cpp
   backends/soft/isa.cpp
   backends/soft/soft_backend.cpp
+  backends/soft/sweeps.cpp
 )
 rubble_expose_headers(rubble_sim sim EXCLUDE io analysis)
 # The stepping hot path at -O3 so its O(n) sweeps vectorise (GCC 12's -O2 cost model refuses
@@ -32,7 +34,7 @@ rubble_expose_headers(rubble_sim sim EXCLUDE io analysis)
 # sweeps need (verlet.h). Neither changes a value: IEEE results are the same, only errno and the
 # exception flags, which rubble never reads, differ. Not -ffast-math, which would.
 set_source_files_properties(backends/soft/soft_backend.cpp backends/soft/contact_forces.cpp
-  neighbor_list.cpp
+  backends/soft/sweeps.cpp backends/soft/blocked_step.cpp neighbor_list.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>;-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
 
 if(RUBBLE_WITH_BOX2D)

@@ -35,6 +35,7 @@ rubble_test(sim_physics_tests
   SOURCES
     backends/soft/restitution_test.cpp
     backends/soft/coulomb_test.cpp
+    backends/soft/blocked_step_test.cpp
     field_motion_test.cpp
     energy_conservation_test.cpp
     analysis/energy_ledger_test.cpp

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "sim/backends/soft/departure_law.h"
+#include "sim/backends/soft/sweeps.h"
 #include "sim/backends/soft/verlet.h"
 #include "sim/central_field.h"
 #include "sim/step_profile.h"
@@ -62,6 +63,7 @@ void SoftBackend::attach(const GrainModel& model, GrainState& state, double c) {
 
 void SoftBackend::prepare(const GrainModel& model, const GrainState& state) {
   const std::size_t n = model.size();
+  lookKnown_ = false;  // the state is new: no closing kick has looked at it
   invRadius_.resize(n);
   for (std::size_t i = 0; i < n; ++i) invRadius_[i] = 1.0 / model.radius[i];
   rotation_ =
@@ -125,6 +127,19 @@ void SoftBackend::pairLoop(Part& part, const PairArrays& view, const GrainArrays
                     part.totals);
   else
     kernel_(params_, view, part.view, g, dt, part.totals, part.scratch);
+}
+
+void SoftBackend::useBlockedStep(std::size_t fromGrains, std::size_t chunkGrains) {
+  blockFrom_ = fromGrains;
+  chunk_ = std::max<std::size_t>(1, chunkGrains);
+  if (!parts_.empty() && !invRadius_.empty()) partition();  // the chunks for the new size
+}
+
+// The paper's law on one part, no departure that acts in the sweeps, no drag, not profiling
+// (the profile times the four stages), and a pile large enough that its sweeps leave the cache.
+bool SoftBackend::mayBlock(const StepInput& in) const {
+  return invRadius_.size() >= blockFrom_ && inPlace() && !portableLaw_ &&
+         torqueDamping_ == 0.0 && forceDamping_ == 0.0 && in.drag == 0.0 && !profile_;
 }
 
 void SoftBackend::useThreads(int threads) {
@@ -201,6 +216,7 @@ void SoftBackend::partition() {
   }
   for (Part& part : parts_)
     part.scratch.reserve(part.incoming.size() + part.view.pairEnd - part.view.pairBegin);
+  if (parts == 1 && n >= blockFrom_) chunkRows();  // blockedStep's chunks
 }
 
 void SoftBackend::pairConstants(const GrainModel& model) {
@@ -248,73 +264,6 @@ void SoftBackend::combineTotals() {
     }
 }
 
-// The two sweeps (verlet.h) for each instruction set: the same element-wise operations, so the
-// same bits (isa.h).
-namespace {
-struct Sweep {  // the arrays of kickDriftField, offset to one part's grains
-  std::size_t n;
-  double dt, c;
-  const double *lim2, *im, *ij, *mass, *xb, *yb, *rad;
-  double *vx, *vy, *w, *x, *y, *th, *ux, *uy, *uw, *uwr, *fx, *fy, *tq, *vpx, *vpy;
-};
-template <bool kInPlace>
-[[gnu::always_inline]] inline int openSweep(const Sweep& a) {
-  return kickDriftField<kInPlace>(a.n, a.dt, a.c, a.lim2, a.im, a.ij, a.mass, a.xb, a.yb, a.rad,
-                                  a.vx, a.vy, a.w, a.x, a.y, a.th, a.ux, a.uy, a.uw, a.uwr, a.fx,
-                                  a.fy, a.tq, a.vpx, a.vpy);
-}
-struct Kick {  // the arrays of closingKick, likewise
-  std::size_t n;
-  double h;
-  const double *im, *ij, *fx, *fy, *tq, *ux, *uy, *uw;
-  double *vx, *vy, *w;
-};
-template <bool kInPlace>
-[[gnu::always_inline]] inline void closeSweep(const Kick& a) {
-  closingKick<kInPlace>(a.n, a.h, a.im, a.ij, a.fx, a.fy, a.tq, a.ux, a.uy, a.uw, a.vx, a.vy,
-                        a.w);
-}
-template <bool kInPlace>
-int openSweepSse2(const Sweep& a) {
-  return openSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-[[gnu::target("avx2")]] int openSweepAvx2(const Sweep& a) {
-  return openSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-[[gnu::target("avx512f")]] int openSweepAvx512(const Sweep& a) {
-  return openSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-void closeSweepSse2(const Kick& a) {
-  closeSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-[[gnu::target("avx2")]] void closeSweepAvx2(const Kick& a) {
-  closeSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-[[gnu::target("avx512f")]] void closeSweepAvx512(const Kick& a) {
-  closeSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-int openSweepFor(Isa isa, const Sweep& a) {
-  return isa == Isa::kAvx512 ? openSweepAvx512<kInPlace>(a)
-         : isa == Isa::kAvx2 ? openSweepAvx2<kInPlace>(a)
-                             : openSweepSse2<kInPlace>(a);
-}
-template <bool kInPlace>
-void closeSweepFor(Isa isa, const Kick& a) {
-  if (isa == Isa::kAvx512)
-    closeSweepAvx512<kInPlace>(a);
-  else if (isa == Isa::kAvx2)
-    closeSweepAvx2<kInPlace>(a);
-  else
-    closeSweepSse2<kInPlace>(a);
-}
-}  // namespace
-
 // Stage (1) of part p: opening kick, drift, the field force at the new positions; and the copy of
 // the part's incoming pair state, which no part writes before stage (3).
 void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, GrainState& s) {
@@ -353,20 +302,9 @@ void SoftBackend::openPart(int p, const StepInput& in, const GrainModel& model, 
                        uwr_.data() + begin, s.fx.data() + begin, s.fy.data() + begin,
                        s.torque.data() + begin, vpx_.data() + begin, vpy_.data() + begin);
   } else {
-    const Sweep a{end - begin,         in.dt,
-                  in.fieldEnd,         lim2,
-                  im,                  ij,
-                  mass,                xb,
-                  yb,                  rad,
-                  s.vx.data() + begin, s.vy.data() + begin,
-                  s.omega.data() + begin, s.x.data() + begin,
-                  s.y.data() + begin,  s.angle.data() + begin,
-                  ux,                  uy,
-                  uw,                  uwr_.data() + begin,
-                  s.fx.data() + begin, s.fy.data() + begin,
-                  s.torque.data() + begin, vpx_.data() + begin,
-                  vpy_.data() + begin};
-    part.stale = inPlace ? openSweepFor<true>(isa_, a) : openSweepFor<false>(isa_, a);
+    const Sweep a = sweepArrays(list_, begin, end, in, model, s, ux, uy, uw, uwr_.data(),
+                                vpx_.data(), vpy_.data());
+    part.stale = openSweepFor(isa_, inPlace, a);
   }
   snapshotIncoming(part);
   if (profile_) part.openSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -415,10 +353,13 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
                s.vx.data() + begin,
                s.vy.data() + begin,
                s.omega.data() + begin};
-  if (inPlace)
-    closeSweepFor<true>(isa_, a);
-  else
-    closeSweepFor<false>(isa_, a);
+  lookKnown_ = false;
+  if (mayBlock(in)) {  // the next step may run blocked if it cannot rebuild: look ahead
+    lookStale_ = closeLookFor(isa_, lookArrays(list_, begin, end, in.dt, model, s));
+    lookKnown_ = true;
+    lookDt_ = in.dt;
+  } else
+    closeSweepFor(isa_, inPlace, a);
   if (profile_) {
     part.contactSeconds = std::chrono::duration<double>(t1 - t0).count();
     part.kickSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
@@ -426,9 +367,15 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
 }
 
 // One velocity Verlet step (verlet.h) in its four stages, the parts of (1) and of (3)-(4) on the
-// worker threads. With several threads, the wall time of (3)-(4) goes to the profile's contact
-// and integration fields in the ratio of the parts' own times.
+// worker threads; or, when the last closing kick saw that no rebuild comes, the blocked step
+// (blocked_step.cpp). With several threads, the wall time of (3)-(4) goes to the profile's
+// contact and integration fields in the ratio of the parts' own times.
 void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState& s) {
+  if (mayBlock(in) && lookKnown_ && !lookStale_ && lookDt_ == in.dt) {
+    blockedStep(in, model, s);
+    combineTotals();
+    return;
+  }
   const int parts = static_cast<int>(parts_.size());
   auto forEachPart = [&](const std::function<void(int)>& job) {
     if (pool_)

@@ -2,7 +2,9 @@
 // The soft-sphere backend: exactly the paper's model (docs/PHYSICS.md), velocity Verlet at dt
 // (verlet.h), the pair loop over a Verlet neighbour list (contact_forces.h, sim/neighbor_list.h),
 // struct-of-arrays, no allocation inside a step once the buffers have grown. soft.threads parts of
-// consecutive grains step in parallel with the same bits as one (contact_forces.h says how).
+// consecutive grains step in parallel with the same bits as one (contact_forces.h says how); a
+// large pile on one part steps chunk by chunk while its list stays valid (blockedStep), with
+// the same bits too.
 
 #include <memory>
 
@@ -39,6 +41,15 @@ class SoftBackend final : public Backend {
   /// default is the widest the CPU has; every choice gives the same bits (tests, benchmarks).
   void useIsa(Isa isa);
   Isa isa() const { return isa_; }
+  /// Piles of at least kBlockFrom grains on one part step chunk by chunk of kChunk grains when
+  /// the last closing kick saw that no rebuild comes (blockedStep); smaller ones, and any step
+  /// that may rebuild, run the four stages one after the other. This sets both numbers
+  /// (fromGrains = SIZE_MAX: never blocked); the same bits for any (tests, benchmarks).
+  void useBlockedStep(std::size_t fromGrains, std::size_t chunkGrains = kChunk);
+  static constexpr std::size_t kBlockFrom = 4096;
+  static constexpr std::size_t kChunk = 512;
+  /// Steps taken by blockedStep so far (tests).
+  std::int64_t blockedSteps() const { return blockedSteps_; }
   /// Runs the portable pair loop of departure_law.h even when no contact-law departure is on
   /// (tests: with every departure at 0 it gives the paper's kernels' bits). A scene with a
   /// contact-law departure always runs it.
@@ -91,6 +102,10 @@ class SoftBackend final : public Backend {
   void closePart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
   /// The pair loop of part p: the paper's kernel_, or departureForces (departure_law.h).
   void pairLoop(Part& part, const PairArrays& view, const GrainArrays& g, double dt);
+  /// One step chunk by chunk (one part, the list known to stay valid).
+  void blockedStep(const StepInput& in, const GrainModel& model, GrainState& s);
+  /// chunkRows_ and chunkReach_ for the list as it is.
+  void chunkRows();
   /// Adds the parts' statistics to totals_, in part order.
   void combineTotals();
   /// One part: a step keeps the half-step velocities in the state's own arrays (vx, vy, ω hold
@@ -130,6 +145,16 @@ class SoftBackend final : public Backend {
   std::vector<Part> parts_;                       // one per thread
   std::vector<std::uint32_t> bounds_;             // first grain of each part, then n
   std::unique_ptr<WorkerPool> pool_;              // nullptr for one thread
+  // The blocked step (blockedStep) and what the last closing kick saw of the next drift.
+  /// Whether a step with `in` on these grains may run blocked, if its list stays valid.
+  bool mayBlock(const StepInput& in) const;
+  std::size_t blockFrom_ = kBlockFrom, chunk_ = kChunk;  // useBlockedStep
+  bool lookKnown_ = false;  // lookStale_ holds the last closing kick's look-ahead
+  int lookStale_ = 1;       // a grain will outrun its margin in the next drift by lookDt_
+  double lookDt_ = 0.0;
+  std::int64_t blockedSteps_ = 0;
+  std::vector<std::size_t> chunkRows_;   // first row of each chunk, then the list's size
+  std::vector<std::size_t> chunkReach_;  // 1 + the last grain a chunk's rows reach
 };
 
 /// Factory used by the backend table.

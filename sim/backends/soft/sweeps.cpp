@@ -1,0 +1,136 @@
+// The sweeps of sweeps.h: each compiled for SSE2, AVX2 and AVX-512 (isa.h) from the same
+// element-wise loops of verlet.h.
+
+#include "sim/backends/soft/sweeps.h"
+
+#include "sim/backends/soft/verlet.h"
+
+namespace rubble::sim::soft {
+
+namespace {
+template <bool kInPlace>
+[[gnu::always_inline]] inline int openSweep(const Sweep& a) {
+  return kickDriftField<kInPlace>(a.n, a.dt, a.c, a.lim2, a.im, a.ij, a.mass, a.xb, a.yb, a.rad,
+                                  a.vx, a.vy, a.w, a.x, a.y, a.th, a.ux, a.uy, a.uw, a.uwr, a.fx,
+                                  a.fy, a.tq, a.vpx, a.vpy);
+}
+template <bool kInPlace>
+[[gnu::always_inline]] inline void closeSweep(const Kick& a) {
+  closingKick<kInPlace>(a.n, a.h, a.im, a.ij, a.fx, a.fy, a.tq, a.ux, a.uy, a.uw, a.vx, a.vy,
+                        a.w);
+}
+template <bool kInPlace>
+int openSweepSse2(const Sweep& a) {
+  return openSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx2")]] int openSweepAvx2(const Sweep& a) {
+  return openSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx512f")]] int openSweepAvx512(const Sweep& a) {
+  return openSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+void closeSweepSse2(const Kick& a) {
+  closeSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx2")]] void closeSweepAvx2(const Kick& a) {
+  closeSweep<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx512f")]] void closeSweepAvx512(const Kick& a) {
+  closeSweep<kInPlace>(a);
+}
+[[gnu::always_inline]] inline int closeLook(const Look& a) {
+  return closingKickLook(a.n, a.dt, a.im, a.ij, a.fx, a.fy, a.tq, a.x, a.y, a.xb, a.yb, a.lim2,
+                         a.vx, a.vy, a.w);
+}
+int closeLookSse2(const Look& a) { return closeLook(a); }
+[[gnu::target("avx2")]] int closeLookAvx2(const Look& a) { return closeLook(a); }
+[[gnu::target("avx512f")]] int closeLookAvx512(const Look& a) { return closeLook(a); }
+template <bool kInPlace>
+int openSweepIn(Isa isa, const Sweep& a) {
+  return isa == Isa::kAvx512 ? openSweepAvx512<kInPlace>(a)
+         : isa == Isa::kAvx2 ? openSweepAvx2<kInPlace>(a)
+                             : openSweepSse2<kInPlace>(a);
+}
+template <bool kInPlace>
+void closeSweepIn(Isa isa, const Kick& a) {
+  if (isa == Isa::kAvx512)
+    closeSweepAvx512<kInPlace>(a);
+  else if (isa == Isa::kAvx2)
+    closeSweepAvx2<kInPlace>(a);
+  else
+    closeSweepSse2<kInPlace>(a);
+}
+
+}  // namespace
+
+Look lookArrays(const NeighborList& list, std::size_t begin, std::size_t end, double dt,
+                const GrainModel& model, GrainState& s) {
+  return {end - begin,
+          dt,
+          model.invMass.data() + begin,
+          model.invInertia.data() + begin,
+          s.fx.data() + begin,
+          s.fy.data() + begin,
+          s.torque.data() + begin,
+          s.x.data() + begin,
+          s.y.data() + begin,
+          list.xBuild() + begin,
+          list.yBuild() + begin,
+          list.staleLimit2() + begin,
+          s.vx.data() + begin,
+          s.vy.data() + begin,
+          s.omega.data() + begin};
+}
+
+Sweep sweepArrays(const NeighborList& list, std::size_t begin, std::size_t end,
+                  const StepInput& in, const GrainModel& model, GrainState& s, double* ux,
+                  double* uy, double* uw, double* uwr, double* vpx, double* vpy) {
+  return {end - begin,
+          in.dt,
+          in.fieldEnd,
+          list.staleLimit2() + begin,
+          model.invMass.data() + begin,
+          model.invInertia.data() + begin,
+          model.mass.data() + begin,
+          list.xBuild() + begin,
+          list.yBuild() + begin,
+          model.radius.data() + begin,
+          s.vx.data() + begin,
+          s.vy.data() + begin,
+          s.omega.data() + begin,
+          s.x.data() + begin,
+          s.y.data() + begin,
+          s.angle.data() + begin,
+          ux,
+          uy,
+          uw,
+          uwr + begin,
+          s.fx.data() + begin,
+          s.fy.data() + begin,
+          s.torque.data() + begin,
+          vpx + begin,
+          vpy + begin};
+}
+
+int closeLookFor(Isa isa, const Look& a) {
+  return isa == Isa::kAvx512 ? closeLookAvx512(a)
+         : isa == Isa::kAvx2 ? closeLookAvx2(a)
+                             : closeLookSse2(a);
+}
+int openSweepFor(Isa isa, bool inPlace, const Sweep& a) {
+  return inPlace ? openSweepIn<true>(isa, a) : openSweepIn<false>(isa, a);
+}
+
+void closeSweepFor(Isa isa, bool inPlace, const Kick& a) {
+  if (inPlace)
+    closeSweepIn<true>(isa, a);
+  else
+    closeSweepIn<false>(isa, a);
+}
+
+}  // namespace rubble::sim::soft

@@ -1,0 +1,92 @@
+// The blocked step (SoftBackend::blockedStep) changes no bit: stepping chunk by chunk gives the
+// state, the pair history and the counters of the four stages one after the other, for any chunk
+// size, on the determinism scene (the pinned hash) and through a quake that flings grains out
+// (many rebuilds: the look-ahead must send every step that rebuilds to the four stages). The
+// scenes have 200 grains, so the tests lower the size from which steps run blocked to 0.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "scenes/piles.h"
+#include "sim/backends/soft/soft_backend.h"
+#include "sim/state_hash.h"
+#include "../../test_worlds.h"
+
+namespace rubble::sim {
+namespace {
+
+constexpr std::uint64_t kPinned = 0xe0fce5025d9696d8ULL;  // determinism_test.cpp's pinned hash
+
+struct Outcome {
+  std::uint64_t hash = 0;
+  std::int64_t blocked = 0, builds = 0;
+  ContactTotals totals;
+  std::vector<ContactHistoryEntry> history;
+};
+
+// `steps` steps of `scene` with blocked steps from 0 grains in chunks of `chunk` (0: never
+// blocked), on `isa`.
+Outcome run(const SceneDef& scene, int steps, std::size_t chunk,
+            soft::Isa isa = soft::bestIsa()) {
+  auto w = testing::makeWorld(scene);
+  Outcome o;
+  if (!w) return o;
+  auto& soft = dynamic_cast<soft::SoftBackend&>(w->backend());
+  soft.useIsa(isa);
+  soft.useBlockedStep(chunk > 0 ? 0 : SIZE_MAX, chunk > 0 ? chunk : 1);
+  for (int k = 0; k < steps; ++k) EXPECT_NE(w->step(), StepOutcome::Failed) << w->failure();
+  o.hash = stateHash(w->state());
+  o.blocked = soft.blockedSteps();
+  o.builds = soft.listBuilds();
+  o.totals = soft.totals();
+  soft.saveContacts(o.history);
+  return o;
+}
+
+void expectSame(const Outcome& a, const Outcome& b, const char* what) {
+  EXPECT_EQ(a.hash, b.hash) << what;
+  EXPECT_EQ(a.totals.contacts, b.totals.contacts) << what;
+  EXPECT_EQ(a.totals.contactSteps, b.totals.contactSteps) << what;
+  EXPECT_EQ(a.totals.sliding, b.totals.sliding) << what;
+  EXPECT_EQ(a.totals.slidingSteps, b.totals.slidingSteps) << what;
+  EXPECT_EQ(a.totals.maxOverlapRatio, b.totals.maxOverlapRatio) << what;
+  EXPECT_EQ(a.totals.worstI, b.totals.worstI) << what;
+  EXPECT_EQ(a.totals.worstJ, b.totals.worstJ) << what;
+  ASSERT_EQ(a.history.size(), b.history.size()) << what;
+  for (std::size_t k = 0; k < a.history.size(); ++k) {
+    EXPECT_EQ(a.history[k].i, b.history[k].i) << what;
+    EXPECT_EQ(a.history[k].j, b.history[k].j) << what;
+    EXPECT_EQ(a.history[k].xi, b.history[k].xi) << what;
+  }
+}
+
+TEST(BlockedStep, GivesThePinnedBitsForAnyChunkSize) {
+  const SceneDef pile = scenes::smallPileScene(200);
+  const Outcome stages = run(pile, 6000, 0);
+  EXPECT_EQ(stages.hash, kPinned);
+  EXPECT_EQ(stages.blocked, 0);
+  for (std::size_t chunk : {1u, 7u, 64u, 1000u}) {
+    const Outcome blocked = run(pile, 6000, chunk);
+    // Most steps ran blocked; the ones that rebuilt (or may have) did not.
+    EXPECT_GT(blocked.blocked, 3000) << "chunk " << chunk;
+    EXPECT_LE(blocked.blocked + blocked.builds, 6000) << "chunk " << chunk;
+    expectSame(blocked, stages, "pinned scene");
+  }
+}
+
+TEST(BlockedStep, GivesTheBitsOfTheFourStagesWhenAQuakeFlingsGrainsOut) {
+  const SceneDef quake = scenes::quakePileScene(200);
+  for (soft::Isa isa : {soft::Isa::kSse2, soft::Isa::kAvx2, soft::Isa::kAvx512}) {
+    if (!soft::isaSupported(isa)) continue;
+    const Outcome stages = run(quake, 10400, 0, isa);  // to t = 5.2 s: quake 1
+    const Outcome blocked = run(quake, 10400, 16, isa);
+    EXPECT_GT(blocked.blocked, 0) << soft::isaName(isa);
+    EXPECT_GT(blocked.builds, 50) << soft::isaName(isa);  // the quake's ejecta rebuild often
+    expectSame(blocked, stages, soft::isaName(isa));
+  }
+}
+
+}  // namespace
+}  // namespace rubble::sim
