@@ -46,7 +46,10 @@ class SoftBackend final : public Backend {
   /// that may rebuild, run the four stages one after the other. This sets both numbers
   /// (fromGrains = SIZE_MAX: never blocked); the same bits for any (tests, benchmarks).
   void useBlockedStep(std::size_t fromGrains, std::size_t chunkGrains = kChunk);
-  static constexpr std::size_t kBlockFrom = 4096;
+  // Measured (docs/PERFORMANCE.md, session 11, squeezed rings, one thread): the blocked step is
+  // 0.97x as fast as the four stages at 10^4 grains (their arrays fit the L3), 1.09x at 10^5,
+  // 1.29x at 10^6.
+  static constexpr std::size_t kBlockFrom = 32768;
   static constexpr std::size_t kChunk = 512;
   /// Steps taken by blockedStep so far (tests).
   std::int64_t blockedSteps() const { return blockedSteps_; }
