@@ -159,9 +159,9 @@ void BM_SoftGrainStep(benchmark::State& st) {
 }
 void grainStepArgs(benchmark::internal::Benchmark* b) {
   b->ArgNames({"n", "threads", "blocked"});
-  for (int threads : {1, 2})
-    for (int n : {1000, 10000, 100000, 1000000}) b->Args({n, threads, 1});
-  for (int n : {1000, 10000, 100000, 1000000}) b->Args({n, 1, 0});  // four stages in turn
+  for (int blocked : {1, 0})  // 0: the four stages in turn
+    for (int threads : {1, 2})
+      for (int n : {1000, 10000, 100000, 1000000}) b->Args({n, threads, blocked});
 }
 // A fixed number of steps: the rings start to fall in the field, so a longer run would time
 // another structure.

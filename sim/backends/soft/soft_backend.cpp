@@ -135,11 +135,11 @@ void SoftBackend::useBlockedStep(std::size_t fromGrains, std::size_t chunkGrains
   if (!parts_.empty() && !invRadius_.empty()) partition();  // the chunks for the new size
 }
 
-// The paper's law on one part, no departure that acts in the sweeps, no drag, not profiling
+// The paper's law, no departure that acts in the sweeps, no drag, not profiling
 // (the profile times the four stages), and a pile large enough that its sweeps leave the cache.
 bool SoftBackend::mayBlock(const StepInput& in) const {
-  return invRadius_.size() >= blockFrom_ && inPlace() && !portableLaw_ &&
-         torqueDamping_ == 0.0 && forceDamping_ == 0.0 && in.drag == 0.0 && !profile_;
+  return invRadius_.size() >= blockFrom_ && !portableLaw_ && torqueDamping_ == 0.0 &&
+         forceDamping_ == 0.0 && in.drag == 0.0 && !profile_;
 }
 
 void SoftBackend::useThreads(int threads) {
@@ -216,7 +216,7 @@ void SoftBackend::partition() {
   }
   for (Part& part : parts_)
     part.scratch.reserve(part.incoming.size() + part.view.pairEnd - part.view.pairBegin);
-  if (parts == 1 && n >= blockFrom_) chunkRows();  // blockedStep's chunks
+  if (n >= blockFrom_) chunkRows();  // blockedStep's chunks
 }
 
 void SoftBackend::pairConstants(const GrainModel& model) {
@@ -353,12 +353,9 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
                s.vx.data() + begin,
                s.vy.data() + begin,
                s.omega.data() + begin};
-  lookKnown_ = false;
-  if (mayBlock(in)) {  // the next step may run blocked if it cannot rebuild: look ahead
-    lookStale_ = closeLookFor(isa_, lookArrays(list_, begin, end, in.dt, model, s));
-    lookKnown_ = true;
-    lookDt_ = in.dt;
-  } else
+  if (mayBlock(in))  // the next step may run blocked if it cannot rebuild: look ahead
+    part.lookStale = closeRangeLooking(begin, end, in.dt, model, s);
+  else
     closeSweepFor(isa_, inPlace, a);
   if (profile_) {
     part.contactSeconds = std::chrono::duration<double>(t1 - t0).count();
@@ -374,6 +371,7 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
   if (mayBlock(in) && lookKnown_ && !lookStale_ && lookDt_ == in.dt) {
     blockedStep(in, model, s);
     combineTotals();
+    noteLook(in);
     return;
   }
   const int parts = static_cast<int>(parts_.size());
@@ -420,6 +418,15 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
     }
   }
   combineTotals();
+  noteLook(in);
+}
+
+// What the parts' closing kicks saw of the next drift (closePart, blockedStep).
+void SoftBackend::noteLook(const StepInput& in) {
+  lookKnown_ = mayBlock(in);
+  lookStale_ = 0;
+  for (const Part& part : parts_) lookStale_ |= part.lookStale;
+  lookDt_ = in.dt;
 }
 
 std::size_t SoftBackend::memoryBytes() const {

@@ -3,8 +3,8 @@
 // (verlet.h), the pair loop over a Verlet neighbour list (contact_forces.h, sim/neighbor_list.h),
 // struct-of-arrays, no allocation inside a step once the buffers have grown. soft.threads parts of
 // consecutive grains step in parallel with the same bits as one (contact_forces.h says how); a
-// large pile on one part steps chunk by chunk while its list stays valid (blockedStep), with
-// the same bits too.
+// large pile steps chunk by chunk while its list stays valid (blockedStep), with the same bits
+// too.
 
 #include <memory>
 
@@ -41,7 +41,7 @@ class SoftBackend final : public Backend {
   /// default is the widest the CPU has; every choice gives the same bits (tests, benchmarks).
   void useIsa(Isa isa);
   Isa isa() const { return isa_; }
-  /// Piles of at least kBlockFrom grains on one part step chunk by chunk of kChunk grains when
+  /// Piles of at least kBlockFrom grains step chunk by chunk of kChunk grains (per part) when
   /// the last closing kick saw that no rebuild comes (blockedStep); smaller ones, and any step
   /// that may rebuild, run the four stages one after the other. This sets both numbers
   /// (fromGrains = SIZE_MAX: never blocked); the same bits for any (tests, benchmarks).
@@ -84,6 +84,12 @@ class SoftBackend final : public Backend {
     int stale = 0;                                   // a grain of the part moved past skin/2
     double openSeconds = 0.0;                        // its last (1), when profiling
     double contactSeconds = 0.0, kickSeconds = 0.0;  // its last (3) and (4), when profiling
+    // blockedStep: the part's chunks (first row of each, then the part's last row + 1; 1 + the
+    // last grain each chunk's rows reach), and the grains other parts read, which it opens
+    // before any part starts its chunks: [grainBegin, lowEnd) and [highBegin, grainEnd).
+    std::vector<std::size_t> chunkRows, chunkReach;
+    std::size_t lowEnd = 0, highBegin = 0;
+    int lookStale = 1;  // its last closing kick's look-ahead (closingKickLook)
   };
 
   /// The pair loop's view of the neighbour list.
@@ -105,10 +111,16 @@ class SoftBackend final : public Backend {
   void closePart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
   /// The pair loop of part p: the paper's kernel_, or departureForces (departure_law.h).
   void pairLoop(Part& part, const PairArrays& view, const GrainArrays& g, double dt);
-  /// One step chunk by chunk (one part, the list known to stay valid).
+  /// One step chunk by chunk (the list known to stay valid).
   void blockedStep(const StepInput& in, const GrainModel& model, GrainState& s);
-  /// chunkRows_ and chunkReach_ for the list as it is.
+  /// Each part's chunks and borders (Part::chunkRows ...) for the list and the parts as they are.
   void chunkRows();
+  /// The opening sweep of grains [begin, end) (none if empty); its stale flag.
+  int openRange(std::size_t begin, std::size_t end, const StepInput& in, const GrainModel& model,
+                GrainState& s);
+  /// The look-ahead closing kick of grains [begin, end); its look-ahead stale flag.
+  int closeRangeLooking(std::size_t begin, std::size_t end, double dt, const GrainModel& model,
+                        GrainState& s);
   /// Adds the parts' statistics to totals_, in part order.
   void combineTotals();
   /// One part: a step keeps the half-step velocities in the state's own arrays (vx, vy, ω hold
@@ -151,13 +163,13 @@ class SoftBackend final : public Backend {
   // The blocked step (blockedStep) and what the last closing kick saw of the next drift.
   /// Whether a step with `in` on these grains may run blocked, if its list stays valid.
   bool mayBlock(const StepInput& in) const;
+  /// lookKnown_, lookStale_, lookDt_ from the parts' closing kicks of this step.
+  void noteLook(const StepInput& in);
   std::size_t blockFrom_ = kBlockFrom, chunk_ = kChunk;  // useBlockedStep
   bool lookKnown_ = false;  // lookStale_ holds the last closing kick's look-ahead
   int lookStale_ = 1;       // a grain will outrun its margin in the next drift by lookDt_
   double lookDt_ = 0.0;
   std::int64_t blockedSteps_ = 0;
-  std::vector<std::size_t> chunkRows_;   // first row of each chunk, then the list's size
-  std::vector<std::size_t> chunkReach_;  // 1 + the last grain a chunk's rows reach
 };
 
 /// Factory used by the backend table.

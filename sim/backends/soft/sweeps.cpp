@@ -43,13 +43,29 @@ template <bool kInPlace>
 [[gnu::target("avx512f")]] void closeSweepAvx512(const Kick& a) {
   closeSweep<kInPlace>(a);
 }
+template <bool kInPlace>
 [[gnu::always_inline]] inline int closeLook(const Look& a) {
-  return closingKickLook(a.n, a.dt, a.im, a.ij, a.fx, a.fy, a.tq, a.x, a.y, a.xb, a.yb, a.lim2,
-                         a.vx, a.vy, a.w);
+  return closingKickLook<kInPlace>(a.n, a.dt, a.im, a.ij, a.fx, a.fy, a.tq, a.x, a.y, a.xb, a.yb,
+                                   a.lim2, a.ux, a.uy, a.uw, a.vx, a.vy, a.w);
 }
-int closeLookSse2(const Look& a) { return closeLook(a); }
-[[gnu::target("avx2")]] int closeLookAvx2(const Look& a) { return closeLook(a); }
-[[gnu::target("avx512f")]] int closeLookAvx512(const Look& a) { return closeLook(a); }
+template <bool kInPlace>
+int closeLookSse2(const Look& a) {
+  return closeLook<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx2")]] int closeLookAvx2(const Look& a) {
+  return closeLook<kInPlace>(a);
+}
+template <bool kInPlace>
+[[gnu::target("avx512f")]] int closeLookAvx512(const Look& a) {
+  return closeLook<kInPlace>(a);
+}
+template <bool kInPlace>
+int closeLookIn(Isa isa, const Look& a) {
+  return isa == Isa::kAvx512 ? closeLookAvx512<kInPlace>(a)
+         : isa == Isa::kAvx2 ? closeLookAvx2<kInPlace>(a)
+                             : closeLookSse2<kInPlace>(a);
+}
 template <bool kInPlace>
 int openSweepIn(Isa isa, const Sweep& a) {
   return isa == Isa::kAvx512 ? openSweepAvx512<kInPlace>(a)
@@ -69,7 +85,8 @@ void closeSweepIn(Isa isa, const Kick& a) {
 }  // namespace
 
 Look lookArrays(const NeighborList& list, std::size_t begin, std::size_t end, double dt,
-                const GrainModel& model, GrainState& s) {
+                const GrainModel& model, GrainState& s, const double* ux, const double* uy,
+                const double* uw) {
   return {end - begin,
           dt,
           model.invMass.data() + begin,
@@ -82,6 +99,9 @@ Look lookArrays(const NeighborList& list, std::size_t begin, std::size_t end, do
           list.xBuild() + begin,
           list.yBuild() + begin,
           list.staleLimit2() + begin,
+          ux ? ux + begin : nullptr,
+          uy ? uy + begin : nullptr,
+          uw ? uw + begin : nullptr,
           s.vx.data() + begin,
           s.vy.data() + begin,
           s.omega.data() + begin};
@@ -117,10 +137,8 @@ Sweep sweepArrays(const NeighborList& list, std::size_t begin, std::size_t end,
           vpy + begin};
 }
 
-int closeLookFor(Isa isa, const Look& a) {
-  return isa == Isa::kAvx512 ? closeLookAvx512(a)
-         : isa == Isa::kAvx2 ? closeLookAvx2(a)
-                             : closeLookSse2(a);
+int closeLookFor(Isa isa, bool inPlace, const Look& a) {
+  return inPlace ? closeLookIn<true>(isa, a) : closeLookIn<false>(isa, a);
 }
 int openSweepFor(Isa isa, bool inPlace, const Sweep& a) {
   return inPlace ? openSweepIn<true>(isa, a) : openSweepIn<false>(isa, a);

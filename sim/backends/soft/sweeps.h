@@ -26,11 +26,11 @@ struct Kick {
   const double *im, *ij, *fx, *fy, *tq, *ux, *uy, *uw;
   double *vx, *vy, *w;
 };
-/// The arrays of closingKickLook (one part, in place).
+/// The arrays of closingKickLook.
 struct Look {
   std::size_t n;
   double dt;
-  const double *im, *ij, *fx, *fy, *tq, *x, *y, *xb, *yb, *lim2;
+  const double *im, *ij, *fx, *fy, *tq, *x, *y, *xb, *yb, *lim2, *ux, *uy, *uw;
   double *vx, *vy, *w;
 };
 
@@ -40,15 +40,17 @@ struct Look {
 Sweep sweepArrays(const NeighborList& list, std::size_t begin, std::size_t end,
                   const StepInput& in, const GrainModel& model, GrainState& s, double* ux,
                   double* uy, double* uw, double* uwr, double* vpx, double* vpy);
-/// The look-ahead closing kick's arrays for grains [begin, end), step dt [s].
+/// The look-ahead closing kick's arrays for grains [begin, end), step dt [s]; ux, uy, uw the
+/// backend's half-step velocities (full arrays, offset here; null in place).
 Look lookArrays(const NeighborList& list, std::size_t begin, std::size_t end, double dt,
-                const GrainModel& model, GrainState& s);
+                const GrainModel& model, GrainState& s, const double* ux, const double* uy,
+                const double* uw);
 
 /// kickDriftField; returns its stale flag.
 int openSweepFor(Isa isa, bool inPlace, const Sweep& a);
 /// closingKick.
 void closeSweepFor(Isa isa, bool inPlace, const Kick& a);
 /// closingKickLook; returns its look-ahead stale flag.
-int closeLookFor(Isa isa, const Look& a);
+int closeLookFor(Isa isa, bool inPlace, const Look& a);
 
 }  // namespace rubble::sim::soft

@@ -140,26 +140,36 @@ template <bool kInPlace = false>
   }
 }
 
-/// closingKick<true> (one part: vx, vy, w hold the half-step velocities) that also looks one
-/// drift ahead: returns nonzero if the next step's opening kick and drift by dt would take some
-/// grain more than √lim2[i] [m] from (xb, yb) — kickDriftField's stale test, made with its
-/// operations on the values it will read (a(t + dt) = F im, then v + (dt/2) a, then r + dt v), so
-/// its very answer. A step that knows beforehand that its list stays valid may run its stages
-/// chunk by chunk (SoftBackend::blockedStep).
+/// closingKick that also looks one drift ahead: returns nonzero if the next step's opening kick
+/// and drift by dt would take some grain more than √lim2[i] [m] from (xb, yb) — kickDriftField's
+/// stale test, made with its operations on the values it will read (a(t + dt) = F im, then
+/// v + (dt/2) a, then r + dt v), so its very answer. A step that knows beforehand that its list
+/// stays valid may run its stages chunk by chunk (SoftBackend::blockedStep). kInPlace as for
+/// closingKick.
+template <bool kInPlace>
 [[gnu::always_inline]] inline int closingKickLook(
     std::size_t n, double dt, const double* __restrict im, const double* __restrict ij,
     const double* __restrict fx, const double* __restrict fy, const double* __restrict tq,
     const double* __restrict x, const double* __restrict y, const double* __restrict xb,
-    const double* __restrict yb, const double* __restrict lim2, double* __restrict vx,
+    const double* __restrict yb, const double* __restrict lim2, const double* __restrict ux,
+    const double* __restrict uy, const double* __restrict uw, double* __restrict vx,
     double* __restrict vy, double* __restrict w) {
   const double h = 0.5 * dt;
   int stale = 0;
 #pragma omp simd reduction(| : stale)
   for (std::size_t i = 0; i < n; ++i) {
-    const double vxNew = vx[i] + h * fx[i] * im[i], vyNew = vy[i] + h * fy[i] * im[i];
+    double vxNew, vyNew;
+    if constexpr (kInPlace) {
+      vxNew = vx[i] + h * fx[i] * im[i];
+      vyNew = vy[i] + h * fy[i] * im[i];
+      w[i] += h * tq[i] * ij[i];
+    } else {
+      vxNew = ux[i] + h * fx[i] * im[i];
+      vyNew = uy[i] + h * fy[i] * im[i];
+      w[i] = uw[i] + h * tq[i] * ij[i];
+    }
     vx[i] = vxNew;
     vy[i] = vyNew;
-    w[i] += h * tq[i] * ij[i];
     const double ax = fx[i] * im[i], ay = fy[i] * im[i];
     const double nx = x[i] + dt * (vxNew + h * ax), ny = y[i] + dt * (vyNew + h * ay);
     const double ex = nx - xb[i], ey = ny - yb[i];

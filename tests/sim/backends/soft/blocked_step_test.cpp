@@ -1,12 +1,14 @@
 // The blocked step (SoftBackend::blockedStep) changes no bit: stepping chunk by chunk gives the
 // state, the pair history and the counters of the four stages one after the other, for any chunk
-// size, on the determinism scene (the pinned hash) and through a quake that flings grains out
-// (many rebuilds: the look-ahead must send every step that rebuilds to the four stages). The
-// scenes have 200 grains, so the tests lower the size from which steps run blocked to 0.
+// size and any number of parts and threads, on the determinism scene (the pinned hash) and
+// through a quake that flings grains out (many rebuilds: the look-ahead must send every step
+// that rebuilds to the four stages; pairs that change parts). The scenes have 200 grains, so the
+// tests lower the size from which steps run blocked to 0.
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "scenes/piles.h"
@@ -27,14 +29,15 @@ struct Outcome {
 };
 
 // `steps` steps of `scene` with blocked steps from 0 grains in chunks of `chunk` (0: never
-// blocked), on `isa`.
+// blocked), on `isa`, in `parts` parts on `threads` threads.
 Outcome run(const SceneDef& scene, int steps, std::size_t chunk,
-            soft::Isa isa = soft::bestIsa()) {
+            soft::Isa isa = soft::bestIsa(), int parts = 1, int threads = 1) {
   auto w = testing::makeWorld(scene);
   Outcome o;
   if (!w) return o;
   auto& soft = dynamic_cast<soft::SoftBackend&>(w->backend());
   soft.useIsa(isa);
+  soft.useParts(parts, threads);
   soft.useBlockedStep(chunk > 0 ? 0 : SIZE_MAX, chunk > 0 ? chunk : 1);
   for (int k = 0; k < steps; ++k) EXPECT_NE(w->step(), StepOutcome::Failed) << w->failure();
   o.hash = stateHash(w->state());
@@ -85,6 +88,25 @@ TEST(BlockedStep, GivesTheBitsOfTheFourStagesWhenAQuakeFlingsGrainsOut) {
     EXPECT_GT(blocked.blocked, 0) << soft::isaName(isa);
     EXPECT_GT(blocked.builds, 50) << soft::isaName(isa);  // the quake's ejecta rebuild often
     expectSame(blocked, stages, soft::isaName(isa));
+  }
+}
+
+// Several parts: each opens its borders before any starts its chunks, its incoming pairs go with
+// its first chunk; 2 and 3 parts on as many threads, and 3 parts on 1 and on 2 threads.
+TEST(BlockedStep, PartsGiveTheBitsOfOnePartUnblocked) {
+  const SceneDef pile = scenes::smallPileScene(200);
+  const SceneDef quake = scenes::quakePileScene(200);
+  const Outcome pinned = run(pile, 6000, 0);
+  const Outcome flung = run(quake, 10400, 0);
+  for (auto [parts, threads] : {std::pair{2, 2}, {3, 3}, {3, 1}, {3, 2}}) {
+    for (std::size_t chunk : {5u, 64u}) {
+      const Outcome a = run(pile, 6000, chunk, soft::bestIsa(), parts, threads);
+      EXPECT_GT(a.blocked, 3000) << parts << " parts, chunk " << chunk;
+      expectSame(a, pinned, "pinned scene, parts");
+      const Outcome b = run(quake, 10400, chunk, soft::bestIsa(), parts, threads);
+      EXPECT_GT(b.blocked, 0) << parts << " parts, chunk " << chunk;
+      expectSame(b, flung, "quake, parts");
+    }
   }
 }
 
