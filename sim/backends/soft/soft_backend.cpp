@@ -136,9 +136,10 @@ void SoftBackend::useBlockedStep(std::size_t fromGrains, std::size_t chunkGrains
 }
 
 // The paper's law, no departure that acts in the sweeps, no drag, not profiling
-// (the profile times the four stages), and a pile large enough that its sweeps leave the cache.
+// (the profile times the four stages), and parts large enough that their sweeps leave the cache.
 bool SoftBackend::mayBlock(const StepInput& in) const {
-  return invRadius_.size() >= blockFrom_ && !portableLaw_ && torqueDamping_ == 0.0 &&
+  const std::size_t perPart = invRadius_.size() / std::max<std::size_t>(1, parts_.size());
+  return perPart >= blockFrom_ && !portableLaw_ && torqueDamping_ == 0.0 &&
          forceDamping_ == 0.0 && in.drag == 0.0 && !profile_;
 }
 
@@ -216,7 +217,7 @@ void SoftBackend::partition() {
   }
   for (Part& part : parts_)
     part.scratch.reserve(part.incoming.size() + part.view.pairEnd - part.view.pairBegin);
-  if (n >= blockFrom_) chunkRows();  // blockedStep's chunks
+  if (n / parts >= blockFrom_) chunkRows();  // blockedStep's chunks
 }
 
 void SoftBackend::pairConstants(const GrainModel& model) {

@@ -41,15 +41,15 @@ class SoftBackend final : public Backend {
   /// default is the widest the CPU has; every choice gives the same bits (tests, benchmarks).
   void useIsa(Isa isa);
   Isa isa() const { return isa_; }
-  /// Piles of at least kBlockFrom grains step chunk by chunk of kChunk grains (per part) when
+  /// Parts of at least kBlockFrom grains step chunk by chunk of kChunk grains when
   /// the last closing kick saw that no rebuild comes (blockedStep); smaller ones, and any step
   /// that may rebuild, run the four stages one after the other. This sets both numbers
   /// (fromGrains = SIZE_MAX: never blocked); the same bits for any (tests, benchmarks).
   void useBlockedStep(std::size_t fromGrains, std::size_t chunkGrains = kChunk);
-  // Measured (docs/PERFORMANCE.md, session 11, squeezed rings, one thread): the blocked step is
-  // 0.97x as fast as the four stages at 10^4 grains (their arrays fit the L3), 1.09x at 10^5,
-  // 1.29x at 10^6.
-  static constexpr std::size_t kBlockFrom = 32768;
+  // Measured (docs/PERFORMANCE.md, session 11, squeezed rings): the blocked step is 0.97x as
+  // fast as the four stages at 10^4 grains on one thread (their arrays fit the L3), 1.09x at
+  // 10^5, 1.29x at 10^6; on two threads 0.91-0.95x at 10^5 (5 10^4 grains a part), 1.28x at 10^6.
+  static constexpr std::size_t kBlockFrom = 65536;
   static constexpr std::size_t kChunk = 512;
   /// Steps taken by blockedStep so far (tests).
   std::int64_t blockedSteps() const { return blockedSteps_; }
