@@ -110,5 +110,28 @@ TEST(BlockedStep, PartsGiveTheBitsOfOnePartUnblocked) {
   }
 }
 
+// The default rule: a pile of kBlockFrom grains on one part, and of twice that on two, steps
+// blocked once its list settles (squeezed rings at rest), with the bits of the four stages.
+TEST(BlockedStep, LargePilesRunBlockedByDefault) {
+  const int n = static_cast<int>(2 * soft::SoftBackend::kBlockFrom);
+  auto hashAfter = [&](int threads, bool blocked, std::int64_t* steps) -> std::uint64_t {
+    auto w = scenes::squeezedRings(n);
+    if (!w) return 0;
+    auto& soft = dynamic_cast<soft::SoftBackend&>((*w)->backend());
+    soft.useThreads(threads);
+    if (!blocked) soft.useBlockedStep(SIZE_MAX);
+    for (int k = 0; k < 30; ++k) EXPECT_NE((*w)->step(), StepOutcome::Failed);
+    *steps = soft.blockedSteps();
+    return stateHash((*w)->state());
+  };
+  std::int64_t none = 0, one = 0, two = 0;
+  const std::uint64_t stages = hashAfter(1, false, &none);
+  EXPECT_EQ(none, 0);
+  EXPECT_EQ(hashAfter(1, true, &one), stages);
+  EXPECT_GT(one, 20);
+  EXPECT_EQ(hashAfter(2, true, &two), stages);
+  EXPECT_GT(two, 20);
+}
+
 }  // namespace
 }  // namespace rubble::sim
