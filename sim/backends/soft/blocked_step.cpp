@@ -74,12 +74,6 @@ int SoftBackend::closeRangeLooking(std::size_t begin, std::size_t end, double dt
 // the other, so the same bits.
 void SoftBackend::blockedStep(const StepInput& in, const GrainModel& model, GrainState& s) {
   const int parts = static_cast<int>(parts_.size());
-  auto forEachPart = [&](const std::function<void(int)>& job) {
-    if (pool_)
-      pool_->forEach(parts, job);
-    else
-      for (int p = 0; p < parts; ++p) job(p);
-  };
   if (parts > 1)
     forEachPart([&](int p) {
       Part& part = parts_[static_cast<std::size_t>(p)];

@@ -375,13 +375,6 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
     noteLook(in);
     return;
   }
-  const int parts = static_cast<int>(parts_.size());
-  auto forEachPart = [&](const std::function<void(int)>& job) {
-    if (pool_)
-      pool_->forEach(parts, job);
-    else
-      for (int p = 0; p < parts; ++p) job(p);
-  };
   {  // (1) opening kick, drift, the field force at the new positions
     StageTimer t(profile_ ? &profile_->integrateSeconds : nullptr);
     forEachPart([&](int p) { openPart(p, in, model, s); });
@@ -420,6 +413,14 @@ void SoftBackend::step(const StepInput& in, const GrainModel& model, GrainState&
   }
   combineTotals();
   noteLook(in);
+}
+
+void SoftBackend::forEachPart(const std::function<void(int)>& job) {
+  const int parts = static_cast<int>(parts_.size());
+  if (pool_)
+    pool_->forEach(parts, job);
+  else
+    for (int p = 0; p < parts; ++p) job(p);
 }
 
 // What the parts' closing kicks saw of the next drift (closePart, blockedStep).

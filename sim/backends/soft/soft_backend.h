@@ -6,6 +6,7 @@
 // large pile steps chunk by chunk while its list stays valid (blockedStep), with the same bits
 // too.
 
+#include <functional>
 #include <memory>
 
 #include "sim/backend.h"
@@ -121,6 +122,8 @@ class SoftBackend final : public Backend {
   /// The look-ahead closing kick of grains [begin, end); its look-ahead stale flag.
   int closeRangeLooking(std::size_t begin, std::size_t end, double dt, const GrainModel& model,
                         GrainState& s);
+  /// job(p) for every part p, on the worker threads (in turn on one).
+  void forEachPart(const std::function<void(int)>& job);
   /// Adds the parts' statistics to totals_, in part order.
   void combineTotals();
   /// One part: a step keeps the half-step velocities in the state's own arrays (vx, vy, ω hold
