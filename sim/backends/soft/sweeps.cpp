@@ -8,6 +8,7 @@
 namespace rubble::sim::soft {
 
 namespace {
+// The sweeps' bodies, inlined into each instruction-set variant below.
 template <bool kInPlace>
 [[gnu::always_inline]] inline int openSweep(const Sweep& a) {
   return kickDriftField<kInPlace>(a.n, a.dt, a.c, a.lim2, a.im, a.ij, a.mass, a.xb, a.yb, a.rad,
@@ -15,73 +16,35 @@ template <bool kInPlace>
                                   a.fy, a.tq, a.vpx, a.vpy);
 }
 template <bool kInPlace>
-[[gnu::always_inline]] inline void closeSweep(const Kick& a) {
+[[gnu::always_inline]] inline int closeSweep(const Kick& a) {
   closingKick<kInPlace>(a.n, a.h, a.im, a.ij, a.fx, a.fy, a.tq, a.ux, a.uy, a.uw, a.vx, a.vy,
                         a.w);
-}
-template <bool kInPlace>
-int openSweepSse2(const Sweep& a) {
-  return openSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-[[gnu::target("avx2")]] int openSweepAvx2(const Sweep& a) {
-  return openSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-[[gnu::target("avx512f")]] int openSweepAvx512(const Sweep& a) {
-  return openSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-void closeSweepSse2(const Kick& a) {
-  closeSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-[[gnu::target("avx2")]] void closeSweepAvx2(const Kick& a) {
-  closeSweep<kInPlace>(a);
-}
-template <bool kInPlace>
-[[gnu::target("avx512f")]] void closeSweepAvx512(const Kick& a) {
-  closeSweep<kInPlace>(a);
+  return 0;
 }
 template <bool kInPlace>
 [[gnu::always_inline]] inline int closeLook(const Look& a) {
   return closingKickLook<kInPlace>(a.n, a.dt, a.im, a.ij, a.fx, a.fy, a.tq, a.x, a.y, a.xb, a.yb,
                                    a.lim2, a.ux, a.uy, a.uw, a.vx, a.vy, a.w);
 }
-template <bool kInPlace>
-int closeLookSse2(const Look& a) {
-  return closeLook<kInPlace>(a);
+// One body compiled for each instruction set, and the pick at run time.
+template <class A, int (*kBody)(const A&)>
+int sse2(const A& a) {
+  return kBody(a);
 }
-template <bool kInPlace>
-[[gnu::target("avx2")]] int closeLookAvx2(const Look& a) {
-  return closeLook<kInPlace>(a);
+template <class A, int (*kBody)(const A&)>
+[[gnu::target("avx2")]] int avx2(const A& a) {
+  return kBody(a);
 }
-template <bool kInPlace>
-[[gnu::target("avx512f")]] int closeLookAvx512(const Look& a) {
-  return closeLook<kInPlace>(a);
+template <class A, int (*kBody)(const A&)>
+[[gnu::target("avx512f")]] int avx512(const A& a) {
+  return kBody(a);
 }
-template <bool kInPlace>
-int closeLookIn(Isa isa, const Look& a) {
-  return isa == Isa::kAvx512 ? closeLookAvx512<kInPlace>(a)
-         : isa == Isa::kAvx2 ? closeLookAvx2<kInPlace>(a)
-                             : closeLookSse2<kInPlace>(a);
+template <class A, int (*kBody)(const A&)>
+int onIsa(Isa isa, const A& a) {
+  return isa == Isa::kAvx512 ? avx512<A, kBody>(a)
+         : isa == Isa::kAvx2 ? avx2<A, kBody>(a)
+                             : sse2<A, kBody>(a);
 }
-template <bool kInPlace>
-int openSweepIn(Isa isa, const Sweep& a) {
-  return isa == Isa::kAvx512 ? openSweepAvx512<kInPlace>(a)
-         : isa == Isa::kAvx2 ? openSweepAvx2<kInPlace>(a)
-                             : openSweepSse2<kInPlace>(a);
-}
-template <bool kInPlace>
-void closeSweepIn(Isa isa, const Kick& a) {
-  if (isa == Isa::kAvx512)
-    closeSweepAvx512<kInPlace>(a);
-  else if (isa == Isa::kAvx2)
-    closeSweepAvx2<kInPlace>(a);
-  else
-    closeSweepSse2<kInPlace>(a);
-}
-
 }  // namespace
 
 Look lookArrays(const NeighborList& list, std::size_t begin, std::size_t end, double dt,
@@ -138,17 +101,18 @@ Sweep sweepArrays(const NeighborList& list, std::size_t begin, std::size_t end,
 }
 
 int closeLookFor(Isa isa, bool inPlace, const Look& a) {
-  return inPlace ? closeLookIn<true>(isa, a) : closeLookIn<false>(isa, a);
+  return inPlace ? onIsa<Look, closeLook<true>>(isa, a) : onIsa<Look, closeLook<false>>(isa, a);
 }
+
 int openSweepFor(Isa isa, bool inPlace, const Sweep& a) {
-  return inPlace ? openSweepIn<true>(isa, a) : openSweepIn<false>(isa, a);
+  return inPlace ? onIsa<Sweep, openSweep<true>>(isa, a) : onIsa<Sweep, openSweep<false>>(isa, a);
 }
 
 void closeSweepFor(Isa isa, bool inPlace, const Kick& a) {
   if (inPlace)
-    closeSweepIn<true>(isa, a);
+    onIsa<Kick, closeSweep<true>>(isa, a);
   else
-    closeSweepIn<false>(isa, a);
+    onIsa<Kick, closeSweep<false>>(isa, a);
 }
 
 }  // namespace rubble::sim::soft
