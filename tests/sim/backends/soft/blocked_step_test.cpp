@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -107,6 +108,39 @@ TEST(BlockedStep, PartsGiveTheBitsOfOnePartUnblocked) {
       EXPECT_GT(b.blocked, 0) << parts << " parts, chunk " << chunk;
       expectSame(b, flung, "quake, parts");
     }
+  }
+}
+
+// Parts and threads changed between steps (re-partition mid-run: new cuts, incoming pairs, the
+// half-step arrays of several parts made or dropped, the look-ahead of the last step kept) give
+// the bits of one part throughout, blocked or not, through the quake that flings grains out.
+TEST(BlockedStep, ChangingPartsMidRunKeepsTheBits) {
+  const SceneDef quake = scenes::quakePileScene(200);
+  const Outcome one = run(quake, 10400, 0);
+  const std::pair<int, int> layouts[] = {{2, 2}, {1, 1}, {3, 1}, {3, 3}, {2, 1}, {1, 1}, {3, 2}};
+  for (std::size_t chunk : {0u, 16u}) {
+    auto w = testing::makeWorld(quake);
+    ASSERT_TRUE(w);
+    auto& soft = dynamic_cast<soft::SoftBackend&>(w->backend());
+    soft.useBlockedStep(chunk > 0 ? 0 : SIZE_MAX, chunk > 0 ? chunk : 1);
+    std::size_t next = 0;
+    for (int k = 0; k < 10400; ++k) {
+      // Every 743 steps (prime: the changes fall on steps with and without a rebuild).
+      if (k % 743 == 371) {
+        const auto [parts, threads] = layouts[next++ % std::size(layouts)];
+        soft.useParts(parts, threads);
+      }
+      ASSERT_NE(w->step(), StepOutcome::Failed) << w->failure();
+    }
+    EXPECT_GE(next, std::size(layouts)) << "every layout was used";
+    if (chunk > 0) {
+      EXPECT_GT(soft.blockedSteps(), 0);
+    }
+    Outcome o;
+    o.hash = stateHash(w->state());
+    o.totals = soft.totals();
+    soft.saveContacts(o.history);
+    expectSame(o, one, chunk > 0 ? "parts changed, blocked" : "parts changed, four stages");
   }
 }
 
