@@ -138,9 +138,12 @@ void SoftBackend::useBlockedStep(std::size_t fromGrains, std::size_t chunkGrains
 // The paper's law, no departure that acts in the sweeps, no drag, not profiling
 // (the profile times the four stages), and parts large enough that their sweeps leave the cache.
 bool SoftBackend::mayBlock(const StepInput& in) const {
-  const std::size_t perPart = invRadius_.size() / std::max<std::size_t>(1, parts_.size());
-  return perPart >= blockFrom_ && !portableLaw_ && torqueDamping_ == 0.0 &&
+  return partsBlockable() && !portableLaw_ && torqueDamping_ == 0.0 &&
          forceDamping_ == 0.0 && in.drag == 0.0 && !profile_;
+}
+
+bool SoftBackend::partsBlockable() const {
+  return invRadius_.size() / std::max<std::size_t>(1, parts_.size()) >= blockFrom_;
 }
 
 void SoftBackend::useThreads(int threads) {
@@ -217,7 +220,7 @@ void SoftBackend::partition() {
   }
   for (Part& part : parts_)
     part.scratch.reserve(part.incoming.size() + part.view.pairEnd - part.view.pairBegin);
-  if (n / parts >= blockFrom_) chunkRows();  // blockedStep's chunks
+  if (partsBlockable()) chunkRows();  // blockedStep's chunks
 }
 
 void SoftBackend::pairConstants(const GrainModel& model) {
@@ -322,6 +325,20 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
   pairLoop(part, pairs(), grains(model, s), in.dt);
   const Clock::time_point t1 = profile_ ? Clock::now() : Clock::time_point{};
   const std::size_t begin = part.view.grainBegin, end = part.view.grainEnd;
+  if (mayBlock(in))  // the next step may run blocked if it cannot rebuild: look ahead
+    part.lookStale = closeRangeLooking(begin, end, in.dt, model, s);
+  else
+    kickRange(begin, end, in, model, s);
+  if (profile_) {
+    part.contactSeconds = std::chrono::duration<double>(t1 - t0).count();
+    part.kickSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
+  }
+}
+
+// The closing kick of grains [begin, end) without the look-ahead (mayBlock false: damping, drag,
+// departures, profiling or small parts).
+void SoftBackend::kickRange(std::size_t begin, std::size_t end, const StepInput& in,
+                            const GrainModel& model, GrainState& s) {
   // eq. D2 on τ(t + dt) with the half-step ω, into a copy: s.torque keeps the contacts' torque
   // (the next opening kick damps it with ω(t + dt); the energy ledger and contacts() read it)
   const double* torque = s.torque.data() + begin;
@@ -354,14 +371,7 @@ void SoftBackend::closePart(int p, const StepInput& in, const GrainModel& model,
                s.vx.data() + begin,
                s.vy.data() + begin,
                s.omega.data() + begin};
-  if (mayBlock(in))  // the next step may run blocked if it cannot rebuild: look ahead
-    part.lookStale = closeRangeLooking(begin, end, in.dt, model, s);
-  else
-    closeSweepFor(isa_, inPlace, a);
-  if (profile_) {
-    part.contactSeconds = std::chrono::duration<double>(t1 - t0).count();
-    part.kickSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
-  }
+  closeSweepFor(isa_, inPlace, a);
 }
 
 // One velocity Verlet step (verlet.h) in its four stages, the parts of (1) and of (3)-(4) on the

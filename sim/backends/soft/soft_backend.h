@@ -110,6 +110,9 @@ class SoftBackend final : public Backend {
   void openPart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
   /// Stages (3) and (4) of a step for part p.
   void closePart(int p, const StepInput& in, const GrainModel& model, GrainState& s);
+  /// Stage (4), the closing kick of grains [begin, end), with the damping of eqs. D2 and D7.
+  void kickRange(std::size_t begin, std::size_t end, const StepInput& in, const GrainModel& model,
+                 GrainState& s);
   /// The pair loop of part p: the paper's kernel_, or departureForces (departure_law.h).
   void pairLoop(Part& part, const PairArrays& view, const GrainArrays& g, double dt);
   /// One step chunk by chunk (the list known to stay valid).
@@ -166,6 +169,8 @@ class SoftBackend final : public Backend {
   // The blocked step (blockedStep) and what the last closing kick saw of the next drift.
   /// Whether a step with `in` on these grains may run blocked, if its list stays valid.
   bool mayBlock(const StepInput& in) const;
+  /// Whether the parts are large enough to run blocked (kBlockFrom grains each, useBlockedStep).
+  bool partsBlockable() const;
   /// lookKnown_, lookStale_, lookDt_ from the parts' closing kicks of this step.
   void noteLook(const StepInput& in);
   std::size_t blockFrom_ = kBlockFrom, chunk_ = kChunk;  // useBlockedStep
