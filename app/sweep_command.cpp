@@ -15,6 +15,7 @@
 #include "app/options.h"
 #include "app/sweep_modes.h"
 #include "sim/io/atomic_file.h"
+#include "sim/io/series_csv.h"
 #include "sim/io/sweep_run.h"
 
 namespace rubble::app {
@@ -66,8 +67,12 @@ int sweepStatus(const std::string& dir, bool quiet) {
         "--resume continues it from its checkpoint):\n");
   for (std::size_t k : p->unfinished) {
     const sim::JobState st = sim::readJobState(*sweep, k);
-    std::printf("  job %zu (%s): %s %s\n", k, sweep->jobs[k].id.c_str(),
-                sim::jobStatusName(st.status), st.detail.c_str());
+    const auto quake = sim::lastSeriesQuake(sweep->runDir(k) + "/series.csv");
+    const std::string at = quake ? ", series at quake " + std::to_string(*quake) + " of " +
+                                       std::to_string(sweep->spec.quakes)
+                                 : ", no series row yet";
+    std::printf("  job %zu (%s): %s %s%s\n", k, sweep->jobs[k].id.c_str(),
+                sim::jobStatusName(st.status), st.detail.c_str(), at.c_str());
   }
   if (!p->failed.empty()) std::printf("failed:\n");
   for (std::size_t k : p->failed)

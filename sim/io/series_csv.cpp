@@ -1,7 +1,9 @@
 #include "sim/io/series_csv.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 namespace rubble::sim {
@@ -10,6 +12,29 @@ namespace {
 constexpr double kMaxWhole = 9.0e15;  // below 2^53: every whole number up to it is exact
 
 }  // namespace
+
+std::optional<std::int64_t> lastSeriesQuake(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return std::nullopt;
+  const std::streamoff size = in.tellg();
+  constexpr std::streamoff kTail = 8192;  // a row is ~600 bytes
+  const std::streamoff from = std::max<std::streamoff>(0, size - kTail);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.seekg(from);
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  // The last line that ends in a newline: a row being written may be cut short.
+  const std::size_t end = tail.rfind('\n');
+  if (end == std::string::npos || end == 0) return std::nullopt;
+  const std::size_t start = tail.rfind('\n', end - 1);
+  if (start == std::string::npos && from > 0) return std::nullopt;  // a line longer than kTail
+  const std::size_t begin = start == std::string::npos ? 0 : start + 1;
+  std::int64_t quake = 0;
+  const char* first = tail.data() + begin;
+  const char* last = tail.data() + end;
+  const auto [ptr, ec] = std::from_chars(first, last, quake);
+  if (ec != std::errc() || ptr == first || (ptr != last && *ptr != ',')) return std::nullopt;
+  return quake;  // (the header's first cell is "quake": no number, so no row)
+}
 
 Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source,
                                               SeriesRows expected) {

@@ -2,6 +2,8 @@
 // series.csv (docs/FORMATS.md): one line per SeriesRow, the columns of seriesColumns() in order
 // under a header line of their names.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,9 @@ enum class SeriesRows {
 /// files with fewer columns still read); errors name the file and line.
 Result<std::vector<SeriesRow>> parseSeriesCsv(const std::string& text, const std::string& source,
                                               SeriesRows rows = SeriesRows::OnePerQuake);
+/// The quake of the last complete row of the series file at `path`, read from the file's tail
+/// (so cheap on a long run being written); nullopt when the file is missing or holds no row.
+std::optional<std::int64_t> lastSeriesQuake(const std::string& path);
 /// The columns as markdown (column, unit, meaning): docs/FORMATS.md.
 std::string seriesColumnsMarkdown();
 

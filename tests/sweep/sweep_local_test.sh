@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `rubble sweep` on this machine: a 2 × 2 sweep with --jobs 2 writes jobs.csv, every run
 # directory and results.csv; a job that fails is reported with its log while the others finish;
-# an interrupted sweep resumes to exactly the series of an uninterrupted one; bad sweep files are
+# an interrupted sweep shows how far each job got and resumes to exactly the series of an
+# uninterrupted one; bad sweep files are
 # refused with their reason and exit 2, and nothing is written for them.
 # Run: tests/sweep/sweep_local_test.sh RUBBLE WORKDIR
 set -euo pipefail
@@ -71,6 +72,12 @@ code=0
 wait "$pool" || code=$?
 [ "$code" -eq 130 ] || { cat d.out; fail "interrupted sweep exited $code, expected 130"; }
 grep -q 'interrupted' d/state/0 d/state/1 || fail "no job was interrupted: $(cat d/state/*)"
+# Status names how far each unfinished job's series got.
+"$rubble" sweep status d > d.status || true
+for id in 000-seed1 001-seed2; do
+  last=$(tail -n 1 "d/runs/$id/series.csv" | cut -d, -f1)
+  grep -q "($id): .*series at quake $last of 1500" d.status || fail "status of $id (series at $last): $(cat d.status)"
+done
 "$rubble" sweep --resume --out d --jobs 2 > /dev/null
 "$rubble" sweep long.toml --out e --jobs 2 > /dev/null
 for id in 000-seed1 001-seed2; do

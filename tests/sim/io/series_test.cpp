@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "../test_worlds.h"
 #include "sim/io/series_csv.h"
@@ -62,6 +65,35 @@ TEST(Series, BadCsvIsAnErrorWithLine) {
   EXPECT_NE(r.error().message.find("s.csv:3"), std::string::npos) << r.error().message;
   EXPECT_FALSE(parseSeriesCsv("time,psi\n", "s.csv"));
   EXPECT_FALSE(parseSeriesCsv("quake,psi\n0\n", "s.csv"));
+}
+
+// lastSeriesQuake reads only the file's tail: the last complete row's quake, a row cut short by a
+// writer skipped, nothing for a missing file or a header alone; rows written by formatSeriesRow,
+// over more than the tail it reads.
+TEST(Series, LastQuakeOfAFileBeingWritten) {
+  const std::string path = ::testing::TempDir() + "last_quake_series.csv";
+  auto write = [&](const std::string& text) { std::ofstream(path, std::ios::binary) << text; };
+  std::remove(path.c_str());
+  EXPECT_FALSE(lastSeriesQuake(path));
+  write(seriesHeader());
+  EXPECT_FALSE(lastSeriesQuake(path));
+  std::string text = seriesHeader();
+  SeriesRow row;
+  for (int q = 0; q <= 400; ++q) {
+    row.quake = q;
+    row.time = 12.5 * (q + 1);
+    text += formatSeriesRow(row);
+  }
+  ASSERT_GT(text.size(), 8192u);  // more than the tail it reads
+  write(text);
+  EXPECT_EQ(lastSeriesQuake(path), 400);
+  write(text + "401,5025.0,0.3");  // quake 401 being written
+  EXPECT_EQ(lastSeriesQuake(path), 400);
+  write(seriesHeader() + "0,12.5\n7,");
+  EXPECT_EQ(lastSeriesQuake(path), 0);
+  write("quake\nseven,1\n");
+  EXPECT_FALSE(lastSeriesQuake(path));
+  std::remove(path.c_str());
 }
 
 }  // namespace
