@@ -17,11 +17,12 @@ std::optional<std::int64_t> lastSeriesQuake(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return std::nullopt;
   const std::streamoff size = in.tellg();
+  if (size <= 0) return std::nullopt;  // empty, or not a file (a directory reads as -1)
   constexpr std::streamoff kTail = 8192;  // a row is ~600 bytes
   const std::streamoff from = std::max<std::streamoff>(0, size - kTail);
   std::string tail(static_cast<std::size_t>(size - from), '\0');
   in.seekg(from);
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  if (!in.read(tail.data(), static_cast<std::streamsize>(tail.size()))) return std::nullopt;
   // The last line that ends in a newline: a row being written may be cut short.
   const std::size_t end = tail.rfind('\n');
   if (end == std::string::npos || end == 0) return std::nullopt;

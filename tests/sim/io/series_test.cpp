@@ -93,6 +93,7 @@ TEST(Series, LastQuakeOfAFileBeingWritten) {
   EXPECT_EQ(lastSeriesQuake(path), 0);
   write("quake\nseven,1\n");
   EXPECT_FALSE(lastSeriesQuake(path));
+  EXPECT_FALSE(lastSeriesQuake(::testing::TempDir()));  // a directory
   std::remove(path.c_str());
 }
 
